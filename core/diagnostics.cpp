@@ -43,15 +43,17 @@ StepDiagnostics Diagnostics::compute(const IsphStepper& stepper) const {
     }
   }
   s.total = s.kinetic + s.potential;
-  if (haveGeometry) countScatteredAndMixed(stepper, s.scattered, s.mixed);
+  if (haveGeometry) countScatteredAndMixed(stepper, s);
   s.energyDrift = e0_ != 0.0 ? (s.total - e0_) / std::abs(e0_) : 0.0;
   s.volumeErrorMean = volCount > 0 ? volSum / static_cast<double>(volCount) : 0.0;
   s.maxSpeed = std::sqrt(umax2);
   return s;
 }
 
-void Diagnostics::countScatteredAndMixed(const IsphStepper& stepper, std::int64_t& scattered,
-                                         std::int64_t& mixed) {
+void Diagnostics::countScatteredAndMixed(const IsphStepper& stepper, StepDiagnostics& s) {
+  std::int64_t& scattered = s.scattered;
+  std::int64_t& mixed = s.mixed;
+  s.scatteredByPhase.fill(0);
   const Particles& P = stepper.particles();
   const SupportList& pairs = stepper.pairs();
   const double w0 = stepper.kernel().w(0.0);
@@ -70,6 +72,7 @@ void Diagnostics::countScatteredAndMixed(const IsphStepper& stepper, std::int64_
       else other += w;
     }
     scattered += same < limit;
+    if (same < limit && P.phase[i] < StepDiagnostics::kPhaseSlots) ++s.scatteredByPhase[P.phase[i]];
     mixed += other > same;
   }
 }

@@ -2,6 +2,7 @@
 // error, momentum, speed. Cheap O(N) passes over arrays the step already has.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "core/isph_stepper.hpp"
@@ -19,6 +20,9 @@ struct StepDiagnostics {
   double maxSpeed = 0.0;     // [m/s]
   std::int64_t scattered = 0;  // fluid particles whose same-phase n < 0.3 n0 (numerics.md 4)
   std::int64_t mixed = 0;      // fluid particles with more than half their kernel weight in another phase
+  // scattered particles of each phase (fluids 0 .. kPhaseSlots-1 of the scene)
+  static constexpr int kPhaseSlots = 4;
+  std::array<std::int64_t, kPhaseSlots> scatteredByPhase{};
 };
 
 class Diagnostics {
@@ -27,8 +31,7 @@ class Diagnostics {
   explicit Diagnostics(const IsphStepper& stepper);
   [[nodiscard]] StepDiagnostics compute(const IsphStepper& stepper) const;
   // Scattered and mixed particles (one pass over the support pairs).
-  static void countScatteredAndMixed(const IsphStepper& stepper, std::int64_t& scattered,
-                                     std::int64_t& mixed);
+  static void countScatteredAndMixed(const IsphStepper& stepper, StepDiagnostics& s);
   [[nodiscard]] double initialEnergy() const { return e0_; }
 
  private:

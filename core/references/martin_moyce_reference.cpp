@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/references/liquid_front.hpp"
+
 namespace fipsph {
 
 const std::vector<std::pair<double, double>>& MartinMoyceReference::data() {
@@ -24,23 +26,15 @@ MartinMoyceReference::MartinMoyceReference(const Scene& scene, const IsphStepper
   g_ = std::hypot(scene.effects.gravity->g.x, scene.effects.gravity->g.y);
   d_ = scene.d;
   const Particles& P = stepper.particles();
+  phase_ = densestPhase(P);
   xWall_ = std::numeric_limits<double>::infinity();
   for (Index i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::Fluid) xWall_ = std::min(xWall_, P.x[i]);
+    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) xWall_ = std::min(xWall_, P.x[i]);
   xWall_ -= 0.5 * d_;
 }
 
 void MartinMoyceReference::sample(const IsphStepper& stepper, std::vector<double>& values) {
-  const Particles& P = stepper.particles();
-  const auto& n = stepper.numberDensity();
-  const double nScattered = 0.3 * stepper.lattice().n0;
-  const bool haveN = n.size() == static_cast<std::size_t>(P.size());
-  double front = -std::numeric_limits<double>::infinity();
-  for (Index i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != Kind::Fluid) continue;
-    if (haveN && n[i] < nScattered) continue;
-    front = std::max(front, P.x[i]);
-  }
+  const double front = liquidFront(stepper, phase_);
   const double Z = (front + 0.5 * d_ - xWall_) / a_;
   const double T = stepper.time() * std::sqrt(2.0 * g_ / a_);
   T_.push_back(T);

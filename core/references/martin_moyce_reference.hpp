@@ -1,7 +1,7 @@
 // Dam-break front against Martin & Moyce (1952), numerics.md 3.5: Z = x_front / a against
 // T = t sqrt(2 g / a), for a column a wide and 2a high. x_front is measured from the wall the
-// column stands against to the leading edge of the fluid: the largest x of a fluid particle
-// that is not scattered (same-phase n >= 0.3 n0, numerics.md 4) plus d/2, so Z(0) = 1. The
+// column stands against to the leading edge of the densest fluid (liquid_front.hpp) plus d/2,
+// so Z(0) = 1. The
 // error is max |Z_sim - Z_MM| over the data points with T <= 2.5 that the run has reached.
 #pragma once
 
@@ -24,6 +24,7 @@ class MartinMoyceReference final : public Reference {
 
  private:
   double a_ = 0.0, g_ = 9.81, xWall_ = 0.0, d_ = 0.0;
+  std::uint8_t phase_ = 0;
   std::vector<double> T_, Z_;
 };
 

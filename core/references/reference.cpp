@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "core/references/bubble_tracker.hpp"
 #include "core/references/drop_ellipse_reference.hpp"
+#include "core/references/liquid_front_reference.hpp"
 #include "core/references/hydrostatic_reference.hpp"
 #include "core/references/martin_moyce_reference.hpp"
 
@@ -26,8 +28,11 @@ std::unique_ptr<Reference> makeReference(const Scene& scene, const IsphStepper& 
   if (t == "hydrostatic") return std::make_unique<HydrostaticReference>(scene, stepper);
   if (t == "martin_moyce") return std::make_unique<MartinMoyceReference>(scene, stepper);
   if (t == "drop_ellipse") return std::make_unique<DropEllipseReference>(scene, stepper);
+  if (t == "liquid_front") return std::make_unique<LiquidFrontReference>(scene, stepper);
+  if (t == "bubbles") return std::make_unique<BubbleTracker>(scene, stepper);
   throw std::invalid_argument(fmt::format(
-      "reference.type = '{}': allowed: none, hydrostatic, martin_moyce, drop_ellipse", t));
+      "reference.type = '{}': allowed: none, hydrostatic, martin_moyce, drop_ellipse, "
+      "liquid_front, bubbles", t));
 }
 
 }  // namespace fipsph

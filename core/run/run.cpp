@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 #include "core/io/vtu_writer.hpp"
 #include "core/isph_stepper.hpp"
 #include "core/particle_generation.hpp"
+#include "core/pressure_probe.hpp"
 #include "core/references/reference.hpp"
 #include "core/run/run_guard.hpp"
 #include "core/scene/scene_parser.hpp"
@@ -78,6 +80,21 @@ class FrameWriter {
   std::vector<double> nOverN0_;
   int frame_ = 0;
 };
+
+// One state as a VTU file outside the series (the last good and the failing state of a run
+// that broke): the fields a post-mortem needs.
+void writeState(const std::string& file, const Particles& P, double time) {
+  io::VtuWriter vtu;
+  vtu.setPoints(P.x, P.y);
+  vtu.addVector("velocity", P.u, P.v);
+  vtu.addScalar("pressure", std::span<const double>(P.p));
+  vtu.addScalar("density", std::span<const double>(P.rho));
+  vtu.addScalar("phase", std::span<const std::uint8_t>(P.phase));
+  vtu.addScalar("kind", P.kind);
+  vtu.addScalar("gid", std::span<const std::int64_t>(P.gid));
+  vtu.setTime(time);
+  vtu.write(file);
+}
 
 // Everything a run builds before its first step; checkSceneSetup builds the same and stops.
 struct Setup {
@@ -154,6 +171,16 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
                                    "stabilisation_activations", "min_pair_distance_over_d",
                                    "extra_unknowns", "scattered_particles", "mixed_particles",
                                    "density_mismatch_max"};
+  // scattered particles of each fluid, when there are several
+  const int phaseColumns = scene.fluids.size() > 1
+                               ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
+                               : 0;
+  for (int f = 0; f < phaseColumns; ++f) columns.push_back("scattered_" + scene.fluids[f].name);
+  std::optional<PressureProbe> probe;
+  if (scene.reference.hasProbe) {
+    probe.emplace(scene.reference.probe.x, scene.reference.probe.y);
+    columns.push_back("probe_pressure");
+  }
   for (const auto& c : reference->columns()) columns.push_back(c);
   io::CsvWriter csv(out.path("diagnostics.csv"), columns);
   FrameWriter frames(out, scene.name);
@@ -179,8 +206,13 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
   std::int64_t lastProgressStep = 0;
 
   std::string breakReason;
+  // the state after the last step that passed the guard, written if the next one breaks
+  // (copy assignment reuses the buffers: no allocation after the first step)
+  Particles lastGood = stepper.particles();
+  double lastGoodTime = stepper.time();
   // running statistics for the summary and the ablation table
   double volumeErrorMax = 0.0, energyDrift = 0.0, ppeIterations = 0.0, extraUnknowns = 0.0;
+  double energyGrowthMax = 0.0, volumeErrorMeanMax = 0.0;
   std::int64_t scatteredMax = 0, mixedMax = 0, mixedFinal = 0;
   while (stepper.time() < scene.time.end - eps && stepper.steps() < scene.time.maxSteps) {
     const StepReport rep = stepper.step();
@@ -209,11 +241,15 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
             mismatch = std::max(mismatch, std::abs(rhoAvg[i] / (P.rho[i] * stepper.numberDensity()[i]) - 1.0));
       }
       csv.add(mismatch);
+      for (int f = 0; f < phaseColumns; ++f) csv.add(diag.scatteredByPhase[f]);
+      if (probe) csv.add(probe->sample(stepper));
       for (double v : refValues) csv.add(v);
       csv.endRow();
     }
     volumeErrorMax = std::max(volumeErrorMax, diag.volumeErrorMax);
     energyDrift = diag.energyDrift;
+    energyGrowthMax = std::max(energyGrowthMax, diag.energyDrift);
+    volumeErrorMeanMax = std::max(volumeErrorMeanMax, diag.volumeErrorMean);
     ppeIterations += rep.solve.iterations;
     extraUnknowns += static_cast<double>(stepper.model().report().extraUnknowns);
     scatteredMax = std::max(scatteredMax, diag.scattered);
@@ -221,6 +257,11 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
     mixedFinal = diag.mixed;
     breakReason = guard.check(stepper, rep, diag);
     if (!breakReason.empty()) break;
+    {
+      auto t = stepper.timer().scope(Stage::Diagnostics);
+      lastGood = stepper.particles();
+      lastGoodTime = stepper.time();
+    }
     if (stepper.time() >= nextFrame - eps || stepper.time() >= scene.time.end - eps) {
       auto t = stepper.timer().scope(Stage::Output);
       frames.write(stepper);
@@ -249,6 +290,8 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
     // keep the failing state as the last frame: it shows where and how the run broke
     auto t = stepper.timer().scope(Stage::Output);
     frames.write(stepper);
+    writeState(out.path("last_good.vtu"), lastGood, lastGoodTime);
+    writeState(out.path("failing.vtu"), stepper.particles(), stepper.time());
   }
   csv.close();
 
@@ -266,7 +309,9 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
   summary.model = std::string(stepper.model().name());
   const double steps = std::max<double>(1.0, static_cast<double>(summary.steps));
   summary.statistics = {{"diagnostics_energy_drift_final", energyDrift},
+                        {"energy_growth_max", energyGrowthMax},
                         {"volume_error_max", volumeErrorMax},
+                        {"volume_error_mean_max", volumeErrorMeanMax},
                         {"scattered_max", static_cast<double>(scatteredMax)},
                         {"mixed_final", static_cast<double>(mixedFinal)},
                         {"mixed_max", static_cast<double>(mixedMax)},

@@ -27,6 +27,9 @@ std::string RunGuard::check(const IsphStepper& stepper, const StepReport& rep,
   if (diag.volumeErrorMax > scene_.guard.maxVolumeError)
     return broke(fmt::format("the volume error max |n/n0 - 1| = {:.3g} exceeds guard.max_volume_error = {:.3g}",
                              diag.volumeErrorMax, scene_.guard.maxVolumeError));
+  if (diag.scattered > scene_.guard.maxScattered)
+    return broke(fmt::format("{} scattered particles (same-phase n < 0.3 n0) exceed guard.max_scattered = {}",
+                             diag.scattered, scene_.guard.maxScattered));
   return {};
 }
 

@@ -151,7 +151,8 @@ struct OutputSpec {
 // What the run compares itself with (every run reports an error against a reference).
 struct ReferenceSpec {
   // "none", "hydrostatic" (p = rho g depth, numerics.md 3.1), "martin_moyce" (front position,
-  // numerics.md 3.5).
+  // numerics.md 3.5), "drop_ellipse" (numerics.md 3.2), "liquid_front" (dam-break front of the
+  // densest fluid, no data), "bubbles" (bubble centroids and merging, numerics.md 3.3).
   std::string type = "none";
   double columnWidth = 0.0;   // martin_moyce: a [m]
   Point probe;                // optional pressure probe [m]

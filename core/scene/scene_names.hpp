@@ -77,7 +77,9 @@ inline const NameTable<std::string>& referenceNames() {
       {"none", "none"},
       {"hydrostatic", "hydrostatic"},
       {"martin_moyce", "martin_moyce"},
-      {"drop_ellipse", "drop_ellipse"}};
+      {"drop_ellipse", "drop_ellipse"},
+      {"liquid_front", "liquid_front"},
+      {"bubbles", "bubbles"}};
   return t;
 }
 

@@ -15,6 +15,16 @@ inline std::string experimentScene(const std::string& name) {
   return std::string(FIPSPH_SOURCE_DIR) + "/experiments/" + name + "/scene.yaml";
 }
 
+inline std::string experimentFile(const std::string& name, const std::string& file) {
+  return std::string(FIPSPH_SOURCE_DIR) + "/experiments/" + name + "/" + file;
+}
+
+inline double statisticOf(const RunSummary& s, const std::string& name) {
+  for (const auto& [k, v] : s.statistics)
+    if (k == name) return v;
+  throw std::runtime_error("no run statistic named " + name);
+}
+
 // Runs `scene` (a path) with `overrides`, writing into <build>/test-output/<outName>.
 inline RunSummary runCase(const std::string& scene, const std::vector<std::string>& overrides,
                           const std::string& outName) {

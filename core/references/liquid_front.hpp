@@ -1,0 +1,17 @@
+// The leading edge of the densest fluid: the largest x of one of its particles that is not
+// scattered (its same-phase kernel support, n over same-phase neighbours, walls included, is
+// at least 0.3 n0, numerics.md 4). With a lighter fluid around it, the total n of a splash
+// droplet is that of the air it flies in; only the same-phase part says it is detached.
+#pragma once
+
+#include "core/isph_stepper.hpp"
+
+namespace fipsph {
+
+// x [m] of the front of phase `phase` (-inf when it has no supported particle).
+double liquidFront(const IsphStepper& stepper, std::uint8_t phase);
+
+// The phase of the densest fluid among the particles.
+std::uint8_t densestPhase(const Particles& particles);
+
+}  // namespace fipsph

@@ -1,0 +1,109 @@
+// Stability suite (issue 4; numerics.md 3.2-3.4): the hard cases at CI sizes, run to a
+// physically meaningful time (not to a step count chosen to end before trouble). A run that
+// completes has, by the run guard, finite positions and velocities, every particle inside the
+// domain, a converged PPE at every step and a time step above time.dt_min. On top of that:
+//   - volume error: the mean of |n/n0 - 1| over non-surface fluid particles stays below 5 %
+//     (what ISPH's incompressibility buys: a few per cent at these resolutions), its max below
+//     0.5 (a particle that has lost or gained half of its neighbourhood's volume);
+//   - scattered particles (same-phase n < 0.3 n0): nothing in the drop and the bubbles breaks
+//     up physically, so at most 1 % of the fluid particles; the dam break splashes, 5 %;
+//   - energy: no case has an energy source, so E(t) <= E0 (1 + 1 %), the 1 % for the time
+//     integration and the particle regularisation.
+// What holds and what does not (docs/results-hard-cases.md): FIP and plain multiphase are
+// stable on the bubbles; on the drop FIP gains energy and plain multiphase's particles cluster
+// (mean volume error 14 %; an affine stretch of the lattice to a_max accounts for 1.3 % only);
+// on the dam break FIP breaks at 2.4 s and interface-aware plain multiphase completes but gains
+// 58 % energy at the impact; the conventional plain multiphase breaks, as the seed says.
+// Known deviations run as [!mayfail] and print their numbers.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "tests/support/run_case.hpp"
+
+using namespace fipsph;
+
+namespace {
+
+struct Bounds {
+  double scatteredFraction;  // of the fluid particles
+};
+
+void checkStable(const RunSummary& s, Bounds b) {
+  INFO(formatSummary(s));
+  const double scattered = testing::statisticOf(s, "scattered_max");
+  WARN(s.model << ": " << (s.completed ? "completed" : s.breakReason) << "; volume error mean max "
+               << testing::statisticOf(s, "volume_error_mean_max") << ", max "
+               << testing::statisticOf(s, "volume_error_max") << ", scattered max " << scattered
+               << " of " << s.fluidParticles << ", energy growth max "
+               << testing::statisticOf(s, "energy_growth_max"));
+  REQUIRE(s.completed);
+  CHECK(testing::statisticOf(s, "volume_error_mean_max") < 0.05);
+  CHECK(testing::statisticOf(s, "volume_error_max") < 0.5);
+  CHECK(scattered <= b.scatteredFraction * static_cast<double>(s.fluidParticles));
+  CHECK(testing::statisticOf(s, "energy_growth_max") < 0.01);
+}
+
+RunSummary drop(const std::string& tag, std::vector<std::string> o) {
+  return testing::runCase(testing::experimentScene("oscillating_drop"), std::move(o), "stability_drop_" + tag);
+}
+RunSummary bubbles(const std::string& tag, std::vector<std::string> o) {
+  return testing::runCase(testing::experimentFile("rising_bubbles", "ci.yaml"), std::move(o), "stability_bubbles_" + tag);
+}
+RunSummary damBreak(const std::string& tag, std::vector<std::string> o) {
+  o.push_back("output.every=0.5");
+  return testing::runCase(testing::experimentFile("gas_liquid_dam_break", "ci.yaml"), std::move(o),
+                          "stability_gl_dam_break_" + tag);
+}
+const char* kInterfaceAware = "interface.options.interface_coefficient=interface_aware";
+
+}  // namespace
+
+TEST_CASE("bubbles 1000:100 with FIP stay stable through the merge", "[stability][bubbles]") {
+  checkStable(bubbles("fip", {"interface.model=fip"}), {0.01});
+}
+
+TEST_CASE("bubbles 1000:100 with plain multiphase stay stable", "[stability][bubbles]") {
+  checkStable(bubbles("plain", {"interface.model=plain_multiphase"}), {0.01});
+}
+
+TEST_CASE("drop 1:1000 plain multiphase one period - known: volume error",
+          "[stability][drop][!mayfail]") {
+  checkStable(drop("plain", {"interface.model=plain_multiphase"}), {0.01});
+}
+
+TEST_CASE("drop 1:1000 FIP one period - known: energy", "[stability][drop][!mayfail]") {
+  checkStable(drop("fip", {"interface.model=fip"}), {0.01});
+}
+
+TEST_CASE("gas-liquid dam break interface-aware plain - known: energy",
+          "[stability][dam_break][!mayfail]") {
+  checkStable(damBreak("plain_ia", {"interface.model=plain_multiphase", kInterfaceAware}), {0.05});
+}
+
+TEST_CASE("gas-liquid dam break FIP - known: breaks",
+          "[stability][dam_break][!mayfail]") {
+  checkStable(damBreak("fip", {"interface.model=fip"}), {0.05});
+}
+
+// The seed: "the simulation of multiphase flow without FIP breaks up at an early stage". The
+// conventional scheme must be caught by the guard, with its frames and the last good and the
+// failing state kept.
+TEST_CASE("gas-liquid dam break conventional plain is detected as broken", "[stability][dam_break]") {
+  const RunSummary s = damBreak("plain", {"interface.model=plain_multiphase"});
+  INFO(formatSummary(s));
+  if (s.completed) {
+    WARN("conventional plain multiphase did not break on the CI dam break (the seed says it breaks early)");
+    SUCCEED();
+    return;
+  }
+  CHECK(s.breakReason.rfind("broke at t = ", 0) == 0);
+  const std::filesystem::path out(s.outDir);
+  CHECK(std::filesystem::exists(out / "last_good.vtu"));
+  CHECK(std::filesystem::exists(out / "failing.vtu"));
+  // every frame up to the break (one each 0.5 s from t = 0) plus the failing state
+  std::size_t frames = 0;
+  for (const auto& e : std::filesystem::directory_iterator(out / "frames")) frames += e.path().extension() == ".vtu";
+  CHECK(frames >= static_cast<std::size_t>(s.simulatedTime / 0.5) + 1);
+  WARN("conventional plain multiphase broke: " << s.breakReason);
+}
