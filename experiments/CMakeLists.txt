@@ -1,1 +1,5 @@
-# experiments: drivers are added here as they are written
+# experiments: the benchmark executable (the scenes and plot scripts need no build)
+add_executable(fipsph_bench benchmark/fipsph_bench.cpp)
+target_link_libraries(fipsph_bench PRIVATE fipsph_run)
+target_compile_options(fipsph_bench PRIVATE ${FIPSPH_WARNINGS})
+target_compile_definitions(fipsph_bench PRIVATE FIPSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

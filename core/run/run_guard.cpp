@@ -30,6 +30,9 @@ std::string RunGuard::check(const IsphStepper& stepper, const StepReport& rep,
   if (diag.scattered > scene_.guard.maxScattered)
     return broke(fmt::format("{} scattered particles (same-phase n < 0.3 n0) exceed guard.max_scattered = {}",
                              diag.scattered, scene_.guard.maxScattered));
+  if (diag.energyDrift > scene_.guard.maxEnergyGrowth)
+    return broke(fmt::format("the total energy grew to {:.3g} E0 ((E - E0)/|E0| = {:.3g} exceeds guard.max_energy_growth = {:.3g})",
+                             1.0 + diag.energyDrift, diag.energyDrift, scene_.guard.maxEnergyGrowth));
   return {};
 }
 

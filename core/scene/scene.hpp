@@ -163,6 +163,9 @@ struct ReferenceSpec {
 struct GuardSpec {
   double maxVolumeError = 0.5;  // max |n/n0 - 1| over non-surface fluid particles [-]
   std::int64_t maxScattered = std::numeric_limits<std::int64_t>::max();
+  // (E - E0) / |E0| above which the run is broken: no scene has an energy source that could
+  // multiply its energy elevenfold, a blow-up does (and then crawls on with a shrinking dt)
+  double maxEnergyGrowth = 10.0;
 };
 
 struct Scene {

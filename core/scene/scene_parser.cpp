@@ -429,6 +429,9 @@ void parseGuard(MapNode& root, Scene& scene) {
   scattered.lo = 0;
   scattered.allowInfinity = true;
   m.integer("max_scattered", scene.guard.maxScattered, scattered);
+  NumberRule growth = positive("-");
+  growth.allowInfinity = true;
+  m.real("max_energy_growth", scene.guard.maxEnergyGrowth, growth);
   m.finish();
 }
 

@@ -236,6 +236,7 @@ std::string toYaml(const Scene& s) {
   line("guard:");
   line(fmt::format("  max_volume_error: {}  # max |n/n0 - 1| [-]", real(s.guard.maxVolumeError)));
   line(fmt::format("  max_scattered: {}", count(s.guard.maxScattered)));
+  line(fmt::format("  max_energy_growth: {}  # (E - E0)/|E0| [-]", real(s.guard.maxEnergyGrowth)));
   return o;
 }
 

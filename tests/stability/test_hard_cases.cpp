@@ -107,3 +107,15 @@ TEST_CASE("gas-liquid dam break conventional plain is detected as broken", "[sta
   CHECK(frames >= static_cast<std::size_t>(s.simulatedTime / 0.5) + 1);
   WARN("conventional plain multiphase broke: " << s.breakReason);
 }
+
+// guard.max_energy_growth: a blow-up is stopped when it happens, not when dt finally collapses.
+// The plain drop's energy rises by 0.57 % at most in its period (measured, see above): a limit
+// of 0.1 % must stop it, with the growth named in the reason.
+TEST_CASE("the guard stops a run whose energy grows past guard.max_energy_growth", "[stability][drop]") {
+  const RunSummary s = drop("energy_guard", {"interface.model=plain_multiphase", "guard.max_energy_growth=0.001"});
+  INFO(formatSummary(s));
+  REQUIRE_FALSE(s.completed);
+  CHECK(s.breakReason.find("guard.max_energy_growth") != std::string::npos);
+  CHECK(testing::statisticOf(s, "energy_growth_max") > 0.001);
+  CHECK(testing::statisticOf(s, "energy_growth_max") < 0.002);  // stopped at the first step past it
+}

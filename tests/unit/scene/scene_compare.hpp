@@ -138,7 +138,8 @@ inline std::string diffScenes(const Scene& a, const Scene& b) {
                   (!a.reference.hasProbe || same(a.reference.probe, b.reference.probe)),
               "reference");
   FIPSPH_SAME(same(a.guard.maxVolumeError, b.guard.maxVolumeError) &&
-                  a.guard.maxScattered == b.guard.maxScattered,
+                  a.guard.maxScattered == b.guard.maxScattered &&
+                  same(a.guard.maxEnergyGrowth, b.guard.maxEnergyGrowth),
               "guard");
 #undef FIPSPH_SAME
   return "";

@@ -84,7 +84,7 @@ solver:
 time: {end: 30, courant: 0.2, dt_max: 0.001, dt_min: 1.0e-12, max_steps: 1000000}
 output: {every: 0, vtu: false, progress_seconds: 0}
 reference: {type: hydrostatic, probe: [0.1, -0.2]}
-guard: {max_volume_error: .inf, max_scattered: 12}
+guard: {max_volume_error: .inf, max_scattered: 12, max_energy_growth: 3.5}
 )yaml";
 
 }  // namespace

@@ -1,0 +1,190 @@
+#!/usr/bin/python3
+"""The accuracy-cost report (issue 5): what each choice buys in error and costs in wall time.
+
+usage: run.py RUN_ROOT [FIGURE_DIR] [--only CASE]
+
+Sweeps, one parameter at a time around each case's default (runs already in RUN_ROOT are kept):
+  drop     oscillating drop 1:1000, one period, against the exact ODE      error: period error
+  column   two-phase hydrostatic column 1:100, 2 s, against p = rho g depth error: pressure L2
+  mm       single-phase dam break, against Martin & Moyce                   error: max |Z - Z_MM|
+over resolution d, Courant number, PPE tolerance, Laplacian and stabilisation variants and the
+interface treatment. Writes RUN_ROOT/accuracy_cost.csv, RUN_ROOT/accuracy_cost.md (the table
+of docs/results-accuracy-cost.md) and FIGURE_DIR/accuracy_cost.png (error against wall time,
+Pareto front per case). Needs ./build/fipsph; about 15 min on one core.
+"""
+import csv
+import math
+import os
+import re
+import subprocess
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+FIPSPH = os.environ.get("FIPSPH", os.path.join(TOP, "build", "fipsph"))
+IA = "interface.options.interface_coefficient=interface_aware"
+
+# case -> (scene, error key in the manifest summary, error label, base --set list, variants)
+# a variant is (group, label, extra --set list)
+CASES = {
+    "drop": ("experiments/oscillating_drop/scene.yaml", "error.period_error", "period error",
+             ["interface.model=plain_multiphase"],
+             [("resolution", "d = 0.08 m", ["resolution=0.08", "lattice.origin=[0.04,0.04]"]),
+              ("resolution", "d = 0.04 m (default)", []),
+              ("courant", "Courant 0.05", ["time.courant=0.05"]),
+              ("courant", "Courant 0.2", ["time.courant=0.2"]),
+              ("tolerance", "tol 1e-6", ["solver.tolerance=1e-6"]),
+              ("tolerance", "tol 1e-8", ["solver.tolerance=1e-8"]),
+              ("treatment", "plain, interface-aware", [IA]),
+              ("treatment", "FIP H1a", ["interface.model=fip"]),
+              ("treatment", "single phase", ["interface.model=single_phase"])]),
+    "column": ("experiments/hydrostatic_column/scene.yaml", "error.pressure_l2_error_max", "pressure L2 error (max over 2 s)",
+               ["fluids.1.density=10"],
+               [("treatment", "plain, harmonic (default)", ["interface.model=plain_multiphase"]),
+                ("treatment", "plain, interface-aware", ["interface.model=plain_multiphase", IA]),
+                ("treatment", "FIP H1a", ["interface.model=fip"]),
+                ("treatment", "FIP H1b", ["interface.model=fip", "interface.options.row=H1b"]),
+                ("resolution", "plain-IA, d = 0.04 m", ["interface.model=plain_multiphase", IA, "resolution=0.04"]),
+                ("tolerance", "plain-IA, tol 1e-6", ["interface.model=plain_multiphase", IA, "solver.tolerance=1e-6"])]),
+    "mm": ("experiments/dam_break/scene.yaml", "error.front_error_max", "max |Z - Z_MM|, T <= 2.5",
+           ["time.end=0.28"],
+           [("resolution", "a/d = 10", ["resolution=0.0146"]),
+            ("resolution", "a/d = 20 (default)", []),
+            ("resolution", "a/d = 40", ["resolution=0.00365"]),
+            ("courant", "Courant 0.05", ["time.courant=0.05"]),
+            ("courant", "Courant 0.2", ["time.courant=0.2"]),
+            ("courant", "Courant 0.4", ["time.courant=0.4"]),
+            ("tolerance", "tol 1e-4", ["solver.tolerance=1e-4"]),
+            ("tolerance", "tol 1e-6", ["solver.tolerance=1e-6"]),
+            ("laplacian", "surface_diagonal", ["scheme.laplacian_correction=surface_diagonal"]),
+            ("laplacian", "none", ["scheme.laplacian_correction=none"]),
+            ("stabilisation", "no DS", ["scheme.stabilisation=none"]),
+            ("stabilisation", "ADS", ["scheme.stabilisation=ads"]),
+            ("solver", "preconditioner reuse 10", ["solver.preconditioner_reuse=10"]),
+            ("solver", "CG + MueLu", ["solver.method=CG"])]),
+}
+
+
+def slug(text):
+    return re.sub(r"[^a-z0-9]+", "_", text.lower()).strip("_")
+
+
+def summary(run_dir):
+    """The manifest's summary block as a dict of floats (and its status), without PyYAML."""
+    values, status = {}, "unknown"
+    inside = False
+    for line in open(os.path.join(run_dir, "manifest.yaml")):
+        if line.startswith("status:"):
+            status = line.split(":", 1)[1].strip().strip('"')
+        if line.startswith("summary:"):
+            inside = True
+            continue
+        if inside:
+            m = re.match(r'\s+"([^"]+)":\s*(.*)', line)
+            if not m:
+                break
+            v = m.group(2).strip()
+            try:
+                values[m.group(1)] = float({".nan": "nan", ".inf": "inf", "-.inf": "-inf"}.get(v, v))
+            except ValueError:
+                pass
+    return values, status
+
+
+def run_case(root, case, only):
+    scene, key, label, base, variants = CASES[case]
+    rows = []
+    for group, name, extra in variants:
+        out = os.path.join(root, f"{case}_{slug(name)}")
+        if not os.path.isdir(out):
+            cmd = [FIPSPH, "run", os.path.join(TOP, scene), "--out", out, "--quiet", "--set", "output.vtu=false"]
+            for s in base + extra:
+                cmd += ["--set", s]
+            print(" ".join(cmd), flush=True)
+            subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # a broken run is a result
+        if not os.path.isdir(out):
+            print(f"  {out}: no output (setup error?)")
+            continue
+        s, status = summary(out)
+        rows.append({"case": case, "group": group, "variant": name, "status": status,
+                     "error": s.get(key, math.nan), "wall_seconds": s.get("wall_seconds", math.nan),
+                     "steps": s.get("steps", math.nan), "seconds_per_step": s.get("statistics.seconds_per_step", math.nan),
+                     "simulated_time": s.get("simulated_time", math.nan)})
+    return rows
+
+
+def pareto(points):
+    """Indices of the points no other point beats in both error and wall time."""
+    best, front = math.inf, []
+    for i in sorted(range(len(points)), key=lambda k: (points[k][0], points[k][1])):
+        if points[i][1] < best:
+            best = points[i][1]
+            front.append(i)
+    return front
+
+
+def main():
+    args = [a for a in sys.argv[1:] if not a.startswith("--only")]
+    only = [a.split("=", 1)[1] for a in sys.argv[1:] if a.startswith("--only=")]
+    if not args:
+        sys.exit(__doc__)
+    root = args[0]
+    figs = args[1] if len(args) > 1 else root
+    os.makedirs(root, exist_ok=True)
+    os.makedirs(figs, exist_ok=True)
+    rows = []
+    for case in CASES:
+        if only and case not in only:
+            continue
+        rows += run_case(root, case, only)
+    with open(os.path.join(root, "accuracy_cost.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(root, "accuracy_cost.md"), "w") as f:
+        for case in CASES:
+            sel = [r for r in rows if r["case"] == case]
+            if not sel:
+                continue
+            _, _, label, _, _ = CASES[case]
+            ok = [(r["wall_seconds"], r["error"]) for r in sel]
+            front = set(pareto([(w, e if math.isfinite(e) else math.inf) for w, e in ok]))
+            f.write(f"\n**{case}** (error: {label})\n\n| variant | group | status | error | wall [s] | steps | s / step | Pareto |\n")
+            f.write("|---|---|---|---|---|---|---|---|\n")
+            for k, r in enumerate(sel):
+                f.write(f"| {r['variant']} | {r['group']} | {r['status']} | {r['error']:.3g} | {r['wall_seconds']:.1f} | "
+                        f"{int(r['steps']) if math.isfinite(r['steps']) else '-'} | {r['seconds_per_step']:.4f} | "
+                        f"{'yes' if k in front else ''} |\n")
+    cases = [c for c in CASES if any(r["case"] == c for r in rows)]
+    fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.4), squeeze=False)
+    for ax, case in zip(axes[0], cases):
+        sel = [r for r in rows if r["case"] == case]
+        groups = sorted({r["group"] for r in sel})
+        for g, marker in zip(groups, "osD^v<>p*h"):
+            pts = [r for r in sel if r["group"] == g]
+            ax.scatter([r["wall_seconds"] for r in pts], [max(r["error"], 1e-12) if math.isfinite(r["error"]) else 1e3 for r in pts],
+                       marker=marker, label=g, s=40)
+            for r in pts:
+                e = r["error"] if math.isfinite(r["error"]) else 1e3
+                tag = r["variant"] + (" (broke)" if r["status"] == "broke" else "")
+                ax.annotate(tag, (r["wall_seconds"], max(e, 1e-12)), fontsize=6, xytext=(3, 3), textcoords="offset points")
+        pts = [(r["wall_seconds"], r["error"] if math.isfinite(r["error"]) else math.inf) for r in sel]
+        front = sorted(pareto(pts), key=lambda k: pts[k][0])
+        ax.plot([pts[k][0] for k in front], [max(pts[k][1], 1e-12) for k in front], "k-", lw=0.8, label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time [s]")
+        ax.set_ylabel(CASES[case][2])
+        ax.set_title(case)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    out = os.path.join(figs, "accuracy_cost.png")
+    fig.savefig(out, dpi=120)
+    print("wrote", out, "and", os.path.join(root, "accuracy_cost.md"))
+
+
+if __name__ == "__main__":
+    main()
