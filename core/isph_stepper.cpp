@@ -185,6 +185,7 @@ StepReport IsphStepper::step() {
         ++rebuildsSinceReorder_ >= scene_.scheme.reorderEvery) {
       rebuildsSinceReorder_ = 0;
       reorderParticles();
+      reordered_ = true;
     }
   }
 
@@ -261,6 +262,11 @@ StepReport IsphStepper::step() {
     std::copy(system_.guess.begin(), system_.guess.end(), solution_.begin());
   else
     std::fill(solution_.begin(), solution_.end(), 0.0);
+  // Row r means the same unknown as last step unless the particles were reordered or the
+  // model appended extra unknowns (FIPs are rebuilt every step): a reused preconditioner
+  // is only valid while the layout stays the same.
+  if (reordered_ || system_.numExtraRows > 0) ++system_.layout;
+  reordered_ = false;
   rep.solve = solver_->solve(system_, solution_);
   timer_.add(Stage::SolverSetup, rep.solve.setupSeconds);
   timer_.add(Stage::Solve, rep.solve.solveSeconds);

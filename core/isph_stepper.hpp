@@ -98,6 +98,7 @@ class IsphStepper {
   std::unique_ptr<PressureSolver> solver_;
   std::vector<std::unique_ptr<Effect>> effects_;
   bool effectsNeedPairs_ = false;
+  bool reordered_ = false;  // since the last solve: the PPE rows were renumbered
 
   NeighbourSearch search_;
   SupportList pairs_;       // at x* (PPE positions)

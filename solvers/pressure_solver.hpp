@@ -23,7 +23,10 @@ struct SolverSpec {
   double tolerance = 1e-8;       // relative residual ||b - A p|| / ||b|| [-]
   int maxIterations = 2000;
   bool warmStart = true;         // start from the previous step's pressure
-  int preconditionerReuse = 1;   // rebuild the preconditioner every k solves (1 = every solve)
+  // rebuild the preconditioner every k solves (1 = every solve). 5: the fastest in the reuse
+  // sweep of docs/performance.md (whole step 3.5 -> 2.4 us per particle-step at 160k; same
+  // answers, since the recomputed residual must meet the tolerance either way)
+  int preconditionerReuse = 5;
   ParamList belos;               // passed through to the Belos solver
   ParamList preconditionerParams;  // passed through to Ifpack2 or MueLu
   // What to do if the solve does not converge: "error" stops the run; "fallback" retries with

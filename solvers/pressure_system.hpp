@@ -26,6 +26,10 @@ struct PressureSystem {
   std::vector<double> guess;           // initial guess for iterative solvers (warm start)
   std::vector<double> coordX, coordY;  // position of each row's unknown [m] (MueLu uses them)
   bool symmetric = true;               // the assembler's claim; tests check it numerically
+  // Which unknown each row stands for. Whoever owns the system changes it when that mapping
+  // changes (particles reordered, extra unknowns rebuilt); a solver may reuse a preconditioner
+  // only for a system with the same layout as the one it was built from. Not reset by clear().
+  std::uint64_t layout = 0;
 
   void clear() {
     numRows = 0;

@@ -7,6 +7,8 @@ Sweeps, one parameter at a time around each case's default (runs already in RUN_
   drop     oscillating drop 1:1000, one period, against the exact ODE      error: period error
   column   two-phase hydrostatic column 1:100, 2 s, against p = rho g depth error: pressure L2
   mm       single-phase dam break, against Martin & Moyce                   error: max |Z - Z_MM|
+  ko       the 1 m x 2 m dam break at d = 0.02 m (5,000 particles), 1 s: time to solution
+           against the front error (Koshizuka & Oka's data are Martin & Moyce's at a = 1 m)
 over resolution d, Courant number, PPE tolerance, Laplacian and stabilisation variants and the
 interface treatment. Writes RUN_ROOT/accuracy_cost.csv, RUN_ROOT/accuracy_cost.md (the table
 of docs/results-accuracy-cost.md) and FIGURE_DIR/accuracy_cost.png (error against wall time,
@@ -63,8 +65,17 @@ CASES = {
             ("laplacian", "none", ["scheme.laplacian_correction=none"]),
             ("stabilisation", "no DS", ["scheme.stabilisation=none"]),
             ("stabilisation", "ADS", ["scheme.stabilisation=ads"]),
-            ("solver", "preconditioner reuse 10", ["solver.preconditioner_reuse=10"]),
+            ("solver", "rebuild MueLu every step", ["solver.preconditioner_reuse=1"]),
             ("solver", "CG + MueLu", ["solver.method=CG"])]),
+    "ko": ("experiments/dam_break_large/scene.yaml", "error.front_error_max", "max |Z - Z_KO| (Koshizuka & Oka front, T <= 2.5)",
+           ["resolution=0.02", "time.end=1.0"],
+           [("default", "BiCGStab + MueLu, reuse 5, Courant 0.1 (default)", []),
+            ("solver", "rebuild MueLu every step", ["solver.preconditioner_reuse=1"]),
+            ("solver", "BiCGStab + RILUK", ["solver.preconditioner=riluk"]),
+            ("solver", "direct (Eigen LU)", ["solver.method=direct"]),
+            ("courant", "Courant 0.2", ["time.courant=0.2"]),
+            ("courant", "Courant 0.4", ["time.courant=0.4"]),
+            ("resolution", "d = 0.04 m", ["resolution=0.04"])]),
 }
 
 
@@ -116,6 +127,12 @@ def run_case(root, case, only):
     return rows
 
 
+def cost_points(rows):
+    """(wall time, error) per run; a run that broke is on no front (its error is of a part)."""
+    return [(r["wall_seconds"], r["error"] if math.isfinite(r["error"]) and r["status"] == "completed" else math.inf)
+            for r in rows]
+
+
 def pareto(points):
     """Indices of the points no other point beats in both error and wall time."""
     best, front = math.inf, []
@@ -150,8 +167,7 @@ def main():
             if not sel:
                 continue
             _, _, label, _, _ = CASES[case]
-            ok = [(r["wall_seconds"], r["error"]) for r in sel]
-            front = set(pareto([(w, e if math.isfinite(e) else math.inf) for w, e in ok]))
+            front = set(pareto(cost_points(sel)))
             f.write(f"\n**{case}** (error: {label})\n\n| variant | group | status | error | wall [s] | steps | s / step | Pareto |\n")
             f.write("|---|---|---|---|---|---|---|---|\n")
             for k, r in enumerate(sel):
@@ -171,7 +187,7 @@ def main():
                 e = r["error"] if math.isfinite(r["error"]) else 1e3
                 tag = r["variant"] + (" (broke)" if r["status"] == "broke" else "")
                 ax.annotate(tag, (r["wall_seconds"], max(e, 1e-12)), fontsize=6, xytext=(3, 3), textcoords="offset points")
-        pts = [(r["wall_seconds"], r["error"] if math.isfinite(r["error"]) else math.inf) for r in sel]
+        pts = cost_points(sel)
         front = sorted(pareto(pts), key=lambda k: pts[k][0])
         ax.plot([pts[k][0] for k in front], [max(pts[k][1], 1e-12) for k in front], "k-", lw=0.8, label="Pareto front")
         ax.set_xscale("log")

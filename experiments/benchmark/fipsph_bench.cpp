@@ -1,6 +1,6 @@
 // fipsph_bench: what a step costs, stage by stage, and how it scales (issue 5).
 //
-//   fipsph_bench stages  [--case NAME] [--sizes 10000,40000,...] [--steps K] [--warmup W]
+//   fipsph_bench stages  [--case NAME] [--sizes 10000,40000,...] [--steps K|auto] [--warmup W]
 //                        [--set key=value ...] [--csv FILE]
 //   fipsph_bench solvers [--case NAME] [--sizes ...] [--warmup W] [--csv FILE]
 //                        [--methods CG,GMRES,BICGSTAB] [--preconditioners jacobi,sgs,riluk,muelu]
@@ -52,7 +52,7 @@ struct Options {
   std::string command;
   std::string caseName = "dam_break";
   std::vector<long> sizes = {10000, 40000, 160000, 640000};
-  int steps = 10;
+  int steps = 0;   // 0: auto, about 2e6 particle-steps per size (5 to 200 steps)
   int warmup = 3;
   std::vector<std::string> overrides;
   std::string csv;
@@ -78,7 +78,7 @@ std::vector<std::string> splitList(const std::string& list) {
   fmt::print(stderr,
              "fipsph_bench: {}\n"
              "usage: fipsph_bench stages|solvers [--case dam_break|drop_fip|drop_plain] [--sizes N1,N2,...]\n"
-             "                    [--steps K] [--warmup W] [--set key=value ...] [--csv FILE]\n"
+             "                    [--steps K|auto] [--warmup W] [--set key=value ...] [--csv FILE]\n"
              "                    [--methods CG,GMRES,BICGSTAB] [--preconditioners jacobi,sgs,riluk,muelu]\n",
              message);
   std::exit(2);
@@ -117,7 +117,8 @@ Options parseOptions(int argc, char** argv) {
       for (const auto& item : splitList(value())) o.sizes.push_back(parseCount(item, "--sizes"));
       if (o.sizes.empty()) usage("--sizes needs at least one count");
     } else if (opt == "--steps") {
-      o.steps = static_cast<int>(parseCount(value(), "--steps"));
+      const std::string v = value();
+      o.steps = v == "auto" ? 0 : static_cast<int>(parseCount(v, "--steps"));
     } else if (opt == "--warmup") {
       const std::string v = value();
       o.warmup = v == "0" ? 0 : static_cast<int>(parseCount(v, "--warmup"));
@@ -183,16 +184,19 @@ struct StageRow {
   long fluid = 0, total = 0;
   std::array<double, static_cast<int>(Stage::Count)> usPerParticleStep{};
   double usTotal = 0.0, secondsPerStep = 0.0, iterations = 0.0;
+  int steps = 0;
 };
 
 StageRow measureStages(const Options& o, long n) {
   const Scene scene = caseScene(o, n);
   auto stepper = makeStepper(scene);
   for (int k = 0; k < o.warmup; ++k) stepOrThrow(*stepper);
+  // enough steps that a size's timing is not one disk hiccup or one scheduler slice
+  const int steps = o.steps > 0 ? o.steps : std::clamp(static_cast<int>(2e6 / static_cast<double>(n)), 5, 200);
   const StageTimer before = stepper->timer();
   const std::string frame = (std::filesystem::temp_directory_path() / fmt::format("fipsph_bench_{}.vtu", n)).string();
   double iterations = 0.0;
-  for (int k = 0; k < o.steps; ++k) {
+  for (int k = 0; k < steps; ++k) {
     const StepReport r = stepper->step();
     if (!r.finite || !r.solve.converged) throw std::runtime_error(fmt::format("step {} failed", r.step));
     iterations += r.solve.iterations;
@@ -209,7 +213,8 @@ StageRow measureStages(const Options& o, long n) {
   StageRow row;
   row.fluid = fluidCount(*stepper);
   row.total = stepper->particles().size();
-  const double ps = static_cast<double>(row.fluid) * o.steps;
+  const double ps = static_cast<double>(row.fluid) * steps;
+  row.steps = steps;
   double total = 0.0;
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
     const double sec = stepper->timer().seconds(Stage(s)) - before.seconds(Stage(s));
@@ -217,8 +222,8 @@ StageRow measureStages(const Options& o, long n) {
     total += sec;
   }
   row.usTotal = 1e6 * total / ps;
-  row.secondsPerStep = total / o.steps;
-  row.iterations = iterations / o.steps;
+  row.secondsPerStep = total / steps;
+  row.iterations = iterations / steps;
   return row;
 }
 
@@ -242,7 +247,7 @@ int runStages(const Options& o) {
     fmt::print(stderr, "{}: N = {} ...\n", o.caseName, n);
     rows.push_back(measureStages(o, n));
   }
-  fmt::print("case {}, {} warm-up + {} timed steps, microseconds per fluid particle-step\n\n", o.caseName, o.warmup, o.steps);
+  fmt::print("case {}, {} warm-up steps, then timed steps, microseconds per fluid particle-step\n\n", o.caseName, o.warmup);
   fmt::print("| stage |");
   for (const auto& r : rows) fmt::print(" N = {} |", r.fluid);
   fmt::print("\n|---|");
@@ -257,6 +262,8 @@ int runStages(const Options& o) {
   for (const auto& r : rows) fmt::print(" **{:.3f}** |", r.usTotal);
   fmt::print("\n| particle-steps / s |");
   for (const auto& r : rows) fmt::print(" {:.3g} |", 1e6 / r.usTotal);
+  fmt::print("\n| timed steps |");
+  for (const auto& r : rows) fmt::print(" {} |", r.steps);
   fmt::print("\n| PPE iterations / step |");
   for (const auto& r : rows) fmt::print(" {:.1f} |", r.iterations);
   std::vector<double> x, y;

@@ -84,9 +84,11 @@ def solvers(bench, figs):
         n = [float(x["unknowns"]) for x in sel]
         it = [float(x["iterations"]) for x in sel]
         us = [1e6 * (float(x["setup_seconds"]) + float(x["solve_seconds"])) / float(x["unknowns"]) for x in sel]
-        style = "-" if p == "muelu" else "--"
-        ax1.plot(n, it, "o" + style, label=f"{m} + {p}")
-        ax2.plot(n, us, "o" + style, label=f"{m} + {p}")
+        # colour: preconditioner; line and marker: Krylov method
+        colour = {"jacobi": "tab:gray", "sgs": "tab:blue", "riluk": "tab:green", "muelu": "tab:red"}.get(p, "k")
+        style = {"CG": ("o", "-"), "GMRES": ("s", ":"), "BICGSTAB": ("^", "--")}.get(m, ("x", "-"))
+        for ax, y in ((ax1, it), (ax2, us)):
+            ax.plot(n, y, marker=style[0], ls=style[1], color=colour, label=f"{m} + {p}")
     for ax, yl in ((ax1, "iterations to 1e-8"), (ax2, "setup + solve, us per unknown")):
         ax.set_xscale("log")
         ax.set_yscale("log")

@@ -14,16 +14,16 @@ mkdir -p "$out" "$figs"
 b() { local name=$1; shift; echo "fipsph_bench $*" >&2; "$bench" "$@" --csv "$out/$name.csv" > "$out/$name.md"; }
 
 # per-stage cost and scaling, single phase and the 1:1000 drop with plain multiphase and FIP
-b stages_dam_break     stages --case dam_break  --sizes 10k,40k,160k,640k --steps 10
-b stages_drop_plain    stages --case drop_plain --sizes 10k,40k,160k --steps 10
-b stages_drop_fip      stages --case drop_fip   --sizes 10k,40k,160k --steps 10
+b stages_dam_break     stages --case dam_break  --sizes 10k,40k,160k,640k
+b stages_drop_plain    stages --case drop_plain --sizes 10k,40k,160k
+b stages_drop_fip      stages --case drop_fip   --sizes 10k,40k,160k
 # a scene pays only for the effects it names: the dam break without viscosity, the drop's
 # liquid alone (single phase) against the same liquid with its light annulus (plain multiphase)
-b stages_dam_break_no_viscosity stages --case dam_break --sizes 160k --steps 10 --set 'effects={gravity: {g: [0.0, -9.81]}}'
-b stages_drop_single   stages --case drop_plain --sizes 160k --steps 10 --set interface.model=single_phase
+b stages_dam_break_no_viscosity stages --case dam_break --sizes 160k --set 'effects={gravity: {g: [0.0, -9.81]}}'
+b stages_drop_single   stages --case drop_plain --sizes 160k --set interface.model=single_phase
 # preconditioner reuse: rebuild MueLu every k solves
 for k in 1 2 5 10 20; do
-  b "stages_dam_break_reuse$k" stages --case dam_break --sizes 160k --steps 20 --set solver.preconditioner_reuse=$k
+  b "stages_dam_break_reuse$k" stages --case dam_break --sizes 160k --steps 40 --set solver.preconditioner_reuse=$k
 done
 # solver study on PPEs of real steps
 b solvers_dam_break solvers --case dam_break --sizes 10k,40k --warmup 5

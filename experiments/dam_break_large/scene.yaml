@@ -7,7 +7,7 @@ description: "Dam break, a = 1 m, d = 0.005 m (80k fluid particles)"
 resolution: 0.005                  # d [m]
 domain:
   min: [-0.1, -0.1]
-  max: [4.1, 4.0]
+  max: [4.1, 8.0]                  # open top: the run-up jet at the far wall rises above 4 m
 fluids:
   - name: water
     density: 1000.0                # [kg/m^3]

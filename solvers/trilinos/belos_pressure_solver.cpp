@@ -87,7 +87,8 @@ class BelosPressureSolver final : public PressureSolver {
 
     const auto t0 = Clock::now();
     const bool rebuild =
-        !havePrec_ || precRows_ != n || usesSincePrec_ >= spec_.preconditionerReuse;
+        !havePrec_ || precRows_ != n || precLayout_ != system.layout ||
+        usesSincePrec_ >= spec_.preconditionerReuse;
     // A kept preconditioner still views its own matrix in slot precSlot_: write the other one.
     int slot = precSlot_;
     if (rebuild) {
@@ -113,6 +114,7 @@ class BelosPressureSolver final : public PressureSolver {
         prec_.build(matrix_, system);
         havePrec_ = true;
         precRows_ = n;
+        precLayout_ = system.layout;
         precSlot_ = slot;
         usesSincePrec_ = 0;
       }
@@ -210,6 +212,7 @@ class BelosPressureSolver final : public PressureSolver {
   Teuchos::RCP<MultiVector> x_, b_;
   bool havePrec_ = false;
   std::int32_t precRows_ = -1;
+  std::uint64_t precLayout_ = 0;  // PressureSystem::layout the preconditioner was built for
   int precSlot_ = 0;
   int usesSincePrec_ = 0;
 };

@@ -272,6 +272,43 @@ TEST_CASE("a reused preconditioner still solves the next step's matrix", "[solve
     solveAndCheck(*solver, step2, p);  // rebuilds (every 3 solves)
   }
 
+  SECTION("a changed layout (rows renumbered) forces a rebuild") {
+    // The same matrix with its unknowns in reverse order: a preconditioner built for step 1
+    // would apply to the wrong unknowns. With a new layout the reusing solver must do exactly
+    // what a fresh one does.
+    Reference reversed = step1;
+    const PressureSystem& a = step1.system;
+    PressureSystem& r = reversed.system;
+    const std::int32_t n = a.numRows;
+    r.rowPtr.assign(1, 0);
+    r.col.clear();
+    r.val.clear();
+    for (std::int32_t i = 0; i < n; ++i) {
+      const std::int32_t src = n - 1 - i;
+      for (std::int64_t k = a.rowPtr[src + 1] - 1; k >= a.rowPtr[src]; --k) {  // columns stay sorted
+        r.col.push_back(n - 1 - a.col[k]);
+        r.val.push_back(a.val[k]);
+      }
+      r.rowPtr.push_back(static_cast<std::int64_t>(r.col.size()));
+      r.rhs[i] = a.rhs[src];
+      r.guess[i] = a.guess[src];
+      r.coordX[i] = a.coordX[src];
+      r.coordY[i] = a.coordY[src];
+      reversed.exact[i] = step1.exact[src];
+    }
+    r.layout = a.layout + 1;
+    SolverSpec s = spec("CG", "muelu");
+    s.preconditionerReuse = 100;
+    auto reusing = makePressureSolver(s);
+    std::vector<double> p(n, 0.0);
+    solveAndCheck(*reusing, step1, p);
+    std::vector<double> q(n, 0.0), fresh(n, 0.0);
+    const SolveStats viaReuse = reusing->solve(r, q);
+    const SolveStats viaFresh = makePressureSolver(s)->solve(r, fresh);
+    CHECK(viaReuse.converged);
+    CHECK(viaReuse.iterations == viaFresh.iterations);
+  }
+
   SECTION("a changed row count forces a rebuild") {
     SolverSpec s = spec("CG", "muelu");
     s.preconditionerReuse = 100;
