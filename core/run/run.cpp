@@ -42,6 +42,18 @@ std::string formatDuration(double s) {
   return fmt::format("{:.0f} h {:02.0f} min", std::floor(s / 3600.0), std::fmod(s / 60.0, 60.0));
 }
 
+// The particle arrays every written state carries: positions, velocity, pressure, density,
+// phase, kind and the global id.
+void addParticleFields(io::VtuWriter& vtu, const Particles& P) {
+  vtu.setPoints(P.x, P.y);
+  vtu.addVector("velocity", P.u, P.v);
+  vtu.addScalar("pressure", std::span<const double>(P.p));
+  vtu.addScalar("density", std::span<const double>(P.rho));
+  vtu.addScalar("phase", std::span<const std::uint8_t>(P.phase));
+  vtu.addScalar("kind", P.kind);
+  vtu.addScalar("gid", std::span<const std::int64_t>(P.gid));
+}
+
 // Writes one VTU frame of the stepper's state and records it in the series.
 class FrameWriter {
  public:
@@ -54,13 +66,7 @@ class FrameWriter {
     const auto& n = s.numberDensity();
     for (Index i = 0; i < P.size(); ++i)
       nOverN0_[i] = n.size() == nOverN0_.size() ? n[i] / s.lattice().n0 : 0.0;
-    vtu_.setPoints(P.x, P.y);
-    vtu_.addVector("velocity", P.u, P.v);
-    vtu_.addScalar("pressure", std::span<const double>(P.p));
-    vtu_.addScalar("density", std::span<const double>(P.rho));
-    vtu_.addScalar("phase", std::span<const std::uint8_t>(P.phase));
-    vtu_.addScalar("kind", P.kind);
-    vtu_.addScalar("gid", std::span<const std::int64_t>(P.gid));
+    addParticleFields(vtu_, P);
     vtu_.addScalar("n_over_n0", std::span<const double>(nOverN0_));
     if (s.freeSurface().size() == nOverN0_.size())
       vtu_.addScalar("free_surface", std::span<const std::uint8_t>(s.freeSurface()));
@@ -85,13 +91,7 @@ class FrameWriter {
 // that broke): the fields a post-mortem needs.
 void writeState(const std::string& file, const Particles& P, double time) {
   io::VtuWriter vtu;
-  vtu.setPoints(P.x, P.y);
-  vtu.addVector("velocity", P.u, P.v);
-  vtu.addScalar("pressure", std::span<const double>(P.p));
-  vtu.addScalar("density", std::span<const double>(P.rho));
-  vtu.addScalar("phase", std::span<const std::uint8_t>(P.phase));
-  vtu.addScalar("kind", P.kind);
-  vtu.addScalar("gid", std::span<const std::int64_t>(P.gid));
+  addParticleFields(vtu, P);
   vtu.setTime(time);
   vtu.write(file);
 }

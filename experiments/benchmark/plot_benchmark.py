@@ -44,7 +44,8 @@ def scaling(bench, figs):
         ax1.set_xlabel("fluid particles N")
         ax1.set_ylabel("us per particle-step")
         ax1.set_title("single-phase dam break: cost per stage (one frame per step)")
-        ax1.legend(fontsize=7, ncol=2)
+        ax1.set_ylim(0, bottom.max() * 1.55)   # room for the legend above the bars
+        ax1.legend(fontsize=7, ncol=3, loc="upper center")
     for name, label in (("dam_break", "single-phase dam break"), ("drop_plain", "drop 1:1000, plain multiphase"),
                         ("drop_fip", "drop 1:1000, FIP")):
         r = rows(os.path.join(bench, f"stages_{name}.csv"))
