@@ -175,8 +175,12 @@ def main():
                         f"{int(r['steps']) if math.isfinite(r['steps']) else '-'} | {r['seconds_per_step']:.4f} | "
                         f"{'yes' if k in front else ''} |\n")
     cases = [c for c in CASES if any(r["case"] == c for r in rows)]
-    fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.4), squeeze=False)
-    for ax, case in zip(axes[0], cases):
+    cols = 2 if len(cases) > 1 else 1
+    rows_ = (len(cases) + cols - 1) // cols
+    fig, axes = plt.subplots(rows_, cols, figsize=(6.5 * cols, 5.0 * rows_), squeeze=False)
+    for ax in axes.flat[len(cases):]:
+        ax.set_visible(False)
+    for ax, case in zip(axes.flat, cases):
         sel = [r for r in rows if r["case"] == case]
         groups = sorted({r["group"] for r in sel})
         for g, marker in zip(groups, "osD^v<>p*h"):
@@ -186,7 +190,7 @@ def main():
             for r in pts:
                 e = r["error"] if math.isfinite(r["error"]) else 1e3
                 tag = r["variant"] + (" (broke)" if r["status"] == "broke" else "")
-                ax.annotate(tag, (r["wall_seconds"], max(e, 1e-12)), fontsize=6, xytext=(3, 3), textcoords="offset points")
+                ax.annotate(tag, (r["wall_seconds"], max(e, 1e-12)), fontsize=7, xytext=(3, 3), textcoords="offset points")
         pts = cost_points(sel)
         front = sorted(pareto(pts), key=lambda k: pts[k][0])
         ax.plot([pts[k][0] for k in front], [max(pts[k][1], 1e-12) for k in front], "k-", lw=0.8, label="Pareto front")
@@ -194,7 +198,8 @@ def main():
         ax.set_yscale("log")
         ax.set_xlabel("wall time [s]")
         ax.set_ylabel(CASES[case][2])
-        ax.set_title(case)
+        ax.set_title(f"{case} (a broken run is drawn at error 1e3 if it has none)" if any(
+            r["status"] == "broke" for r in sel) else case, fontsize=9)
         ax.legend(fontsize=7)
     fig.tight_layout()
     out = os.path.join(figs, "accuracy_cost.png")

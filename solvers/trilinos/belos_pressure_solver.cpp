@@ -68,7 +68,35 @@ class BelosPressureSolver final : public PressureSolver {
   }
 
   SolveStats solve(const PressureSystem& system, std::span<double> solution) override {
+    guess_.assign(solution.begin(), solution.end());  // capacity kept: no allocation once warm
+    SolveStats stats = solveOnce(system, solution);
+    if (stats.converged || rebuiltLast_) return stats;
+    // A kept (stale) preconditioner that no longer fits the matrix: rebuild it and solve again
+    // from the same initial guess before calling the solve a failure. Measured: CG + MueLu
+    // with a kept hierarchy on the Martin & Moyce dam break stalled at step 9 (residual 0.16
+    // after 2000 iterations); a fresh hierarchy solves that system in 11.
+    std::copy(guess_.begin(), guess_.end(), solution.begin());
+    SolveStats again = solveOnce(system, solution);
+    again.iterations += stats.iterations;
+    again.setupSeconds += stats.setupSeconds;
+    again.solveSeconds += stats.solveSeconds;
+    if (!again.converged) again.message += " (also with a freshly rebuilt preconditioner)";
+    return again;
+  }
+
+  [[nodiscard]] std::string describe() const override {
+    return fmt::format("Belos {} + {} (tolerance {:.1e}, max {} iterations, warm start {}, "
+                       "preconditioner rebuilt every {} solve(s))",
+                       spec_.method, spec_.preconditioner, spec_.tolerance,
+                       spec_.maxIterations, spec_.warmStart ? "on" : "off",
+                       spec_.preconditionerReuse);
+  }
+
+ private:
+  // One solve with the preconditioner the reuse policy gives (kept or rebuilt).
+  SolveStats solveOnce(const PressureSystem& system, std::span<double> solution) {
     SolveStats stats;
+    rebuiltLast_ = true;  // the trivial cases below need no retry
     const std::int32_t n = system.numRows;
     if (solution.size() != static_cast<std::size_t>(n) ||
         system.rhs.size() != static_cast<std::size_t>(n))
@@ -89,6 +117,7 @@ class BelosPressureSolver final : public PressureSolver {
     const bool rebuild =
         !havePrec_ || precRows_ != n || precLayout_ != system.layout ||
         usesSincePrec_ >= spec_.preconditionerReuse;
+    rebuiltLast_ = rebuild;
     // A kept preconditioner still views its own matrix in slot precSlot_: write the other one.
     int slot = precSlot_;
     if (rebuild) {
@@ -111,6 +140,7 @@ class BelosPressureSolver final : public PressureSolver {
         }
       }
       if (build) {
+        rebuiltLast_ = true;
         prec_.build(matrix_, system);
         havePrec_ = true;
         precRows_ = n;
@@ -186,15 +216,6 @@ class BelosPressureSolver final : public PressureSolver {
     return stats;
   }
 
-  [[nodiscard]] std::string describe() const override {
-    return fmt::format("Belos {} + {} (tolerance {:.1e}, max {} iterations, warm start {}, "
-                       "preconditioner rebuilt every {} solve(s))",
-                       spec_.method, spec_.preconditioner, spec_.tolerance,
-                       spec_.maxIterations, spec_.warmStart ? "on" : "off",
-                       spec_.preconditionerReuse);
-  }
-
- private:
   void ensureVectors() {
     const auto& map = builder_.rowMap();
     if (!x_.is_null() && x_->getMap().get() == map.get()) return;
@@ -215,6 +236,8 @@ class BelosPressureSolver final : public PressureSolver {
   std::uint64_t precLayout_ = 0;  // PressureSystem::layout the preconditioner was built for
   int precSlot_ = 0;
   int usesSincePrec_ = 0;
+  bool rebuiltLast_ = true;     // the last solveOnce built its preconditioner afresh
+  std::vector<double> guess_;   // the caller's initial guess, for a retry
 };
 
 }  // namespace
