@@ -12,6 +12,7 @@ y = 0.2 H.
     python3 make_scene.py --height 10 --resolution 1.0 --end 3 --out ci.yaml   # the CI size
 """
 import argparse
+import math
 
 
 def main():
@@ -26,6 +27,13 @@ def main():
     ap.add_argument("--name", default="gas_liquid_dam_break")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
+    for name in ("height", "resolution", "gas_density", "liquid_density", "end"):
+        if not (getattr(a, name) > 0 and math.isfinite(getattr(a, name))):
+            raise SystemExit(f"--{name.replace('_', '-')} {getattr(a, name)}: must be a finite number > 0")
+    if not a.gas_density < a.liquid_density:
+        raise SystemExit(f"--gas-density {a.gas_density}: must be below --liquid-density {a.liquid_density}")
+    if not a.every >= 0:
+        raise SystemExit(f"--every {a.every}: must be >= 0 [s]")
     H, d = a.height, a.resolution
     if H / d < 4:
         raise SystemExit(f"--resolution {d} m: fewer than 4 particles over H = {H} m")

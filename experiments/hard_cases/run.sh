@@ -3,7 +3,7 @@
 # initial particles, then their figures. One command:
 #
 #   experiments/hard_cases/run.sh ci    RUN_ROOT [FIGURE_DIR]   # CI sizes, about 3 min
-#   experiments/hard_cases/run.sh paper RUN_ROOT [FIGURE_DIR]   # paper sizes, about 1.5 h
+#   experiments/hard_cases/run.sh paper RUN_ROOT [FIGURE_DIR]   # paper sizes, about 1.2 h
 #
 # A run whose output directory already exists is not repeated (delete it to rerun). Runs that
 # break are kept (the guard publishes them) and drawn up to their break. FIGURE_DIR defaults to

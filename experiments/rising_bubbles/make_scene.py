@@ -31,6 +31,16 @@ def main():
     ap.add_argument("--name", default="rising_bubbles")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
+    # every physical parameter must be positive (a density ratio above 1: the bubbles are light)
+    for name in ("resolution", "radius", "spacing", "reynolds", "liquid_density", "width", "height", "end"):
+        if not (getattr(a, name) > 0 and math.isfinite(getattr(a, name))):
+            raise SystemExit(f"--{name.replace('_', '-')} {getattr(a, name)}: must be a finite number > 0")
+    if not a.density_ratio > 1:
+        raise SystemExit(f"--density-ratio {a.density_ratio}: must be > 1 (rho_liquid / rho_bubble)")
+    if not a.every >= 0:
+        raise SystemExit(f"--every {a.every}: must be >= 0 [s]")
+    if a.radius < 4 * a.resolution:
+        raise SystemExit(f"--radius {a.radius} m: fewer than 4 particles across a bubble radius at d = {a.resolution} m")
 
     g = 9.81
     R, d = a.radius, a.resolution

@@ -92,6 +92,10 @@ TEST_CASE("scene: out-of-range numbers name the allowed range", "[scene]") {
               "must be below time.dt_max = 0.01");
   expectIssue(kHead + kWater + "walls:\n  - {box: {min: [0, 0], max: [1, 1]}, layers: -1}\n", 6,
               "walls[0].layers", "-1", "an integer in [0, 20]");
+  expectIssue(kHead + kWater + "guard:\n  max_energy_growth: -2\n", 6, "guard.max_energy_growth", "-2",
+              "> 0 (or .inf) [-]");
+  expectIssue(kHead + kWater + "guard:\n  max_volume_error: 0\n", 6, "guard.max_volume_error", "0",
+              "> 0 (or .inf) [-]");
 }
 
 TEST_CASE("scene: bad regions are reported", "[scene]") {
