@@ -34,7 +34,9 @@ Teuchos::ParameterList mueluDefaults() {
   // instead of 27 at 262k unknowns (14 instead of 19 at 16k); measured in docs/solvers.md.
   p.set("aggregation: drop tol", 0.02);
   p.set("smoother: type", std::string("CHEBYSHEV"));
-  p.sublist("smoother: params").set("chebyshev: degree", 2);
+  // degree 1: each V-cycle is cheaper by more than the ~15 % extra iterations cost (measured:
+  // dam break 160k, PPE solve 1.27 -> 0.97 us per particle-step; docs/performance.md)
+  p.sublist("smoother: params").set("chebyshev: degree", 1);
   p.sublist("smoother: params").set("chebyshev: eigenvalue max iterations", 30);
   p.set("coarse: type", std::string("CHEBYSHEV"));
   p.set("coarse: max size", 100);
