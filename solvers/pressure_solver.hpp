@@ -24,7 +24,7 @@ struct SolverSpec {
   int maxIterations = 2000;
   bool warmStart = true;         // start from the previous step's pressure
   // rebuild the preconditioner every k solves (1 = every solve). 5: the fastest in the reuse
-  // sweep of docs/performance.md (whole step 3.5 -> 2.4 us per particle-step at 160k; same
+  // sweep of docs/performance.md (whole step 3.2 -> 2.1 us per particle-step at 160k; same
   // answers, since the recomputed residual must meet the tolerance either way)
   int preconditionerReuse = 5;
   ParamList belos;               // passed through to the Belos solver
