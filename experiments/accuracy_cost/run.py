@@ -25,6 +25,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
+from fipsph_output import read_manifest  # noqa: E402
+
 TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 FIPSPH = os.environ.get("FIPSPH", os.path.join(TOP, "build", "fipsph"))
 IA = "interface.options.interface_coefficient=interface_aware"
@@ -84,24 +87,7 @@ def slug(text):
 
 
 def summary(run_dir):
-    """The manifest's summary block as a dict of floats (and its status), without PyYAML."""
-    values, status = {}, "unknown"
-    inside = False
-    for line in open(os.path.join(run_dir, "manifest.yaml")):
-        if line.startswith("status:"):
-            status = line.split(":", 1)[1].strip().strip('"')
-        if line.startswith("summary:"):
-            inside = True
-            continue
-        if inside:
-            m = re.match(r'\s+"([^"]+)":\s*(.*)', line)
-            if not m:
-                break
-            v = m.group(2).strip()
-            try:
-                values[m.group(1)] = float({".nan": "nan", ".inf": "inf", "-.inf": "-inf"}.get(v, v))
-            except ValueError:
-                pass
+    status, _, values = read_manifest(run_dir)
     return values, status
 
 

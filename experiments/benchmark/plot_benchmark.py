@@ -15,6 +15,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
+from fipsph_output import save_figure  # noqa: E402
+
 STAGES = ["neighbour search", "effects", "geometry", "model prepare", "ppe assembly", "solver setup",
           "ppe solve", "corrector", "stabilisation", "diagnostics", "output"]
 
@@ -64,11 +67,7 @@ def scaling(bench, figs):
     ax2.set_ylim(bottom=0)
     ax2.legend(fontsize=8)
     ax2.set_title("whole step against N")
-    fig.tight_layout()
-    out = os.path.join(figs, "bench_scaling.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print("wrote", out)
+    save_figure(fig, os.path.join(figs, "bench_scaling.png"), dpi=120)
 
 
 def solvers(bench, figs):
@@ -98,11 +97,7 @@ def solvers(bench, figs):
     ax1.legend(fontsize=7, ncol=2)
     ax1.set_title("dam-break PPE of a real step, warm start")
     ax2.set_title("cost per unknown (one rank)")
-    fig.tight_layout()
-    out = os.path.join(figs, "bench_solvers.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print("wrote", out)
+    save_figure(fig, os.path.join(figs, "bench_solvers.png"), dpi=120)
 
 
 def reuse(bench, figs):
@@ -131,11 +126,7 @@ def reuse(bench, figs):
     ax.set_ylim(bottom=0)
     ax.legend()
     ax.set_title(f"preconditioner reuse, single-phase dam break, N = {int(float(r[0]['fluid_particles'])):,}", fontsize=9)
-    fig.tight_layout()
-    out = os.path.join(figs, "bench_reuse.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print("wrote", out)
+    save_figure(fig, os.path.join(figs, "bench_reuse.png"), dpi=120)
 
 
 def main():

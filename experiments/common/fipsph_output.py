@@ -57,3 +57,37 @@ def frame_at(run_dir, time):
     series = read_series(run_dir)
     t, path = min(series, key=lambda e: abs(e[0] - time))
     return t, read_vtu(path)
+
+
+def read_manifest(run_dir):
+    """(status, reason, summary) of a run's manifest.yaml, without PyYAML: status is
+    'completed', 'broke', 'failed' or 'running'; summary maps each key of its summary block
+    to a float (.nan and .inf included) where the value is a number."""
+    status, reason, summary, inside = "unknown", "", {}, False
+    for line in open(os.path.join(run_dir, "manifest.yaml")):
+        if line.startswith("status:"):
+            status = line.split(":", 1)[1].strip().strip('"')
+        elif line.startswith("reason:"):
+            reason = line.split(":", 1)[1].strip().strip('"')
+        elif line.startswith("summary:"):
+            inside = True
+        elif inside:
+            m = re.match(r'\s+"([^"]+)":\s*(.*)', line)
+            if not m:
+                inside = False
+                continue
+            v = m.group(2).strip()
+            try:
+                summary[m.group(1)] = float({".nan": "nan", ".inf": "inf", "-.inf": "-inf"}.get(v, v))
+            except ValueError:
+                pass
+    return status, reason, summary
+
+
+def save_figure(fig, path, dpi=120):
+    """Lays out, writes and closes a matplotlib figure, and says where it went."""
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    print("wrote", path)

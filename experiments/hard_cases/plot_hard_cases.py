@@ -21,20 +21,14 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
-from fipsph_output import read_diagnostics, read_series, read_vtu  # noqa: E402
+from fipsph_output import read_diagnostics, read_manifest, read_series, read_vtu, save_figure  # noqa: E402
 
 LABEL = {"plain_multiphase": "plain multiphase", "fip": "FIP", "single_phase": "single phase",
          "plain_ia": "plain, interface-aware"}
 
 
 def manifest_status(run):
-    """('completed' | 'broke', reason) from the run's manifest (plain text scan, no PyYAML)."""
-    status, reason = "unknown", ""
-    for line in open(os.path.join(run, "manifest.yaml")):
-        if line.startswith("status:"):
-            status = line.split(":", 1)[1].strip().strip('"')
-        if line.startswith("reason:"):
-            reason = line.split(":", 1)[1].strip().strip('"')
+    status, reason, _ = read_manifest(run)
     return status, reason
 
 
@@ -56,6 +50,17 @@ def broke_panel(ax, run, t):
     ax.text(0.5, 0.5, f"no state at t = {t:g} s:\nrun {status} at t = {end_time(run):.2f} s",
             ha="center", va="center", transform=ax.transAxes, fontsize=10, color="firebrick")
     ax.set_xticks([]), ax.set_yticks([])
+
+
+def plot_series(ax, runs, value):
+    """value(diagnostics) against time for each (treatment, run); an x where a run broke."""
+    for m, run in runs:
+        d = read_diagnostics(run)
+        status, _ = manifest_status(run)
+        y = value(d)
+        line, = ax.plot(d["time"], y, label=f"{LABEL[m]} ({status} at t = {d['time'][-1]:.2f} s)")
+        if status == "broke":
+            ax.plot(d["time"][-1], y[-1], "x", color=line.get_color(), ms=9)
 
 
 def scatter(ax, f, field, mask, vmin=None, vmax=None, cmap="viridis", s=1.0):
@@ -96,31 +101,17 @@ def drop_figures(figdir, root):
                 ax.set_xlim(-1.6, 1.6), ax.set_ylim(-1.6, 1.6)
                 ax.set_title(f"{LABEL[m]}, {field}, t = {tf:.2f} s", fontsize=8)
                 fig.colorbar(sc, ax=ax, shrink=0.7)
-    fig.tight_layout()
-    out = os.path.join(figdir, "hard_drop_snapshots.png")
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    print("wrote", out)
+    save_figure(fig, os.path.join(figdir, "hard_drop_snapshots.png"), dpi=110)
 
     fig, ax = plt.subplots(figsize=(7, 4))
-    for m, run in runs:
-        d = read_diagnostics(run)
-        status, _ = manifest_status(run)
-        line, = ax.plot(d["time"], d["total_energy"] / d["total_energy"][0], label=f"{LABEL[m]} ({status} at "
-                        f"t = {d['time'][-1]:.2f} s)")
-        if status == "broke":
-            ax.plot(d["time"][-1], d["total_energy"][-1] / d["total_energy"][0], "x", color=line.get_color(), ms=9)
+    plot_series(ax, runs, lambda d: d["total_energy"] / d["total_energy"][0])
     ax.axhline(1.0, color="0.5", lw=0.8, ls=":")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("E / E0 (kinetic + central-force potential)")
     ax.set_ylim(0.9, 1.5)
     ax.legend()
     ax.set_title("oscillating drop 1:1000: total energy (x = the guard stopped the run)")
-    fig.tight_layout()
-    out = os.path.join(figdir, "hard_drop_energy.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print("wrote", out)
+    save_figure(fig, os.path.join(figdir, "hard_drop_energy.png"), dpi=120)
 
 
 # ---- rising bubbles -----------------------------------------------------------------------------
@@ -157,11 +148,7 @@ def bubble_figure(figdir, root):
             ax.set_xticks([])
     fig.suptitle("merging bubbles 1000:100: liquid (blue), bubbles (red), centroid paths (black: lower bubble, green: upper)",
                  fontsize=9)
-    fig.tight_layout()
-    out = os.path.join(figdir, "hard_bubbles.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print("wrote", out)
+    save_figure(fig, os.path.join(figdir, "hard_bubbles.png"), dpi=120)
 
 
 # ---- gas-liquid dam break -----------------------------------------------------------------------
@@ -195,28 +182,15 @@ def dam_break_figures(figdir, root):
             ax.set_ylim(-2.0, 22.0)
             ax.set_title(f"{LABEL[m]}, water, t = {tf:.2f} s" + (" (last frame)" if t is None else ""), fontsize=9)
             fig.colorbar(sc, ax=ax, shrink=0.8, label="p [Pa]")
-    fig.tight_layout()
-    out = os.path.join(figdir, "hard_gl_dam_break.png")
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    print("wrote", out)
+    save_figure(fig, os.path.join(figdir, "hard_gl_dam_break.png"), dpi=110)
 
     fig, ax = plt.subplots(figsize=(7, 4))
-    for m, run in runs:
-        d = read_diagnostics(run)
-        status, _ = manifest_status(run)
-        line, = ax.plot(d["time"], d["front_x"], label=f"{LABEL[m]} ({status} at t = {d['time'][-1]:.2f} s)")
-        if status == "broke":
-            ax.plot(d["time"][-1], d["front_x"][-1], "x", color=line.get_color(), ms=9)
+    plot_series(ax, runs, lambda d: d["front_x"])
     ax.set_xlabel("t [s]")
     ax.set_ylabel("water front x [m]")
     ax.legend(fontsize=8)
     ax.set_title("gas-liquid dam break 1:1000, H = 10 m: front (x = the guard stopped the run)", fontsize=9)
-    fig.tight_layout()
-    out = os.path.join(figdir, "hard_gl_front.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print("wrote", out)
+    save_figure(fig, os.path.join(figdir, "hard_gl_front.png"), dpi=120)
 
 
 def main():
