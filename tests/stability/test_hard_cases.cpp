@@ -12,8 +12,9 @@
 // What holds and what does not (docs/results-hard-cases.md): FIP and plain multiphase are
 // stable on the bubbles; on the drop FIP gains energy and plain multiphase's particles cluster
 // (mean volume error 14 %; an affine stretch of the lattice to a_max accounts for 1.3 % only);
-// on the dam break FIP breaks at 2.4 s and interface-aware plain multiphase completes but gains
-// 58 % energy at the impact; the conventional plain multiphase breaks, as the seed says.
+// on the dam break FIP breaks at 2.4 s and interface-aware plain multiphase gains energy at the
+// impact until the energy guard stops it (3.3 s; +58 % and completed with MueLu rebuilt every
+// step); the conventional plain multiphase breaks, as the seed says.
 // Known deviations run as [!mayfail] and print their numbers.
 #include <catch2/catch.hpp>
 
@@ -76,7 +77,7 @@ TEST_CASE("drop 1:1000 FIP one period - known: energy", "[stability][drop][!mayf
   checkStable(drop("fip", {"interface.model=fip"}), {0.01});
 }
 
-TEST_CASE("gas-liquid dam break interface-aware plain - known: energy",
+TEST_CASE("gas-liquid dam break interface-aware plain - known: energy at the impact",
           "[stability][dam_break][!mayfail]") {
   checkStable(damBreak("plain_ia", {"interface.model=plain_multiphase", kInterfaceAware}), {0.05});
 }
