@@ -62,18 +62,24 @@ void addWalls(const Scene& scene, std::size_t w, double supportRadius, Particles
 
 }  // namespace
 
-Particles generateParticles(const Scene& scene, double supportRadius) {
-  const double d = scene.d;
-  Particles P;
-  GlobalId nextId = 0;
-  // Fluid: lattice points origin + (i d, j d) inside the union of the fluids' bounding boxes.
-  Point lo{1e300, 1e300}, hi{-1e300, -1e300};
+void fluidBounds(const Scene& scene, Point& lo, Point& hi) {
+  lo = {1e300, 1e300};
+  hi = {-1e300, -1e300};
   for (const FluidSpec& f : scene.fluids) {
     Point a, b;
     f.region.bounds(a, b);
     lo = {std::min(lo.x, a.x), std::min(lo.y, a.y)};
     hi = {std::max(hi.x, b.x), std::max(hi.y, b.y)};
   }
+}
+
+Particles generateParticles(const Scene& scene, double supportRadius) {
+  const double d = scene.d;
+  Particles P;
+  GlobalId nextId = 0;
+  // Fluid: lattice points origin + (i d, j d) inside the union of the fluids' bounding boxes.
+  Point lo, hi;
+  fluidBounds(scene, lo, hi);
   const Point o = scene.latticeOrigin;
   const auto iMin = static_cast<long long>(std::floor((lo.x - o.x) / d)) - 1;
   const auto iMax = static_cast<long long>(std::ceil((hi.x - o.x) / d)) + 1;

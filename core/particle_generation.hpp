@@ -12,6 +12,9 @@ namespace fipsph {
 // (e.g. a tank whose width is not a whole number of d).
 Particles generateParticles(const Scene& scene, double supportRadius);
 
+// The bounding box [lo, hi] of the union of every fluid's region [m].
+void fluidBounds(const Scene& scene, Point& lo, Point& hi);
+
 // Largest distance of a fluid particle from `c` [m] (for the central-force time-step cap).
 double maxFluidDistance(const Particles& particles, double cx, double cy);
 

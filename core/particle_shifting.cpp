@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/velocity_shift_correction.hpp"
+
 namespace fipsph {
 
 double ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& P,
@@ -19,7 +21,7 @@ double ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& 
     // grad C (over every neighbour, walls included: they keep fluid off the wall), the
     // centroid offset (for the surface normal), and the velocity moments for grad u
     double gcx = 0, gcy = 0, cx = 0, cy = 0, ox = 0, oy = 0;  // ox, oy: towards the other phase
-    double mxx = 0, mxy = 0, myy = 0, gux = 0, guy = 0, gvx = 0, gvy = 0;
+    VelocityShiftCorrection grad;
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
       const Index j = pairs.j[k];
       const double c = P.V[j] * pairs.f[k];
@@ -32,14 +34,7 @@ double ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& 
         ox -= P.V[j] * pairs.w[k] * pairs.dx[k];
         oy -= P.V[j] * pairs.w[k] * pairs.dy[k];
       }
-      mxx -= c * pairs.dx[k] * pairs.dx[k];
-      mxy -= c * pairs.dx[k] * pairs.dy[k];
-      myy -= c * pairs.dy[k] * pairs.dy[k];
-      const double du = P.u[j] - P.u[i], dv = P.v[j] - P.v[i];
-      gux += c * du * pairs.dx[k];
-      guy += c * du * pairs.dy[k];
-      gvx += c * dv * pairs.dx[k];
-      gvy += c * dv * pairs.dy[k];
+      grad.add(c, pairs.dx[k], pairs.dy[k], P.u[j] - P.u[i], P.v[j] - P.v[i]);
     }
     const double speed = std::hypot(P.u[i], P.v[i]);
     double sx = -prm.coefficient * prm.h * speed * dt * gcx;
@@ -68,12 +63,7 @@ double ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& 
     largest = std::max(largest, std::min(len, cap));
     sx_[i] = sx;
     sy_[i] = sy;
-    const double det = mxx * myy - mxy * mxy;
-    if (det > 0.1) {
-      const double lxx = myy / det, lxy = -mxy / det, lyy = mxx / det;
-      cu_[i] = (lxx * gux + lxy * guy) * sx + (lxy * gux + lyy * guy) * sy;
-      cv_[i] = (lxx * gvx + lxy * gvy) * sx + (lxy * gvx + lyy * gvy) * sy;
-    }
+    grad.forShift(sx, sy, cu_[i], cv_[i]);
   }
   for (Index i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;

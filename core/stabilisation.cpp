@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/velocity_shift_correction.hpp"
+
 namespace fipsph {
 
 StabilisationResult Stabilisation::apply(StabilisationType type, double dDS, double dt,
@@ -123,29 +125,14 @@ void Stabilisation::shift(double dt, Particles& P, const SupportList& pairs,
       pendingX_[i] = pendingY_[i] = 0.0;
       continue;
     }
-    double mxx = 0, mxy = 0, myy = 0, gux = 0, guy = 0, gvx = 0, gvy = 0;
+    VelocityShiftCorrection grad;
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
       const Index j = pairs.j[k];
       if (P.kind[j] != Kind::Fluid) continue;
-      const double c = P.V[j] * pairs.f[k];  // grad_i W = f (dx, dy), x_j - x_i = -(dx, dy)
-      mxx -= c * pairs.dx[k] * pairs.dx[k];
-      mxy -= c * pairs.dx[k] * pairs.dy[k];
-      myy -= c * pairs.dy[k] * pairs.dy[k];
-      const double du = P.u[j] - P.u[i], dv = P.v[j] - P.v[i];
-      gux += c * du * pairs.dx[k];
-      guy += c * du * pairs.dy[k];
-      gvx += c * dv * pairs.dx[k];
-      gvy += c * dv * pairs.dy[k];
+      grad.add(P.V[j] * pairs.f[k], pairs.dx[k], pairs.dy[k], P.u[j] - P.u[i], P.v[j] - P.v[i]);
     }
-    const double det = mxx * myy - mxy * mxy;
     double cu = 0.0, cv = 0.0;
-    if (det > 0.1) {  // as the correction matrix: no Taylor correction in a degenerate support
-      const double lxx = myy / det, lxy = -mxy / det, lyy = mxx / det;
-      const double dudx = lxx * gux + lxy * guy, dudy = lxy * gux + lyy * guy;
-      const double dvdx = lxx * gvx + lxy * gvy, dvdy = lxy * gvx + lyy * gvy;
-      cu = dudx * sx + dudy * sy;
-      cv = dvdx * sx + dvdy * sy;
-    }
+    grad.forShift(sx, sy, cu, cv);
     // stored, applied after the loop so every gradient sees the unshifted field
     du_[i] = cu;
     dv_[i] = cv;

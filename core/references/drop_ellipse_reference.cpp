@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/diagnostics.hpp"
+#include "core/particle_generation.hpp"
 
 namespace fipsph {
 
@@ -81,13 +82,8 @@ DropEllipseReference::DropEllipseReference(const Scene& scene, const IsphStepper
     throw std::invalid_argument("reference.type = drop_ellipse: needs a fluid");
   d_ = scene.d;
   // R from the extent of all fluids, r from the densest one (both circles about the centre)
-  Point lo{1e300, 1e300}, hi{-1e300, -1e300};
-  for (const FluidSpec& f : scene.fluids) {
-    Point a, b;
-    f.region.bounds(a, b);
-    lo = {std::min(lo.x, a.x), std::min(lo.y, a.y)};
-    hi = {std::max(hi.x, b.x), std::max(hi.y, b.y)};
-  }
+  Point lo, hi;
+  fluidBounds(scene, lo, hi);
   R_ = 0.5 * (hi.x - lo.x);
   for (std::size_t f = 1; f < scene.fluids.size(); ++f)
     if (scene.fluids[f].density > scene.fluids[heavy_].density) heavy_ = static_cast<std::uint8_t>(f);
