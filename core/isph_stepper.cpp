@@ -47,6 +47,20 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
     dndtStart_.assign(n, 0.0);
   }
   if (scene.fluids.size() > 1) distance_ = std::make_unique<InterfaceDistance>(kernel_, scene.d);
+  effectAx_.assign(effects_.size(), std::vector<double>(n, 0.0));
+  effectAy_.assign(effects_.size(), std::vector<double>(n, 0.0));
+  if (scene.gauge.point) {
+    gaugePoint_ = *scene.gauge.point;
+  } else {  // the top centre of the fluid
+    double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, yhi = -xlo;
+    for (Index i = 0; i < n; ++i)
+      if (P_.kind[i] == Kind::Fluid) {
+        xlo = std::min(xlo, P_.x[i]);
+        xhi = std::max(xhi, P_.x[i]);
+        yhi = std::max(yhi, P_.y[i]);
+      }
+    gaugePoint_ = {0.5 * (xlo + xhi), yhi};
+  }
   search_.rebuild(P_);
   chooseNextDt();
 }
@@ -73,6 +87,10 @@ void IsphStepper::chooseNextDt() {
   const double umax = std::sqrt(umax2);
   double dt = dtCap_;
   if (umax > 0.0) dt = std::min(dt, scene_.time.courant * scene_.d / umax);
+  // A pressure acceleration that grows faster than the velocity it produces (a runaway pair)
+  // is seen here a step before the Courant limit sees it.
+  if (scene_.time.pressureAccelerationLimit > 0.0 && maxPressureAcceleration_ > 0.0)
+    dt = std::min(dt, scene_.time.pressureAccelerationLimit * std::sqrt(kernel_.h() / maxPressureAcceleration_));
   if (!std::isfinite(dt)) dt = scene_.time.courant * scene_.d;  // nothing moves, nothing pushes
   // land exactly on the end time without a sliver of a last step
   const double remaining = scene_.time.end - time_;
@@ -172,66 +190,105 @@ void IsphStepper::assignWetting() {
   }
 }
 
-StepReport IsphStepper::step() {
-  StepReport rep;
-  const double dt = dt_;
+std::vector<IsphStepper::AccelerationPart> IsphStepper::accelerationSplit() const {
   const Index n = P_.size();
+  std::vector<AccelerationPart> parts;
+  const auto add = [&](std::string name, auto fx, auto fy) {
+    AccelerationPart a{std::move(name), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+    for (Index i = 0; i < n; ++i)
+      if (P_.kind[i] == Kind::Fluid) {
+        a.ax[i] = fx(i);
+        a.ay[i] = fy(i);
+      }
+    parts.push_back(std::move(a));
+  };
+  add("acceleration_pressure", [&](Index i) { return -gradX_[i] / P_.rho[i]; },
+      [&](Index i) { return -gradY_[i] / P_.rho[i]; });
+  for (std::size_t e = 0; e < effects_.size(); ++e)
+    add("acceleration_" + std::string(effects_[e]->name()), [&](Index i) { return effectAx_[e][i]; },
+        [&](Index i) { return effectAy_[e][i]; });
+  const double dt = lastDt_ > 0.0 ? lastDt_ : 1.0;
+  if (scene_.scheme.stabilisation != StabilisationType::None)
+    add("acceleration_stabilisation", [&](Index i) { return stabilisation_.velocityChangeX(i) / dt; },
+        [&](Index i) { return stabilisation_.velocityChangeY(i) / dt; });
+  if (scene_.scheme.shifting)
+    add("acceleration_shifting", [&](Index i) { return shifting_.velocityChangeX(i) / dt; },
+        [&](Index i) { return shifting_.velocityChangeY(i) / dt; });
+  return parts;
+}
 
-  // 1. neighbours at x^n
+StepReport IsphStepper::step() {
+  // 1. neighbours at x^n (and, every reorder_every rebuilds, the particles in cell order)
+  bool rebuilt = false;
   {
     auto t = timer_.scope(Stage::NeighbourSearch);
-    rep.neighbourRebuild = search_.update(P_);
-    if (rep.neighbourRebuild && scene_.scheme.reorderEvery > 0 &&
+    rebuilt = search_.update(P_);
+    if (rebuilt && scene_.scheme.reorderEvery > 0 &&
         ++rebuildsSinceReorder_ >= scene_.scheme.reorderEvery) {
       rebuildsSinceReorder_ = 0;
       reorderParticles();
       reordered_ = true;
     }
   }
-
-  // 2. start-of-step pairs, only when someone reads them
-  if (effectsNeedPairs_ || scene_.scheme.ecs) {
-    auto t = timer_.scope(Stage::Geometry);
-    pairsStart_.build(P_, search_, kernel_);
-    if (scene_.scheme.ecs) {
-      fipsph::numberDensity(P_, pairsStart_, kernel_, nStart_);
-      const PairVelocity vel{P_, force_, 0.0};  // walls at rest at the start of the step
-      constexpr auto all = [](Index, std::int64_t) { return true; };
-      for (Index i = 0; i < n; ++i)
-        dndtStart_[i] = P_.kind[i] == Kind::Dummy ? 0.0 : numberDensityRate(i, pairsStart_, P_, vel, all);
-    }
+  const double limit = scene_.time.maxStepDisplacement * scene_.d;
+  if (limit > 0.0) saveState();
+  double dt = dt_;
+  int rejections = 0;
+  StepReport rep;
+  for (;;) {
+    rep = advance(dt);
+    if (limit <= 0.0 || !rep.finite || rejections >= kMaxRejections) break;
+    const double moved = largestDisplacement();
+    if (moved <= limit) break;
+    // rejected: back to x^n, u^n and again with the step that would have moved the fastest
+    // particle 0.9 of the limit (at most half the step)
+    ++rejections;
+    restoreState();
+    dt *= std::min(0.5, 0.9 * limit / moved);
+    search_.update(P_);
   }
+  rep.rejections = rejections;
+  rep.neighbourRebuild = rep.neighbourRebuild || rebuilt;
+  time_ += rep.dt;
+  lastDt_ = rep.dt;
+  ++steps_;
+  rep.step = steps_;
+  rep.time = time_;
+  if (rep.finite) chooseNextDt();
+  return rep;
+}
 
-  // 3. predictor
-  {
-    auto t = timer_.scope(Stage::Effects);
-    std::fill(ax_.begin(), ax_.end(), 0.0);
-    std::fill(ay_.begin(), ay_.end(), 0.0);
-    const EffectContext ectx{P_, effectsNeedPairs_ ? &pairsStart_ : nullptr, kernel_, lattice_,
-                             model_->viscousCouplingAcrossPhases()};
-    for (const auto& e : effects_) e->accumulate(ectx, ax_, ay_);
-    for (Index i = 0; i < n; ++i) {
-      if (P_.kind[i] != Kind::Fluid) {
-        // Walls are seen by the PPE in the frame that falls with the body force: shifted by
-        // the displacement dt^2 f that the predictor gives resting fluid. Together with the
-        // wall velocity dt f in the source (core/hs_source.hpp) this keeps fluid at rest on a
-        // wall an exact lattice at x*; the shift is undone after the corrector.
-        wallShiftX_[i] = dt * dt * force_.fx(P_.x[i]);
-        wallShiftY_[i] = dt * dt * force_.fy(P_.y[i]);
-        P_.x[i] += wallShiftX_[i];
-        P_.y[i] += wallShiftY_[i];
-        continue;
-      }
-      P_.u[i] += dt * ax_[i];
-      P_.v[i] += dt * ay_[i];
-      us_[i] = P_.u[i];
-      vs_[i] = P_.v[i];
-      P_.x[i] += dt * P_.u[i];
-      P_.y[i] += dt * P_.v[i];
-    }
+void IsphStepper::saveState() {
+  saved_.x.assign(P_.x.begin(), P_.x.end());
+  saved_.y.assign(P_.y.begin(), P_.y.end());
+  saved_.u.assign(P_.u.begin(), P_.u.end());
+  saved_.v.assign(P_.v.begin(), P_.v.end());
+  saved_.p.assign(P_.p.begin(), P_.p.end());
+}
+
+void IsphStepper::restoreState() {
+  std::copy(saved_.x.begin(), saved_.x.end(), P_.x.begin());
+  std::copy(saved_.y.begin(), saved_.y.end(), P_.y.begin());
+  std::copy(saved_.u.begin(), saved_.u.end(), P_.u.begin());
+  std::copy(saved_.v.begin(), saved_.v.end(), P_.v.begin());
+  std::copy(saved_.p.begin(), saved_.p.end(), P_.p.begin());
+}
+
+double IsphStepper::largestDisplacement() const {
+  double m2 = 0.0;
+  for (Index i = 0; i < P_.size(); ++i) {
+    if (P_.kind[i] != Kind::Fluid) continue;
+    const double dx = P_.x[i] - saved_.x[i], dy = P_.y[i] - saved_.y[i];
+    m2 = std::max(m2, dx * dx + dy * dy);
   }
+  return std::sqrt(m2);
+}
 
-  // 4. geometry at x*
+StepReport IsphStepper::advance(double dt) {
+  StepReport rep;
+  rep.dt = dt;
+  startOfStepPairs(dt);
+  predictor(dt);
   {
     auto t = timer_.scope(Stage::NeighbourSearch);
     if (search_.update(P_)) rep.neighbourRebuild = true;
@@ -240,15 +297,88 @@ StepReport IsphStepper::step() {
     auto t = timer_.scope(Stage::Geometry);
     updateGeometry();
     rep.surfaceParticles = 0;
-    for (Index i = 0; i < n; ++i) rep.surfaceParticles += surface_[i];
+    for (Index i = 0; i < P_.size(); ++i) rep.surfaceParticles += surface_[i];
   }
-
-  // 5. PPE
   const StepContext ctx = [&] {
     StepContext c = context();
     c.dt = dt;
     return c;
   }();
+  pressureSolve(ctx, rep);
+  corrector(ctx, dt, rep);
+  stabilise(dt, rep);
+
+  double umax2 = 0.0;
+  bool finite = true;
+  for (Index i = 0; i < P_.size(); ++i) {
+    if (P_.kind[i] != Kind::Fluid) continue;
+    const double s = P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i];
+    finite = finite && std::isfinite(s) && std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]);
+    umax2 = std::max(umax2, s);
+  }
+  rep.finite = finite;
+  rep.maxSpeed = std::sqrt(umax2);
+  return rep;
+}
+
+// 2. start-of-step pairs, only when someone reads them (ECS, pair effects)
+void IsphStepper::startOfStepPairs(double dt) {
+  (void)dt;
+  if (!effectsNeedPairs_ && !scene_.scheme.ecs) return;
+  auto t = timer_.scope(Stage::Geometry);
+  const Index n = P_.size();
+  pairsStart_.build(P_, search_, kernel_);
+  if (scene_.scheme.ecs) {
+    fipsph::numberDensity(P_, pairsStart_, kernel_, nStart_);
+    const PairVelocity vel{P_, force_, 0.0};  // walls at rest at the start of the step
+    constexpr auto all = [](Index, std::int64_t) { return true; };
+    for (Index i = 0; i < n; ++i)
+      dndtStart_[i] = P_.kind[i] == Kind::Dummy ? 0.0 : numberDensityRate(i, pairsStart_, P_, vel, all);
+  }
+}
+
+// 3. predictor: u* = u + dt a (the scene's effects), x* = x + dt u*
+void IsphStepper::predictor(double dt) {
+  auto t = timer_.scope(Stage::Effects);
+  const Index n = P_.size();
+  std::fill(ax_.begin(), ax_.end(), 0.0);
+  std::fill(ay_.begin(), ay_.end(), 0.0);
+  const EffectContext ectx{P_, effectsNeedPairs_ ? &pairsStart_ : nullptr, kernel_, lattice_,
+                           model_->viscousCouplingAcrossPhases()};
+  // each effect into its own buffer, kept for the acceleration split of a failing state
+  for (std::size_t e = 0; e < effects_.size(); ++e) {
+    std::fill(effectAx_[e].begin(), effectAx_[e].end(), 0.0);
+    std::fill(effectAy_[e].begin(), effectAy_[e].end(), 0.0);
+    effects_[e]->accumulate(ectx, effectAx_[e], effectAy_[e]);
+    for (Index i = 0; i < n; ++i) {
+      ax_[i] += effectAx_[e][i];
+      ay_[i] += effectAy_[e][i];
+    }
+  }
+  for (Index i = 0; i < n; ++i) {
+    if (P_.kind[i] != Kind::Fluid) {
+      // Walls are seen by the PPE in the frame that falls with the body force: shifted by
+      // the displacement dt^2 f that the predictor gives resting fluid. Together with the
+      // wall velocity dt f in the source (core/hs_source.hpp) this keeps fluid at rest on a
+      // wall an exact lattice at x*; the shift is undone after the corrector.
+      wallShiftX_[i] = dt * dt * force_.fx(P_.x[i]);
+      wallShiftY_[i] = dt * dt * force_.fy(P_.y[i]);
+      P_.x[i] += wallShiftX_[i];
+      P_.y[i] += wallShiftY_[i];
+      continue;
+    }
+    P_.u[i] += dt * ax_[i];
+    P_.v[i] += dt * ay_[i];
+    us_[i] = P_.u[i];
+    vs_[i] = P_.v[i];
+    P_.x[i] += dt * P_.u[i];
+    P_.y[i] += dt * P_.v[i];
+  }
+}
+
+// 5. the PPE: the treatment writes it, the gauge fixes its constant in a closed domain, the
+// solver solves it
+void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   {
     auto t = timer_.scope(Stage::ModelPrepare);
     model_->prepare(ctx);
@@ -256,6 +386,7 @@ StepReport IsphStepper::step() {
   {
     auto t = timer_.scope(Stage::Assembly);
     model_->assemblePressureSystem(ctx, system_);
+    rep.gaugeRow = applyGauge();
   }
   solution_.resize(system_.numRows);
   if (scene_.solver.warmStart)
@@ -263,67 +394,178 @@ StepReport IsphStepper::step() {
   else
     std::fill(solution_.begin(), solution_.end(), 0.0);
   // Row r means the same unknown as last step unless the particles were reordered or the
-  // model appended extra unknowns (FIPs are rebuilt every step): a reused preconditioner
-  // is only valid while the layout stays the same.
-  if (reordered_ || system_.numExtraRows > 0) ++system_.layout;
+  // model renumbered its extra unknowns: a reused preconditioner is only valid while the
+  // layout stays the same.
+  if (reordered_ || model_->renumberedExtraUnknowns()) ++system_.layout;
   reordered_ = false;
   rep.solve = solver_->solve(system_, solution_);
   timer_.add(Stage::SolverSetup, rep.solve.setupSeconds);
   timer_.add(Stage::Solve, rep.solve.solveSeconds);
+  if (rep.gaugeRow >= 0 && rep.solve.converged) compatibleSolve(rep);
+  if (rep.gaugeRow >= 0 && rep.solve.converged) shiftToGauge();
+}
 
-  // 6. corrector
-  {
-    auto t = timer_.scope(Stage::Corrector);
-    for (Index i = 0; i < n; ++i)
-      P_.p[i] = row_[i] >= 0 ? solution_[row_[i]] : 0.0;
-    model_->pressureGradient(ctx, solution_, gradX_, gradY_);
-    for (Index i = 0; i < n; ++i) {
-      xs_[i] = P_.x[i];
-      ys_[i] = P_.y[i];
-      if (P_.kind[i] != Kind::Fluid) {
-        P_.x[i] -= wallShiftX_[i];  // walls back where they are
-        P_.y[i] -= wallShiftY_[i];
-        continue;
-      }
-      const double c = dt / P_.rho[i];
-      P_.u[i] = us_[i] - c * gradX_[i];
-      P_.v[i] = vs_[i] - c * gradY_[i];
-      P_.x[i] += dt * (P_.u[i] - us_[i]);
-      P_.y[i] += dt * (P_.v[i] - vs_[i]);
-    }
-  }
-
-  // 7. stabilisation
-  {
-    auto t = timer_.scope(Stage::Stabilisation);
-    rep.stabilisation = stabilisation_.apply(scene_.scheme.stabilisation,
-                                             scene_.scheme.stabilisationDistance * scene_.d, dt,
-                                             P_, pairs_, xs_, ys_, surface_);
-    if (scene_.scheme.shifting) {
-      const ShiftingParams sp{scene_.scheme.shiftingCoefficient, kernel_.h(), scene_.d,
-                              scene_.scheme.shiftingMax};
-      shifting_.apply(sp, dt, P_, pairs_, surface_);
-    }
-  }
-
-  // 8. bookkeeping and the next dt
-  time_ += dt;
-  ++steps_;
-  double umax2 = 0.0;
-  bool finite = true;
+// 6. corrector: u = u* - (dt / rho) grad p, x = x* + dt (u - u*)
+void IsphStepper::corrector(const StepContext& ctx, double dt, StepReport& rep) {
+  auto t = timer_.scope(Stage::Corrector);
+  const Index n = P_.size();
+  for (Index i = 0; i < n; ++i) P_.p[i] = row_[i] >= 0 ? solution_[row_[i]] : 0.0;
+  model_->pressureGradient(ctx, solution_, gradX_, gradY_);
+  double amax2 = 0.0;
   for (Index i = 0; i < n; ++i) {
-    if (P_.kind[i] != Kind::Fluid) continue;
-    const double s = P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i];
-    finite = finite && std::isfinite(s) && std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]);
-    umax2 = std::max(umax2, s);
+    xs_[i] = P_.x[i];
+    ys_[i] = P_.y[i];
+    if (P_.kind[i] != Kind::Fluid) {
+      P_.x[i] -= wallShiftX_[i];  // walls back where they are
+      P_.y[i] -= wallShiftY_[i];
+      continue;
+    }
+    const double c = dt / P_.rho[i];
+    P_.u[i] = us_[i] - c * gradX_[i];
+    P_.v[i] = vs_[i] - c * gradY_[i];
+    P_.x[i] += dt * (P_.u[i] - us_[i]);
+    P_.y[i] += dt * (P_.v[i] - vs_[i]);
+    amax2 = std::max(amax2, (gradX_[i] * gradX_[i] + gradY_[i] * gradY_[i]) / (P_.rho[i] * P_.rho[i]));
   }
-  rep.step = steps_;
-  rep.time = time_;
-  rep.dt = dt;
-  rep.finite = finite;
-  rep.maxSpeed = std::sqrt(umax2);
-  if (finite) chooseNextDt();
-  return rep;
+  rep.maxPressureAcceleration = std::sqrt(amax2);
+  maxPressureAcceleration_ = rep.maxPressureAcceleration;
+}
+
+// 7. DS / ADS / shift, and Fickian shifting when the scene turns it on
+void IsphStepper::stabilise(double dt, StepReport& rep) {
+  auto t = timer_.scope(Stage::Stabilisation);
+  const StabilisationParams sp{scene_.scheme.stabilisation,
+                               scene_.scheme.stabilisationDistance * scene_.d,
+                               scene_.scheme.stabilisationCap};
+  rep.stabilisation = stabilisation_.apply(sp, dt, P_, pairs_, xs_, ys_, surface_);
+  rep.stabilisationMax = describeMover(rep.stabilisation.maxDisplacement, rep.stabilisation.maxParticle);
+  if (scene_.scheme.shifting) {
+    const ShiftingParams shp{scene_.scheme.shiftingCoefficient, kernel_.h(), scene_.d,
+                             scene_.scheme.shiftingMax};
+    const ParticleShifting::Result r = shifting_.apply(shp, dt, P_, pairs_, surface_);
+    rep.shiftingMax = describeMover(r.maxShift, r.maxParticle);
+  }
+}
+
+StepReport::Mover IsphStepper::describeMover(double displacement, Index i) const {
+  StepReport::Mover m;
+  m.displacementOverD = displacement / scene_.d;
+  if (i < 0) return m;
+  m.gid = P_.gid[i];
+  m.phase = P_.phase[i];
+  for (std::int64_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
+    const Index j = pairs_.j[k];
+    if (P_.kind[j] == Kind::Fluid && P_.phase[j] == P_.phase[i]) ++m.samePhaseNeighbours;
+    else if (P_.kind[j] == Kind::Fluid) ++m.otherPhaseNeighbours;
+  }
+  return m;
+}
+
+// A closed domain has no p = 0 row: the matrix has the constants in its null space and the
+// PPE fixes the pressure only up to one, and it is solvable only when the right-hand side is
+// compatible (z . b = 0, z the left null vector, not known in closed form for the consistent,
+// non-symmetric matrix). Pinning one pressure makes the matrix regular but drops that
+// particle's continuity equation: the incompatible part of b then lands on it, and the rest
+// state is unstable there (measured with `fipsph growth`: 1.10 per step on a closed tank
+// pinned at the top). Instead we solve for the pressure and a uniform source correction
+// lambda together:
+//   A p + lambda w = b (every row, the pinned one included),  p_pin = p_gauge,
+// w = 1 on the particles' unknown rows, by two solves with the pinned matrix A_pin:
+//   A_pin x1 = b,  A_pin x2 = w,  p = x1 - lambda x2,
+//   lambda = ((A x1)_pin - b_pin) / ((A x2)_pin - w_pin),
+// which satisfies every original equation up to the uniform lambda. Returns the pinned row,
+// or -1 when the domain has a free surface.
+std::int32_t IsphStepper::applyGauge() {
+  const Index n = P_.size();
+  for (Index i = 0; i < n; ++i)
+    if (P_.kind[i] == Kind::Fluid && (role_[i] == PpeRole::Dirichlet || role_[i] == PpeRole::Surface))
+      return -1;
+  // the pinned particle: nearest to the gauge point among interior fluid particles
+  Index pin = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < n; ++i) {
+    if (P_.kind[i] != Kind::Fluid || role_[i] != PpeRole::Unknown) continue;
+    const double dx = P_.x[i] - gaugePoint_.x, dy = P_.y[i] - gaugePoint_.y;
+    if (dx * dx + dy * dy < best) {
+      best = dx * dx + dy * dy;
+      pin = i;
+    }
+  }
+  if (pin < 0) return -1;
+  pinned_ = pin;
+  const std::int32_t r = row_[pin];
+  // keep the original row, then replace it by  s p_pin = s p_guess  (s: its diagonal)
+  pinRowCols_.clear();
+  pinRowVals_.clear();
+  double diag = 0.0;
+  for (std::int64_t q = system_.rowPtr[r]; q < system_.rowPtr[r + 1]; ++q) {
+    pinRowCols_.push_back(system_.col[q]);
+    pinRowVals_.push_back(system_.val[q]);
+    if (system_.col[q] == r) diag = system_.val[q];
+  }
+  if (!(diag > 0.0)) diag = 1.0;
+  pinRhs_ = system_.rhs[r];
+  for (std::int64_t q = system_.rowPtr[r]; q < system_.rowPtr[r + 1]; ++q)
+    system_.val[q] = system_.col[q] == r ? diag : 0.0;
+  system_.rhs[r] = diag * system_.guess[r];
+  // the uniform source: 1 on the unknown particle rows (0 on the pinned row, identity rows
+  // and extra unknowns)
+  uniformSource_.assign(static_cast<std::size_t>(system_.numRows), 0.0);
+  for (Index i = 0; i < n; ++i)
+    if (row_[i] >= 0 && role_[i] == PpeRole::Unknown && i != pin) uniformSource_[row_[i]] = 1.0;
+  return r;
+}
+
+// The second solve of a closed domain (see applyGauge) and the combination p = x1 - lambda x2.
+void IsphStepper::compatibleSolve(StepReport& rep) {
+  const std::int32_t r = rep.gaugeRow;
+  std::swap(system_.rhs, uniformSource_);  // rhs <- w, keeps b in uniformSource_
+  std::swap(system_.guess, uniformResponse_);
+  system_.guess.resize(static_cast<std::size_t>(system_.numRows), 0.0);
+  gaugeSolution_.assign(system_.guess.begin(), system_.guess.end());
+  const SolveStats second = solver_->solve(system_, gaugeSolution_);
+  std::swap(system_.guess, uniformResponse_);
+  std::swap(system_.rhs, uniformSource_);
+  rep.solve.iterations += second.iterations;
+  rep.solve.setupSeconds += second.setupSeconds;
+  rep.solve.solveSeconds += second.solveSeconds;
+  timer_.add(Stage::SolverSetup, second.setupSeconds);
+  timer_.add(Stage::Solve, second.solveSeconds);
+  if (!second.converged) {
+    rep.solve.converged = false;
+    rep.solve.message = "closed domain, uniform-source solve: " + second.message;
+    return;
+  }
+  uniformResponse_ = gaugeSolution_;  // warm start of the next step's second solve
+  // the pinned row's original equation: sum_c a_c p_c = b_pin - lambda w_pin, w_pin = 1
+  double ax1 = 0.0, ax2 = 0.0;
+  for (std::size_t q = 0; q < pinRowCols_.size(); ++q) {
+    ax1 += pinRowVals_[q] * solution_[pinRowCols_[q]];
+    ax2 += pinRowVals_[q] * gaugeSolution_[pinRowCols_[q]];
+  }
+  const double denominator = ax2 - 1.0;
+  const double lambda = denominator != 0.0 ? (ax1 - pinRhs_) / denominator : 0.0;
+  for (std::size_t k = 0; k < solution_.size(); ++k) solution_[k] -= lambda * gaugeSolution_[k];
+  (void)r;
+  rep.uniformSource = lambda;
+}
+
+void IsphStepper::shiftToGauge() {
+  const Index n = P_.size();
+  double shift = 0.0;
+  if (scene_.gauge.type == GaugeSpec::Type::Point) {
+    shift = scene_.gauge.pressure - solution_[row_[pinned_]];
+  } else {
+    double vp = 0.0, vs = 0.0;
+    for (Index i = 0; i < n; ++i)
+      if (P_.kind[i] == Kind::Fluid) {
+        vp += P_.V[i] * solution_[row_[i]];
+        vs += P_.V[i];
+      }
+    shift = scene_.gauge.pressure - vp / vs;
+  }
+  // constants are in the null space of every row of a closed system (particle and extra rows)
+  for (double& p : solution_) p += shift;
 }
 
 }  // namespace fipsph

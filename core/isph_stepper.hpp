@@ -37,12 +37,26 @@ namespace fipsph {
 
 // What one step did, for the diagnostics and the guard.
 struct StepReport {
+  // The particle a correction moved furthest this step, for finding where a run breaks.
+  struct Mover {
+    double displacementOverD = 0.0;  // its displacement / d [-]
+    GlobalId gid = -1;               // -1: the correction moved nothing
+    int phase = -1;
+    int samePhaseNeighbours = 0;     // fluid neighbours of its own phase in the support
+    int otherPhaseNeighbours = 0;
+  };
   std::int64_t step = 0;         // index of the step just taken (1-based)
   double time = 0.0;             // simulated time after the step [s]
   double dt = 0.0;               // the step just taken [s]
   SolveStats solve;
   std::int64_t surfaceParticles = 0;
   StabilisationResult stabilisation;
+  Mover stabilisationMax;        // DS / ADS / shift
+  Mover shiftingMax;             // Fickian shifting
+  double maxPressureAcceleration = 0.0;  // max |grad p| / rho over fluid [m/s^2]
+  int rejections = 0;            // retakes of this step (time.max_displacement)
+  std::int32_t gaugeRow = -1;    // closed domain: the pinned PPE row (-1: free surface)
+  double uniformSource = 0.0;    // closed domain: the uniform source correction lambda [1/s^2]
   bool neighbourRebuild = false;
   double maxSpeed = 0.0;         // max |u| over fluid after the step [m/s]
   bool finite = true;            // every fluid position and velocity finite
@@ -78,6 +92,15 @@ class IsphStepper {
   [[nodiscard]] const SupportList& pairs() const { return pairs_; }
   [[nodiscard]] const PressureSystem& lastSystem() const { return system_; }
 
+  // The acceleration of each fluid particle in the last step, by cause [m/s^2]: pressure
+  // (-grad p / rho), each effect by name, and the stabilisation and shifting velocity
+  // changes over dt. Written into the failing state of a run that breaks.
+  struct AccelerationPart {
+    std::string name;
+    std::vector<double> ax, ay;
+  };
+  [[nodiscard]] std::vector<AccelerationPart> accelerationSplit() const;
+
   // Rebuilds the geometry (pairs, n, roles) at the current positions, e.g. for the diagnostics
   // of the initial state, and a StepContext over it.
   void refreshGeometry();
@@ -85,9 +108,25 @@ class IsphStepper {
 
  private:
   void chooseNextDt();
+  // the stages of one step of length dt (advance), in order
+  StepReport advance(double dt);
+  void startOfStepPairs(double dt);
+  void predictor(double dt);
   void updateGeometry();  // step 4
+  void pressureSolve(const StepContext& ctx, StepReport& rep);
+  void corrector(const StepContext& ctx, double dt, StepReport& rep);
+  void stabilise(double dt, StepReport& rep);
   void reorderParticles();
   void assignWetting();  // phase and density of walls and dummies
+  std::int32_t applyGauge();
+  void compatibleSolve(StepReport& rep);
+  void shiftToGauge();
+  [[nodiscard]] StepReport::Mover describeMover(double displacement, Index i) const;
+  // step rejection (time.max_displacement)
+  void saveState();
+  void restoreState();
+  [[nodiscard]] double largestDisplacement() const;
+  static constexpr int kMaxRejections = 6;
 
   const Scene& scene_;
   Kernel kernel_;
@@ -118,6 +157,17 @@ class IsphStepper {
   std::int32_t particleRows_ = 0;
   std::vector<double> ax_, ay_, us_, vs_, xs_, ys_, gradX_, gradY_, wallShiftX_, wallShiftY_;
   std::vector<double> solution_;
+  std::vector<std::vector<double>> effectAx_, effectAy_;  // per effect, for the split
+  struct SavedState {
+    std::vector<double> x, y, u, v, p;
+  } saved_;
+  double maxPressureAcceleration_ = 0.0;
+  double lastDt_ = 0.0;  // of the last step [m/s^2]
+  Point gaugePoint_;  // closed domains [m]
+  Index pinned_ = -1;
+  std::vector<std::int32_t> pinRowCols_;
+  std::vector<double> pinRowVals_, uniformSource_, uniformResponse_, gaugeSolution_;
+  double pinRhs_ = 0.0;
   // reorder scratch
   std::vector<double> scratch_;
   std::vector<std::uint8_t> scratchBytes_;

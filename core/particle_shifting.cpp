@@ -7,7 +7,7 @@
 
 namespace fipsph {
 
-double ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& P,
+ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& P,
                                const SupportList& pairs, std::span<const std::uint8_t> surface) {
   const Index n = P.size();
   sx_.assign(n, 0.0);
@@ -15,7 +15,7 @@ double ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& 
   cu_.assign(n, 0.0);
   cv_.assign(n, 0.0);
   const double cap = prm.maxShift * prm.d;
-  double largest = 0.0;
+  Result res;
   for (Index i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     // grad C (over every neighbour, walls included: they keep fluid off the wall), the
@@ -60,7 +60,10 @@ double ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& 
       sx *= cap / len;
       sy *= cap / len;
     }
-    largest = std::max(largest, std::min(len, cap));
+    if (std::min(len, cap) > res.maxShift) {
+      res.maxShift = std::min(len, cap);
+      res.maxParticle = i;
+    }
     sx_[i] = sx;
     sy_[i] = sy;
     grad.forShift(sx, sy, cu_[i], cv_[i]);
@@ -72,7 +75,7 @@ double ParticleShifting::apply(const ShiftingParams& prm, double dt, Particles& 
     P.u[i] += cu_[i];
     P.v[i] += cv_[i];
   }
-  return largest / prm.d;
+  return res;
 }
 
 }  // namespace fipsph

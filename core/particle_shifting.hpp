@@ -27,9 +27,16 @@ struct ShiftingParams {
 
 class ParticleShifting {
  public:
-  // Returns the largest shift of the step / d.
-  double apply(const ShiftingParams& params, double dt, Particles& P, const SupportList& pairs,
+  struct Result {
+    double maxShift = 0.0;  // largest shift of the step [m]
+    Index maxParticle = -1; // that particle (-1: none moved)
+  };
+  Result apply(const ShiftingParams& params, double dt, Particles& P, const SupportList& pairs,
                std::span<const std::uint8_t> surface);
+
+  // The velocity re-interpolation the last apply gave particle i [m/s].
+  [[nodiscard]] double velocityChangeX(Index i) const { return i < static_cast<Index>(cu_.size()) ? cu_[i] : 0.0; }
+  [[nodiscard]] double velocityChangeY(Index i) const { return i < static_cast<Index>(cv_.size()) ? cv_[i] : 0.0; }
 
  private:
   std::vector<double> sx_, sy_, cu_, cv_;

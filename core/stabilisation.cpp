@@ -7,12 +7,15 @@
 
 namespace fipsph {
 
-StabilisationResult Stabilisation::apply(StabilisationType type, double dDS, double dt,
+StabilisationResult Stabilisation::apply(const StabilisationParams& params, double dt,
                                          Particles& P, const SupportList& pairs,
                                          std::span<const double> xs,
                                          std::span<const double> ys,
                                          std::span<const std::uint8_t> surface) {
   StabilisationResult res;
+  const StabilisationType type = params.type;
+  const double dDS = params.dDS;
+  const double maxGap = params.pairCap > 0.0 ? params.pairCap * dDS : std::numeric_limits<double>::infinity();
   double min2 = std::numeric_limits<double>::infinity();
   const Index n = P.size();
   const bool active = type != StabilisationType::None;
@@ -58,7 +61,8 @@ StabilisationResult Stabilisation::apply(StabilisationType type, double dDS, dou
       const double rPar = rx * ex + ry * ey;
       const double perp2 = std::max(0.0, rx * rx + ry * ry - rPar * rPar);
       if (perp2 >= dDS2) continue;
-      const double gap = std::sqrt(dDS2 - perp2) - rPar;  // how far along e to separate [m]
+      // how far along e to separate [m], bounded per pair and step
+      const double gap = std::min(std::sqrt(dDS2 - perp2) - rPar, maxGap);
       if (gap <= 0.0) continue;
       ++res.activations;
       const double mi = P.m[i];
@@ -75,8 +79,30 @@ StabilisationResult Stabilisation::apply(StabilisationType type, double dDS, dou
   }
   res.minPairDistance = std::sqrt(min2);
   if (!active || res.activations == 0) return res;
+  double max2 = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    const double s2 = du_[i] * du_[i] + dv_[i] * dv_[i];
+    if (s2 > max2) {
+      max2 = s2;
+      res.maxParticle = i;
+    }
+  }
+  res.maxDisplacement = dt * std::sqrt(max2);
   if (type == StabilisationType::Shift) {
     shift(dt, P, pairs, surface);
+    // the shift may have dropped an outward part: report what was applied
+    double maxShift2 = 0.0;
+    res.maxParticle = -1;
+    for (Index i = 0; i < n; ++i) {
+      if (P.kind[i] != Kind::Fluid) continue;
+      const double s2 = pendingX_[i] * pendingX_[i] + pendingY_[i] * pendingY_[i];
+      if (s2 > maxShift2) {
+        maxShift2 = s2;
+        res.maxParticle = i;
+      }
+    }
+    res.maxDisplacement = std::sqrt(maxShift2);
     return res;
   }
   const bool movePositions = type == StabilisationType::DS;

@@ -21,9 +21,21 @@
 
 namespace fipsph {
 
+struct StabilisationParams {
+  StabilisationType type = StabilisationType::DS;
+  double dDS = 0.0;      // d_DS [m]
+  // Bounded DS: the separation one pair may be given in one step, as a fraction of d_DS
+  // (0 = unbounded, the published DS). Unbounded, a close pair gets the velocity gap/dt; when
+  // gap > alpha_dt d that velocity makes the next dt smaller than this one, and the kick of
+  // the next step larger: a geometric runaway (docs/method.md section 9).
+  double pairCap = 0.0;
+};
+
 struct StabilisationResult {
   std::int64_t activations = 0;   // pairs corrected this step
   double minPairDistance = 0.0;   // smallest fluid-involving pair distance after the corrector [m]
+  double maxDisplacement = 0.0;   // largest displacement dt |du_i| the correction gave a particle [m]
+  Index maxParticle = -1;         // that particle (-1: none moved)
 };
 
 class Stabilisation {
@@ -32,9 +44,13 @@ class Stabilisation {
   // positions. Particles hold the corrected positions and velocities and are updated in place.
   // `surface` flags the free-surface particles (the shift drops the outward normal part
   // there: it has no partner beyond the surface and would push the surface outwards).
-  StabilisationResult apply(StabilisationType type, double dDS, double dt, Particles& P,
+  StabilisationResult apply(const StabilisationParams& params, double dt, Particles& P,
                             const SupportList& pairs, std::span<const double> xs,
                             std::span<const double> ys, std::span<const std::uint8_t> surface);
+
+  // The velocity change the last apply gave particle i [m/s] (0 where nothing acted).
+  [[nodiscard]] double velocityChangeX(Index i) const { return i < static_cast<Index>(du_.size()) ? du_[i] : 0.0; }
+  [[nodiscard]] double velocityChangeY(Index i) const { return i < static_cast<Index>(dv_.size()) ? dv_[i] : 0.0; }
 
  private:
   void shift(double dt, Particles& P, const SupportList& pairs, std::span<const std::uint8_t> surface);

@@ -26,6 +26,11 @@ struct PressureSystem {
   std::vector<double> guess;           // initial guess for iterative solvers (warm start)
   std::vector<double> coordX, coordY;  // position of each row's unknown [m] (MueLu uses them)
   bool symmetric = true;               // the assembler's claim; tests check it numerically
+  // Some row couples to an unknown whose row does not couple back (FIP flux-balance rows reach
+  // the real pressures of the other phase): a structurally non-symmetric matrix, on which
+  // MueLu's smoothed prolongator fails (docs/solvers.md); the solver then uses unsmoothed
+  // aggregation.
+  bool oneSidedCouplings = false;
   // Which unknown each row stands for. Whoever owns the system changes it when that mapping
   // changes (particles reordered, extra unknowns rebuilt); a solver may reuse a preconditioner
   // only for a system with the same layout as the one it was built from. Not reset by clear().
@@ -42,6 +47,7 @@ struct PressureSystem {
     coordX.clear();
     coordY.clear();
     symmetric = true;
+    oneSidedCouplings = false;
   }
   [[nodiscard]] std::int64_t nonZeros() const { return rowPtr.empty() ? 0 : rowPtr.back(); }
 };

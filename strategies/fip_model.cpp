@@ -28,12 +28,13 @@ std::string optionString(const ParamList& options, const std::string& key, const
 }  // namespace
 
 double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
-  // theta = phi_i / (phi_i + phi_j), kept away from 0 so that a particle sitting on the
-  // interface does not make its link infinite
+  // theta = phi_i / (phi_i + phi_j), kept inside [0.05, 0.95] so that a particle sitting on
+  // the interface makes neither half-pair link infinite; the clamp is symmetric, so
+  // theta_ki = 1 - theta_ik still holds
   constexpr double kMinFraction = 0.05;
   if (ctx.phi.empty()) return 0.5;
   const double t = ctx.phi[i] / (ctx.phi[i] + ctx.phi[j]);
-  return std::isfinite(t) ? std::clamp(t, kMinFraction, 1.0) : 0.5;
+  return std::isfinite(t) ? std::clamp(t, kMinFraction, 1.0 - kMinFraction) : 0.5;
 }
 
 FipModel::FipModel(const ParamList& options) {
@@ -44,13 +45,13 @@ FipModel::FipModel(const ParamList& options) {
           "interface.options.{}: unknown option of interface.model = fip; allowed: row, "
           "correction, interface_coefficient, stiffness",
           e.key));
-  const std::string row = optionString(options, "row", "H1a", {"H1a", "H1b", "H2"});
-  row_ = row == "H1a" ? Row::H1a : row == "H1b" ? Row::H1b : Row::H2;
+  const std::string row = optionString(options, "row", "flux_balance", {"flux_balance", "H1a", "H1b", "H2"});
+  row_ = row == "H1a" ? Row::H1a : row == "H1b" ? Row::H1b : row == "H2" ? Row::H2 : Row::FluxBalance;
   interfaceAware_ = optionString(options, "interface_coefficient", "harmonic",
                                  {"harmonic", "interface_aware"}) == "interface_aware";
   // H2's gradient continues i's own-phase field through the FIP, so it needs the moment of
   // the whole support
-  correction_ = optionString(options, "correction", row_ == Row::H2 ? "all" : "same_phase",
+  correction_ = optionString(options, "correction", interfaceNode() ? "all" : "same_phase",
                              {"same_phase", "all"}) == "all"
                     ? Correction::All
                     : Correction::SamePhase;
@@ -106,7 +107,7 @@ void FipModel::prepare(const StepContext& ctx) {
       const double r2 = pairs.dx[k] * pairs.dx[k] + pairs.dy[k] * pairs.dy[k];
       // H2: i_F holds the interface pressure, which lies the fraction theta of the way to k,
       // so the pair's link and gradient weight are 1/theta times the full-pair ones
-      const double s = row_ == Row::H2 ? 1.0 / interfaceFraction(ctx, i, j) : 1.0;
+      const double s = interfaceNode() ? 1.0 / interfaceFraction(ctx, i, j) : 1.0;
       lap += s * ctx.lattice.cK * P.V[j] * laplacianWeight(ctx.scheme.laplacian, ctx.kernel, r2, pairs.f[k]);
       gx += s * P.V[j] * pairs.f[k] * pairs.dx[k];
       gy += s * P.V[j] * pairs.f[k] * pairs.dy[k];
@@ -131,7 +132,8 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
   const auto cross = [&](Index i, std::int64_t k) { return !samePhase(P, i, pairs.j[k]); };
   const auto all = [](Index, std::int64_t) { return true; };
   const std::int32_t rows = ctx.particleRows + static_cast<std::int32_t>(fips_);
-  writer_.begin(system, rows, static_cast<std::int32_t>(fips_), laplacianKeepsSymmetry(ctx.scheme));
+  writer_.begin(system, rows, static_cast<std::int32_t>(fips_), laplacianKeepsSymmetry(ctx.scheme) && row_ != Row::FluxBalance);
+  system.oneSidedCouplings = row_ == Row::FluxBalance && fips_ > 0;
 
   // real rows: same-phase neighbours and the particle's own FIP
   for (Index i = 0; i < P.size(); ++i) {
@@ -141,7 +143,7 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
     // H2: a wall wetted by the other phase carries that phase's pressure, so its link is the
     // series mean across the interface like plain multiphase's interface-aware one
     const auto beta = [&](std::int64_t k) {
-      return row_ == Row::H2 ? seriesInverseDensity(P, ctx.phi, i, pairs.j[k]) : inverseDensity(P, i, pairs.j[k]);
+      return interfaceNode() ? seriesInverseDensity(P, ctx.phi, i, pairs.j[k]) : inverseDensity(P, i, pairs.j[k]);
     };
     // a wall row couples to every fluid directly (a wall is no phase, pair_coefficients.hpp);
     // in a fluid row the other-phase pairs are represented by the FIP and count in the moment
@@ -153,7 +155,10 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       const double a = a_[k - pairs.begin(i)];
       if (a != 0.0) addPressureLink(writer_, ctx, i, k, a, P.rho[i]);
     }
-    if (fipRow_[i] >= 0) writer_.link(fipRow_[i], aggLap_[i]);
+    if (fipRow_[i] >= 0) {
+      writer_.diagonal(aggLap_[i]);
+      writer_.entry(fipRow_[i], -aggLap_[i]);
+    }
     if (ctx.role[i] == PpeRole::Surface) {
       // the FIP term of the gradient is left out of the surface closure (docs/method.md)
       const double scale = writer_.currentDiagonal();
@@ -178,6 +183,10 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
   // FIP rows
   for (const Index i : fipParticle_) {
     writer_.startRow(fipRow_[i]);
+    if (row_ == Row::FluxBalance) {
+      writeFluxBalanceRow(ctx, i);
+      continue;
+    }
     if (isUnknown(ctx.role[i]))
       writer_.link(ctx.row[i], aggLap_[i]);
     else
@@ -203,6 +212,29 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
   writer_.end();
 }
 
+void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i) {
+  // sum_K k_ik [ (p_iF - p_i)/(theta rho_i) + (p_kF - p_k)/((1 - theta) rho_k) ]
+  //   + sum_K s_ik (p_iF - p_kF) = 0,   s_ik = k_ik / min(rho_i, rho_k)
+  const Particles& P = ctx.particles;
+  const SupportList& pairs = ctx.pairs;
+  double diag = 0.0;
+  for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+    const Index j = pairs.j[k];
+    if (samePhase(P, i, j)) continue;
+    const double kik = kernelCoefficient(ctx, k);
+    const double t = interfaceFraction(ctx, i, j);
+    const double ci = kik / (t * P.rho[i]);
+    const double ck = kik / ((1.0 - t) * P.rho[j]);
+    const double s = kik / std::min(P.rho[i], P.rho[j]);
+    diag += ci + s;
+    if (isUnknown(ctx.role[i])) writer_.entry(ctx.row[i], -ci);  // p_i = 0 on the free surface
+    if (isUnknown(ctx.role[j])) writer_.entry(ctx.row[j], -ck);
+    writer_.entry(fipRow_[j], ck - s);
+  }
+  writer_.diagonal(diag);
+  writer_.finishRow(P.p[i], P.x[i], P.y[i]);
+}
+
 void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> solution,
                                 std::span<double> gradX, std::span<double> gradY) {
   const Particles& P = ctx.particles;
@@ -214,7 +246,7 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
     gradY[i] = 0.0;
     if (P.kind[i] != Kind::Fluid) continue;
     const auto same = [&](Index a, std::int64_t k) { return samePhase(P, a, ctx.pairs.j[k]); };
-    if (row_ == Row::H2) {
+    if (interfaceNode()) {
       // a wall wetted by the other phase: the flux form of plain multiphase, interface-aware
       const auto weight = [&](std::int64_t k) {
         return P.rho[i] * seriesInverseDensity(P, ctx.phi, i, ctx.pairs.j[k]);

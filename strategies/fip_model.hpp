@@ -39,7 +39,7 @@ namespace fipsph {
 
 class FipModel final : public InterfaceModel {
  public:
-  enum class Row { H1a, H1b, H2 };
+  enum class Row { H1a, H1b, H2, FluxBalance };
   enum class Correction { SamePhase, All };
 
   // Reads interface.options (row, correction, interface_coefficient); throws
@@ -56,6 +56,8 @@ class FipModel final : public InterfaceModel {
   // Viscosity acts within a phase; the phases meet through the pressure only.
   [[nodiscard]] bool viscousCouplingAcrossPhases() const override { return false; }
   [[nodiscard]] ModelReport report() const override;
+  // FIPs are rebuilt every step
+  [[nodiscard]] bool renumberedExtraUnknowns() const override { return fips_ > 0; }
 
   [[nodiscard]] Row row() const { return row_; }
   // FIP row of particle i in the last system (-1: no FIP).
@@ -65,6 +67,10 @@ class FipModel final : public InterfaceModel {
   [[nodiscard]] static bool samePhase(const Particles& P, Index i, Index j) {
     return P.kind[j] != Kind::Fluid || P.kind[i] != Kind::Fluid || P.phase[i] == P.phase[j];
   }
+
+  // Rows H2 and flux_balance: i_F holds the interface pressure between i and K_i.
+  [[nodiscard]] bool interfaceNode() const { return row_ == Row::H2 || row_ == Row::FluxBalance; }
+  void writeFluxBalanceRow(const StepContext& ctx, Index i);
 
   // theta_ij: the part of the segment i -> j on i's side of the interface (row H2)
   [[nodiscard]] static double interfaceFraction(const StepContext& ctx, Index i, Index j);

@@ -59,6 +59,10 @@ class InterfaceModel {
   // Smoothed density <rho_i> = sum_j rho_j V_j W_ij as the treatment sees it [kg/m^3].
   virtual void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const = 0;
 
+  // Did the last assemblePressureSystem number its extra unknowns differently from the one
+  // before (so that a kept preconditioner no longer fits)?
+  [[nodiscard]] virtual bool renumberedExtraUnknowns() const { return false; }
+
   // May the viscosity effect sum over neighbours of another phase?
   [[nodiscard]] virtual bool viscousCouplingAcrossPhases() const { return true; }
 

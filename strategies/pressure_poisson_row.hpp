@@ -50,6 +50,7 @@ class PressureRowWriter {
     system.numRows = numRows;
     system.numExtraRows = extraRows;
     system.symmetric = symmetric;
+    system.oneSidedCouplings = false;
     system.rowPtr.resize(static_cast<std::size_t>(numRows) + 1);
     system.rowPtr[0] = 0;
     system.col.clear();
@@ -75,6 +76,8 @@ class PressureRowWriter {
     diag_ += a;
     entries_.push_back({c, -a});
   }
+  // v p_c: a raw off-diagonal entry (the diagonal is not touched).
+  void entry(std::int32_t c, double v) { entries_.push_back({c, v}); }
   // a p_i: coupling to a known zero pressure.
   void diagonal(double a) { diag_ += a; }
   void addRhs(double b) { rhs_ += b; }

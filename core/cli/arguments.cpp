@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cstdlib>
+
 namespace fipsph::cli {
 
 namespace {
@@ -14,13 +16,15 @@ Usage:
   fipsph run [SCENE] [--set KEY=VALUE ...] [--out DIR] [--quiet]
   fipsph validate SCENE [--set KEY=VALUE ...]
   fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+  fipsph growth SCENE [--iterations N] [--amplitude A] [--set KEY=VALUE ...] [--out DIR]
   fipsph --help | --version
-  fipsph run --help | fipsph validate --help | fipsph ablate --help
+  fipsph run --help | fipsph validate --help | fipsph ablate --help | fipsph growth --help
 
 Commands:
   run        run a scene file (without SCENE: the built-in dam break)
   validate   check a scene file without running it
   ablate     run one scene with several interface treatments, side by side
+  growth     growth factor of one step at rest and where its mode sits (power iteration)
 
 Exit codes: 0 success, 1 scene or setup error, 2 usage error, 3 the run broke.
 Scene files: docs/scene-reference.md.
@@ -81,6 +85,26 @@ Exit codes: 0 every treatment ran (completed or broke: broken runs are results h
 1 scene error or a treatment could not be set up, 2 usage error.
 )";
 
+const char* kGrowthUsage = R"(Usage: fipsph growth SCENE [--iterations N] [--amplitude A] [--set KEY=VALUE ...] [--out DIR]
+
+Measures whether the scene's rest state is stable under one step of the scheme: power
+iteration on the step map (perturb the rest state, take one step, subtract the step of the
+unperturbed state, rescale, repeat). Prints the growth factor per step and per simulated
+second (above 1: unstable) and where the dominant mode sits (peak particle, its phase and
+neighbours, the centroid); writes DIR/growth.csv (factor per iteration), DIR/mode.vtu (the
+mode's displacement and velocity per particle) and DIR/growth.md. The scene's initial velocity
+is replaced by rest; dt is the rest state's (the body-force cap).
+
+Options:
+  --iterations N    power iterations (default 30)
+  --amplitude A     perturbation of the velocity / sqrt(|f| d) (default 1e-6: linear)
+  --set KEY=VALUE   override a scene field (repeatable), as for `fipsph run`
+  --out DIR         output directory (default runs/<scene name>-growth)
+  --help, -h        this text
+
+Exit codes: 0 measured, 1 scene error, 2 usage error.
+)";
+
 // "--name=value" or "--name value": the value of option `name`, advancing `i`.
 bool optionValue(const std::vector<std::string>& args, std::size_t& i, const std::string& name,
                  const std::string& topic, std::string& value) {
@@ -104,6 +128,7 @@ std::string usage(const std::string& topic) {
   if (topic == "run") return kRunUsage;
   if (topic == "validate") return kValidateUsage;
   if (topic == "ablate") return kAblateUsage;
+  if (topic == "growth") return kGrowthUsage;
   return kProgramUsage;
 }
 
@@ -113,7 +138,7 @@ Arguments parseArguments(const std::vector<std::string>& args) {
   const std::string& first = args[0];
   if (first == "--help" || first == "-h" || first == "help") {
     out.command = Command::Help;
-    if (args.size() > 1 && (args[1] == "run" || args[1] == "validate" || args[1] == "ablate"))
+    if (args.size() > 1 && (args[1] == "run" || args[1] == "validate" || args[1] == "ablate" || args[1] == "growth"))
       out.helpTopic = args[1];
     return out;
   }
@@ -127,10 +152,12 @@ Arguments parseArguments(const std::vector<std::string>& args) {
     out.command = Command::Validate;
   } else if (first == "ablate") {
     out.command = Command::Ablate;
+  } else if (first == "growth") {
+    out.command = Command::Growth;
   } else if (!first.empty() && first[0] == '-') {
     throw UsageError(fmt::format("unknown option '{}'", first), "");
   } else {
-    throw UsageError(fmt::format("unknown command '{}' (commands: run, validate, ablate)", first), "");
+    throw UsageError(fmt::format("unknown command '{}' (commands: run, validate, ablate, growth)", first), "");
   }
   const std::string topic = first;
 
@@ -168,6 +195,18 @@ Arguments parseArguments(const std::vector<std::string>& args) {
         if (comma == std::string::npos) break;
         start = comma + 1;
       }
+    } else if (out.command == Command::Growth && optionValue(args, i, "--iterations", topic, value)) {
+      char* end = nullptr;
+      const long v = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || v < 1 || v > 100000)
+        throw UsageError(fmt::format("--iterations '{}': must be an integer in [1, 100000]", value), topic);
+      out.iterations = static_cast<int>(v);
+    } else if (out.command == Command::Growth && optionValue(args, i, "--amplitude", topic, value)) {
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !(v > 0.0) || !(v <= 1.0))
+        throw UsageError(fmt::format("--amplitude '{}': must be a number in (0, 1] (velocity / sqrt(|f| d))", value), topic);
+      out.amplitude = v;
     } else {
       throw UsageError(fmt::format("unknown option '{}' for '{}'", a, topic), topic);
     }
@@ -179,6 +218,8 @@ Arguments parseArguments(const std::vector<std::string>& args) {
   if (!positional.empty()) out.scenePath = positional.front();
   if (out.command == Command::Validate && out.scenePath.empty())
     throw UsageError("validate needs a scene file", topic);
+  if (out.command == Command::Growth && out.scenePath.empty())
+    throw UsageError("growth needs a scene file", topic);
   return out;
 }
 

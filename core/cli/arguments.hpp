@@ -7,7 +7,7 @@
 
 namespace fipsph::cli {
 
-enum class Command { Help, Version, Run, Validate, Ablate };
+enum class Command { Help, Version, Run, Validate, Ablate, Growth };
 
 struct Arguments {
   Command command = Command::Help;
@@ -17,6 +17,8 @@ struct Arguments {
   std::string outDir;                   // empty: runs/<scene name>
   bool quiet = false;
   std::vector<std::string> models;      // ablate --models a,b,c (empty: all three)
+  int iterations = 30;                  // growth --iterations N
+  double amplitude = 1e-6;              // growth --amplitude A
 };
 
 // A usage error: the message says what was wrong; exit code 2.

@@ -14,6 +14,7 @@
 #include "core/cli/arguments.hpp"
 #include "core/run.hpp"
 #include "core/run/ablation.hpp"
+#include "core/run/growth.hpp"
 #include "core/scene/builtin_scenes.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "solvers/pressure_solver.hpp"
@@ -150,6 +151,27 @@ int ablate(const cli::Arguments& args, const std::vector<std::string>& commandLi
   return allRan ? kOk : kSceneError;
 }
 
+int growth(const cli::Arguments& args) {
+  Scene scene;
+  try {
+    scene = loadRequestedScene(args);
+  } catch (const SceneError& e) {
+    return sceneError(e, args.scenePath);
+  }
+  GrowthOptions options;
+  options.iterations = args.iterations;
+  options.amplitude = args.amplitude;
+  options.outDir = args.outDir.empty() ? (std::filesystem::path("runs") / (scene.name + "-growth")).string()
+                                       : args.outDir;
+  try {
+    const GrowthResult r = measureGrowth(scene, options);
+    fmt::print("{}output: {}\n", formatGrowth(scene, r), options.outDir);
+  } catch (const std::exception& e) {
+    return runtimeError(e);
+  }
+  return kOk;
+}
+
 int version() {
   fmt::print("fipsph {} (git {})\n", FIPSPH_VERSION, FIPSPH_GIT_REVISION);
   try {
@@ -173,9 +195,10 @@ int main(int argc, char** argv) {
     }
     const std::string topic = parsed.command == cli::Command::Validate ? "validate"
                               : parsed.command == cli::Command::Ablate ? "ablate"
+                              : parsed.command == cli::Command::Growth ? "growth"
                                                                        : "run";
     if ((parsed.command == cli::Command::Run || parsed.command == cli::Command::Validate ||
-         parsed.command == cli::Command::Ablate) &&
+         parsed.command == cli::Command::Ablate || parsed.command == cli::Command::Growth) &&
         !parsed.scenePath.empty()) {
       std::error_code ec;
       if (!std::filesystem::exists(parsed.scenePath, ec))
@@ -193,6 +216,8 @@ int main(int argc, char** argv) {
         return validate(parsed);
       case cli::Command::Ablate:
         return ablate(parsed, commandLine);
+      case cli::Command::Growth:
+        return growth(parsed);
     }
   } catch (const std::exception& e) {
     return runtimeError(e);

@@ -30,6 +30,8 @@ HydrostaticReference::HydrostaticReference(const Scene& scene, const IsphStepper
   }
   yBottom_ -= 0.5 * scene.d;  // the wall face
   layered_ = scene.fluids.size() > 1;
+  for (const WallSpec& w : scene.walls)
+    closed_ = closed_ || (w.top && w.bottom && w.left && w.right);
   for (std::size_t f = 1; f < scene.fluids.size(); ++f)
     if (scene.fluids[f].density > scene.fluids[heavy_].density) heavy_ = static_cast<std::uint8_t>(f);
   xmin_ = xmin - 0.5 * scene.d;
@@ -88,10 +90,20 @@ std::vector<std::string> HydrostaticReference::columns() const {
 void HydrostaticReference::sample(const IsphStepper& stepper, std::vector<double>& values) {
   const Particles& P = stepper.particles();
   double num = 0.0, den = 0.0, umax2 = 0.0, disp2 = 0.0;
+  double offset = 0.0;  // closed: the best constant, mean(p - p_exact)
+  if (closed_) {
+    std::int64_t count = 0;
+    for (Index i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::Fluid) {
+        offset += P.p[i] - pressure(P.y[i]);
+        ++count;
+      }
+    offset /= static_cast<double>(std::max<std::int64_t>(count, 1));
+  }
   for (Index i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     const double pe = pressure(P.y[i]);
-    num += (P.p[i] - pe) * (P.p[i] - pe);
+    num += (P.p[i] - offset - pe) * (P.p[i] - offset - pe);
     den += pe * pe;
     umax2 = std::max(umax2, P.u[i] * P.u[i] + P.v[i] * P.v[i]);
     const auto g = static_cast<std::size_t>(P.gid[i]);

@@ -6,6 +6,9 @@
 // With two fluids it also measures how flat the interface stays: the height of the heavy
 // fluid's top particle in each column of width d, and the spread (max - min) over columns. The layering
 // rho(y) is read from the scene's fluid regions along the column's centre line.
+// In a closed tank (a wall on every side, no free surface) the PPE fixes the pressure only up
+// to the constant the scene's gauge chooses; the error is then measured up to the best
+// constant, p - p_exact - mean(p - p_exact), against the same hydrostatic variation.
 #pragma once
 
 #include "core/references/reference.hpp"
@@ -33,6 +36,7 @@ class HydrostaticReference final : public Reference {
   double lastL2_ = 0.0, maxL2_ = 0.0, maxSpeedRatio_ = 0.0, maxDisplacement_ = 0.0;
   // two fluids: the interface height per column of width d, min and max over the columns
   bool layered_ = false;
+  bool closed_ = false;  // no free surface: compare up to a constant
   std::uint8_t heavy_ = 0;
   double xmin_ = 0.0, d_ = 0.0;
   std::vector<double> columnTop_;  // top of the heavy fluid per column [m], reused

@@ -87,6 +87,25 @@ class FrameWriter {
   int frame_ = 0;
 };
 
+// A PressureSystem as a Matrix Market coordinate file, and its right-hand side, initial guess
+// and row coordinates as text columns (for solver studies on the exact failing system).
+void writeMatrixMarket(const std::string& matrixFile, const std::string& rhsFile, const PressureSystem& A) {
+  std::FILE* f = std::fopen(matrixFile.c_str(), "w");
+  if (!f) return;
+  std::fprintf(f, "%%%%MatrixMarket matrix coordinate real general\n%% fipsph PPE, %d rows (%d extra)\n%d %d %lld\n",
+               A.numRows, A.numExtraRows, A.numRows, A.numRows, static_cast<long long>(A.nonZeros()));
+  for (std::int32_t r = 0; r < A.numRows; ++r)
+    for (std::int64_t q = A.rowPtr[r]; q < A.rowPtr[r + 1]; ++q)
+      std::fprintf(f, "%d %d %.17g\n", r + 1, A.col[q] + 1, A.val[q]);
+  std::fclose(f);
+  f = std::fopen(rhsFile.c_str(), "w");
+  if (!f) return;
+  std::fprintf(f, "# rhs guess x y\n");
+  for (std::int32_t r = 0; r < A.numRows; ++r)
+    std::fprintf(f, "%.17g %.17g %.17g %.17g\n", A.rhs[r], A.guess[r], A.coordX[r], A.coordY[r]);
+  std::fclose(f);
+}
+
 // One state as a VTU file outside the series (the last good and the failing state of a run
 // that broke): the fields a post-mortem needs.
 void writeState(const std::string& file, const Particles& P, double time) {
@@ -94,6 +113,19 @@ void writeState(const std::string& file, const Particles& P, double time) {
   addParticleFields(vtu, P);
   vtu.setTime(time);
   vtu.write(file);
+}
+
+// The state of a run that broke, with what a post-mortem needs: the acceleration of every
+// particle in the failing step by cause, and the PPE of that step (Matrix Market) when the
+// solve is what failed.
+void writeFailingState(const io::OutputDirectory& out, const IsphStepper& s, bool ppeFailed) {
+  io::VtuWriter vtu;
+  addParticleFields(vtu, s.particles());
+  const auto parts = s.accelerationSplit();
+  for (const auto& a : parts) vtu.addVector(a.name, a.ax, a.ay);
+  vtu.setTime(s.time());
+  vtu.write(out.path("failing.vtu"));
+  if (ppeFailed) writeMatrixMarket(out.path("failing_ppe.mtx"), out.path("failing_ppe_rhs.txt"), s.lastSystem());
 }
 
 // Everything a run builds before its first step; checkSceneSetup builds the same and stops.
@@ -170,7 +202,15 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
                                    "ppe_setup_seconds", "ppe_solve_seconds", "ppe_converged",
                                    "stabilisation_activations", "min_pair_distance_over_d",
                                    "extra_unknowns", "scattered_particles", "mixed_particles",
-                                   "density_mismatch_max"};
+                                   "density_mismatch_max",
+                                   // where a break starts: the particle the stabilisation (and
+                                   // the shifting) moved furthest, its phase and neighbours
+                                   "stabilisation_max_over_d", "stabilisation_max_gid",
+                                   "stabilisation_max_phase", "stabilisation_max_same_phase_neighbours",
+                                   "stabilisation_max_other_phase_neighbours",
+                                   "shifting_max_over_d", "shifting_max_gid", "shifting_max_phase",
+                                   "shifting_max_same_phase_neighbours",
+                                   "max_pressure_acceleration", "step_rejections"};
   // scattered particles of each fluid, when there are several
   const int phaseColumns = scene.fluids.size() > 1
                                ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
@@ -206,6 +246,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
   std::int64_t lastProgressStep = 0;
 
   std::string breakReason;
+  bool lastSolveConverged = true;
   // the state after the last step that passed the guard, written if the next one breaks
   // (copy assignment reuses the buffers: no allocation after the first step)
   Particles lastGood = stepper.particles();
@@ -241,6 +282,11 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
             mismatch = std::max(mismatch, std::abs(rhoAvg[i] / (P.rho[i] * stepper.numberDensity()[i]) - 1.0));
       }
       csv.add(mismatch);
+      for (const StepReport::Mover* m : {&rep.stabilisationMax, &rep.shiftingMax}) {
+        csv.add(m->displacementOverD).add(m->gid).add(m->phase).add(m->samePhaseNeighbours);
+        if (m == &rep.stabilisationMax) csv.add(m->otherPhaseNeighbours);
+      }
+      csv.add(rep.maxPressureAcceleration).add(rep.rejections);
       for (int f = 0; f < phaseColumns; ++f) csv.add(diag.scatteredByPhase[f]);
       if (probe) csv.add(probe->sample(stepper));
       for (double v : refValues) csv.add(v);
@@ -255,6 +301,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
     scatteredMax = std::max(scatteredMax, diag.scattered);
     mixedMax = std::max(mixedMax, diag.mixed);
     mixedFinal = diag.mixed;
+    lastSolveConverged = rep.solve.converged;
     breakReason = guard.check(stepper, rep, diag);
     if (!breakReason.empty()) break;
     {
@@ -291,7 +338,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
     auto t = stepper.timer().scope(Stage::Output);
     frames.write(stepper);
     writeState(out.path("last_good.vtu"), lastGood, lastGoodTime);
-    writeState(out.path("failing.vtu"), stepper.particles(), stepper.time());
+    writeFailingState(out, stepper, !lastSolveConverged);
   }
   csv.close();
 

@@ -114,6 +114,7 @@ struct SchemeSpec {
                                          // gamma (n* - n0)/(n0 dt^2) (Asai et al. 2012); 0 = off [-]
   StabilisationType stabilisation = StabilisationType::DS;
   double stabilisationDistance = 0.9;    // d_DS / d [-]; default d (1 - alpha_dt)
+  double stabilisationCap = 0.0;         // bounded DS: max separation per pair and step / d_DS; 0 = unbounded [-]
   bool shifting = false;                 // Fickian particle shifting (core/particle_shifting.hpp)
   double shiftingCoefficient = 2.0;      // A in dr = -A h |u| dt grad C [-]
   double shiftingMax = 0.1;              // cap on the shift per step / d [-]
@@ -140,6 +141,21 @@ struct TimeSpec {
   double dtMax = std::numeric_limits<double>::infinity();  // [s]
   double dtMin = 1e-9;       // a step below this is a dt collapse and stops the run [s]
   std::int64_t maxSteps = std::numeric_limits<std::int64_t>::max();
+  // dt <= c sqrt(h / max|a_p|), a_p = -(1/rho) grad p of the last step; 0 = off [-]
+  double pressureAccelerationLimit = 0.0;
+  // A step whose largest particle displacement exceeds this times d is rejected and retaken
+  // with a smaller dt; 0 = off [-]
+  double maxStepDisplacement = 0.0;
+};
+
+// Closed domains (no free surface): the PPE fixes pressure only up to a constant; the gauge
+// fixes it. `point`: the fluid particle nearest to `point` has `pressure`; `mean`: the
+// volume-weighted mean fluid pressure is `pressure`.
+struct GaugeSpec {
+  enum class Type { Point, Mean };
+  Type type = Type::Point;
+  std::optional<Point> point;  // [m]; default: the top centre of the fluid's bounding box
+  double pressure = 0.0;       // [Pa]
 };
 
 struct OutputSpec {
@@ -183,6 +199,7 @@ struct Scene {
   InterfaceSpec interface;
   SolverSpec solver;
   TimeSpec time;
+  GaugeSpec gauge;
   OutputSpec output;
   ReferenceSpec reference;
   GuardSpec guard;

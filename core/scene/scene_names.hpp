@@ -47,6 +47,11 @@ inline const NameTable<SchemeSpec::ZeroLevel>& zeroLevelNames() {
       {"centre", SchemeSpec::ZeroLevel::Centre}, {"half_spacing", SchemeSpec::ZeroLevel::HalfSpacing}};
   return t;
 }
+inline const NameTable<GaugeSpec::Type>& gaugeNames() {
+  static const NameTable<GaugeSpec::Type> t = {{"point", GaugeSpec::Type::Point},
+                                               {"mean", GaugeSpec::Type::Mean}};
+  return t;
+}
 inline const NameTable<bool>& shiftingNames() {
   static const NameTable<bool> t = {{"none", false}, {"fickian", true}};
   return t;

@@ -286,6 +286,7 @@ void parseScheme(MapNode& root, Scene& scene, SceneMarks& marks) {
   m.real("density_invariance", s.densityInvariance, interval(0.0, false, 1.0, false, "-"));
   m.choice("stabilisation", s.stabilisation, stabilisationNames());
   m.real("stabilisation_distance", s.stabilisationDistance, interval(0.0, true, 1.0, false, "d"));
+  m.real("stabilisation_cap", s.stabilisationCap, interval(0.0, false, 1.0, false, "d_DS"));
   m.choice("shifting", s.shifting, shiftingNames());
   m.real("shifting_coefficient", s.shiftingCoefficient, interval(0.0, true, 100.0, false, "-"));
   m.real("shifting_max", s.shiftingMax, interval(0.0, true, 0.5, false, "d"));
@@ -387,6 +388,21 @@ void parseTime(MapNode& root, Scene& scene) {
   steps.lo = 1;
   steps.allowInfinity = true;
   m.integer("max_steps", t.maxSteps, steps);
+  m.real("pressure_acceleration", t.pressureAccelerationLimit, interval(0.0, false, 10.0, false, "-"));
+  m.real("max_displacement", t.maxStepDisplacement, interval(0.0, false, 10.0, false, "d"));
+  m.finish();
+}
+
+void parseGauge(MapNode& root, Scene& scene) {
+  if (!root.present("gauge")) return;
+  MapNode m(root.log(), root.get("gauge"), "gauge", root.markOf("gauge"));
+  if (!m.ok()) return;
+  m.choice("type", scene.gauge.type, gaugeNames());
+  if (m.present("point")) {
+    Point p;
+    if (m.point("point", p, "m")) scene.gauge.point = p;
+  }
+  m.real("pressure", scene.gauge.pressure, anyFinite("Pa"));
   m.finish();
 }
 
@@ -483,6 +499,7 @@ Scene parseScene(const YAML::Node& rootNode, IssueLog& log) {
   parseInterface(root, scene);
   parseSolver(root, scene);
   parseTime(root, scene);
+  parseGauge(root, scene);
   parseOutput(root, scene);
   parseReference(root, scene, marks);
   parseGuard(root, scene);

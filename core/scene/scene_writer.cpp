@@ -182,6 +182,7 @@ std::string toYaml(const Scene& s) {
   line(fmt::format("  density_invariance: {}  # gamma of gamma (n* - n0)/(n0 dt^2); 0 = off [-]", real(sc.densityInvariance)));
   line(fmt::format("  stabilisation: {}", nameOf(stabilisationNames(), sc.stabilisation)));
   line(fmt::format("  stabilisation_distance: {}  # d_DS / d [-]", real(sc.stabilisationDistance)));
+  line(fmt::format("  stabilisation_cap: {}  # max separation per pair and step / d_DS; 0 = unbounded [-]", real(sc.stabilisationCap)));
   line(fmt::format("  shifting: {}", nameOf(shiftingNames(), sc.shifting)));
   line(fmt::format("  shifting_coefficient: {}  # A in dr = -A h |u| dt grad C [-]", real(sc.shiftingCoefficient)));
   line(fmt::format("  shifting_max: {}  # cap per step / d [-]", real(sc.shiftingMax)));
@@ -220,6 +221,13 @@ std::string toYaml(const Scene& s) {
   line(fmt::format("  dt_max: {}  # [s]", real(s.time.dtMax)));
   line(fmt::format("  dt_min: {}  # [s]", real(s.time.dtMin)));
   line(fmt::format("  max_steps: {}", count(s.time.maxSteps)));
+  line(fmt::format("  pressure_acceleration: {}  # dt <= c sqrt(h / max|a_p|); 0 = off [-]", real(s.time.pressureAccelerationLimit)));
+  line(fmt::format("  max_displacement: {}  # reject a step moving a particle further / d; 0 = off [-]", real(s.time.maxStepDisplacement)));
+
+  line("gauge:  # closed domains only: fixes the pressure constant");
+  line(fmt::format("  type: {}", nameOf(gaugeNames(), s.gauge.type)));
+  if (s.gauge.point) line(fmt::format("  point: {}  # [m]", point(*s.gauge.point)));
+  line(fmt::format("  pressure: {}  # [Pa]", real(s.gauge.pressure)));
 
   line("output:");
   line(fmt::format("  every: {}  # simulated time between frames [s]; 0 = first and last", real(s.output.every)));

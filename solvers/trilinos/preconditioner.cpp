@@ -79,6 +79,8 @@ Preconditioner::Preconditioner(const std::string& name, const ParamList& userPar
     params_.set("fact: iluk level-of-fill", 0);
   } else if (name == "muelu") {
     params_ = mueluDefaults();
+    for (const char* key : {"multigrid algorithm", "sa: damping factor", "smoother: type"})
+      userChoseMultigrid_ = userChoseMultigrid_ || userParams.find(key) != nullptr;
     // The default Chebyshev parameters make no sense for another smoother or coarse solver
     // (Ifpack2 would reject them): a user who changes the type starts from an empty sublist.
     for (const auto& [type, sublist] : {std::pair{"smoother: type", "smoother: params"},
@@ -116,6 +118,16 @@ void Preconditioner::build(const Teuchos::RCP<CrsMatrix>& A, const PressureSyste
       op_ = prec;
     } else {
       Teuchos::ParameterList p = params_;  // MueLu writes into its list (user data, defaults)
+      if (system.oneSidedCouplings && !userChoseMultigrid_) {
+        // Structurally non-symmetric (FIP flux-balance rows): smoothing the prolongator with
+        // D^-1 A fails there (BiCGStab 2,000 iterations without convergence on the drop at
+        // t = 1.3 s); the tentative prolongator with a symmetric Gauss-Seidel smoother
+        // converges in 13 (docs/solvers.md).
+        p.set("sa: damping factor", 0.0);
+        p.set("smoother: type", std::string("RELAXATION"));
+        p.remove("smoother: params");
+        p.sublist("smoother: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
+      }
       const auto n = static_cast<std::size_t>(system.numRows);
       if (system.coordX.size() == n && system.coordY.size() == n) {
         if (coords_.is_null() || !coords_->getMap()->isSameAs(*A->getRowMap()))

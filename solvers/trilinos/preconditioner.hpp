@@ -45,6 +45,7 @@ class Preconditioner {
   Teuchos::RCP<Operator> op_;
   Teuchos::RCP<CoordMultiVector> coords_;
   bool mueluRefresh_ = false;
+  bool userChoseMultigrid_ = false;  // the scene set the MueLu algorithm or smoother itself
 };
 
 }  // namespace fipsph::tpetra

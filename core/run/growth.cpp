@@ -1,0 +1,182 @@
+#include "core/run/growth.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "core/io/vtu_writer.hpp"
+#include "core/isph_stepper.hpp"
+#include "core/particle_generation.hpp"
+#include "core/scene/scene_names.hpp"
+#include "strategies/registry.hpp"
+
+namespace fipsph {
+
+namespace {
+
+// One step from `start`; returns the particles after it and the step length.
+Particles stepFrom(const Scene& scene, const Particles& start, double& dt) {
+  IsphStepper stepper(scene, start, makeInterfaceModel(scene), makePressureSolver(scene.solver));
+  dt = stepper.nextDt();
+  const StepReport rep = stepper.step();
+  if (!rep.finite || !rep.solve.converged)
+    throw std::runtime_error(fmt::format("growth: the step from the perturbed state failed ({})",
+                                         rep.solve.converged ? "non-finite state" : rep.solve.message));
+  return stepper.particles();
+}
+
+}  // namespace
+
+GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
+  Scene scene = sceneIn;
+  double f = 0.0;  // body force scale [m/s^2]
+  if (scene.effects.gravity) f = std::hypot(scene.effects.gravity->g.x, scene.effects.gravity->g.y);
+  if (scene.effects.centralForce) f = std::max(f, scene.effects.centralForce->omega * scene.effects.centralForce->omega);
+  if (!(f > 0.0))
+    throw std::invalid_argument("growth: the scene has no body force (effects.gravity or central_force): no rest state to perturb");
+  // The map is taken with the step the rest state takes (the body-force cap); fixing dt keeps
+  // the perturbed and the unperturbed step the same length.
+  const Kernel kernel(scene.scheme.kernel, scene.scheme.hOverD * scene.d);
+  Particles rest = generateParticles(scene, kernel.supportRadius());
+  makeInterfaceModel(scene)->selectParticles(scene, rest);
+  for (Index i = 0; i < rest.size(); ++i) rest.u[i] = rest.v[i] = 0.0;
+  scene.initialVelocity = {};
+  GrowthResult res;
+  Particles base = stepFrom(scene, rest, res.dt);
+  scene.time.dtMax = res.dt;
+  scene.time.courant = 0.5;  // so that the perturbation never sets dt below the cap
+  base = stepFrom(scene, rest, res.dt);
+
+  const double uScale = opt.amplitude * std::sqrt(f * scene.d);  // [m/s]
+  const double xScale = uScale * res.dt;                          // [m], for the mode's location
+  std::mt19937 rng(opt.seed);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  const Index n = rest.size();
+  std::vector<double> dx(n, 0.0), dy(n, 0.0), du(n, 0.0), dv(n, 0.0);
+  for (Index i = 0; i < n; ++i)
+    if (rest.kind[i] == Kind::Fluid) {
+      du[i] = uScale * uni(rng);
+      dv[i] = uScale * uni(rng);
+    }
+  // |delta|^2 = sum m |du|^2: the kinetic energy of the perturbation. Positions are carried
+  // but not measured: a displacement that no force restores (a rearrangement that keeps n)
+  // is neutral, and measured it would make a stable scheme read 1 + 1/k after k iterations.
+  const auto norm = [&] {
+    double s = 0.0;
+    for (Index i = 0; i < n; ++i) s += rest.m[i] * (du[i] * du[i] + dv[i] * dv[i]);
+    return std::sqrt(s);
+  };
+  double size = norm();
+  const double target = size;
+  std::ofstream csv;
+  if (!opt.outDir.empty()) {
+    std::filesystem::create_directories(opt.outDir);
+    csv.open(std::filesystem::path(opt.outDir) / "growth.csv");
+    csv << "iteration,factor,per_second\n";
+  }
+  for (int it = 0; it < opt.iterations; ++it) {
+    Particles start = rest;
+    for (Index i = 0; i < n; ++i) {
+      start.x[i] += dx[i];
+      start.y[i] += dy[i];
+      start.u[i] += du[i];
+      start.v[i] += dv[i];
+    }
+    double dt = 0.0;
+    const Particles after = stepFrom(scene, start, dt);
+    for (Index i = 0; i < n; ++i) {
+      if (rest.kind[i] != Kind::Fluid) continue;
+      dx[i] = after.x[i] - base.x[i];
+      dy[i] = after.y[i] - base.y[i];
+      du[i] = after.u[i] - base.u[i];
+      dv[i] = after.v[i] - base.v[i];
+    }
+    const double grown = norm();
+    const double factor = grown / size;
+    res.factors.push_back(factor);
+    if (csv) csv << fmt::format("{},{:.10g},{:.10g}\n", it + 1, factor, std::pow(factor, 1.0 / res.dt));
+    if (!(grown > 0.0) || !std::isfinite(grown)) break;
+    for (Index i = 0; i < n; ++i) {  // rescale to the starting amplitude
+      dx[i] *= target / grown;
+      dy[i] *= target / grown;
+      du[i] *= target / grown;
+      dv[i] *= target / grown;
+    }
+    size = target;
+  }
+  res.factor = res.factors.empty() ? 0.0 : res.factors.back();
+  res.perSecond = std::pow(res.factor, 1.0 / res.dt);
+
+  // where the mode sits
+  double best = -1.0, wsum = 0.0, cx = 0.0, cy = 0.0, vel = 0.0;
+  Index peak = -1;
+  std::vector<double> amp(n, 0.0);
+  for (Index i = 0; i < n; ++i) {
+    if (rest.kind[i] != Kind::Fluid) continue;
+    const double pos = (dx[i] * dx[i] + dy[i] * dy[i]) / (xScale * xScale);
+    const double v = (du[i] * du[i] + dv[i] * dv[i]) / (uScale * uScale);
+    amp[i] = std::sqrt(pos + v);
+    vel += v;
+    wsum += pos + v;
+    cx += (pos + v) * rest.x[i];
+    cy += (pos + v) * rest.y[i];
+    if (pos + v > best) {
+      best = pos + v;
+      peak = i;
+    }
+  }
+  if (wsum > 0.0) {
+    res.centroidX = cx / wsum;
+    res.centroidY = cy / wsum;
+    res.velocityShare = vel / wsum;
+  }
+  if (peak >= 0) {
+    res.peakX = rest.x[peak];
+    res.peakY = rest.y[peak];
+    res.peakPhase = rest.phase[peak];
+    const double r2 = kernel.supportRadius() * kernel.supportRadius();
+    for (Index j = 0; j < n; ++j) {
+      if (j == peak) continue;
+      const double ex = rest.x[j] - rest.x[peak], ey = rest.y[j] - rest.y[peak];
+      if (ex * ex + ey * ey >= r2) continue;
+      if (rest.kind[j] != Kind::Fluid) ++res.peakWallNeighbours;
+      else if (rest.phase[j] == rest.phase[peak]) ++res.peakSamePhaseNeighbours;
+      else ++res.peakOtherPhaseNeighbours;
+    }
+  }
+  if (!opt.outDir.empty()) {
+    io::VtuWriter vtu;
+    vtu.setPoints(rest.x, rest.y);
+    vtu.addVector("mode_displacement", dx, dy);
+    vtu.addVector("mode_velocity", du, dv);
+    vtu.addScalar("mode_amplitude", std::span<const double>(amp));
+    vtu.addScalar("phase", std::span<const std::uint8_t>(rest.phase));
+    vtu.addScalar("kind", rest.kind);
+    vtu.write((std::filesystem::path(opt.outDir) / "mode.vtu").string());
+    std::ofstream md(std::filesystem::path(opt.outDir) / "growth.md");
+    md << formatGrowth(scene, res);
+  }
+  return res;
+}
+
+std::string formatGrowth(const Scene& scene, const GrowthResult& r) {
+  std::string s = fmt::format(
+      "growth of the step map at rest, scene '{}', interface {}, {} iterations, dt = {:.4g} s\n"
+      "  factor per step {:.6f} ({:.4g} per simulated second): the rest state is {}\n"
+      "  mode: peak at ({:.4g}, {:.4g}) m, phase {}, neighbours {} same-phase / {} other-phase / {} wall;\n"
+      "        centroid ({:.4g}, {:.4g}) m; {:.0f} % of it in the velocities\n",
+      scene.name, scene.interface.model, r.factors.size(), r.dt, r.factor, r.perSecond,
+      r.factor > 1.0 + 1e-6 ? "UNSTABLE" : "stable", r.peakX, r.peakY, r.peakPhase,
+      r.peakSamePhaseNeighbours, r.peakOtherPhaseNeighbours, r.peakWallNeighbours, r.centroidX,
+      r.centroidY, 100.0 * r.velocityShare);
+  s += "  factors:";
+  for (std::size_t k = 0; k < r.factors.size(); ++k) s += fmt::format("{}{:.5f}", k % 10 ? " " : "\n    ", r.factors[k]);
+  s += "\n";
+  return s;
+}
+
+}  // namespace fipsph
