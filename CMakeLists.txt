@@ -17,6 +17,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Trilinos REQUIRED COMPONENTS Teuchos Tpetra Belos Ifpack2 MueLu)
 find_package(Catch2 2 REQUIRED)
+# muParser (libmuparser-dev) ships a pkg-config file but no CMake config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 # Warnings apply to the project's own code only; Trilinos headers are included as SYSTEM.
 set(FIPSPH_WARNINGS -Wall -Wextra)

@@ -1,8 +1,9 @@
-# Scene parsing and validation (yaml-cpp): its own library so that it builds and tests alone.
+# Scene parsing and validation (yaml-cpp; muParser for expressions, behind
+# core/scene/expression.hpp): its own library so that it builds and tests alone.
 file(GLOB FIPSPH_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
 add_library(fipsph_scene STATIC ${FIPSPH_SCENE_SOURCES})
 target_include_directories(fipsph_scene PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(fipsph_scene PUBLIC fmt::fmt yaml-cpp)
+target_link_libraries(fipsph_scene PUBLIC fmt::fmt yaml-cpp PRIVATE PkgConfig::MUPARSER)
 target_compile_options(fipsph_scene PRIVATE ${FIPSPH_WARNINGS})
 
 # Output: VTU/PVD frames, CSV diagnostics, run manifest, staged output directories.
