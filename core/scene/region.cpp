@@ -2,7 +2,9 @@
 //
 // Rectangles are half-open (min <= x < max) and circles open (|x - c| < r), so that regions
 // sharing an edge (water below y = 0.5, air above it; an annulus cut from a disc) tile the
-// lattice exactly: no lattice point is in both and none is lost between them.
+// lattice exactly: no lattice point is in both and none is lost between them. An expression
+// region is cut to its bounds the same half-open way, so `{expression: "1", bounds: B}` is the
+// rectangle B.
 #include <algorithm>
 
 #include "core/scene/scene.hpp"
@@ -25,6 +27,10 @@ bool Region::contains(double x, double y) const {
       if (parts.empty() || !parts.front().contains(x, y)) return false;
       return std::none_of(parts.begin() + 1, parts.end(),
                           [&](const Region& r) { return r.contains(x, y); });
+    case Shape::Expression:
+      // Evaluated only inside the bounds; the scene checks evaluate it at every lattice point
+      // there, so a NaN is a scene error before it can surprise particle generation.
+      return x >= min.x && x < max.x && y >= min.y && y < max.y && expression.finite(x, y) != 0.0;
   }
   return false;
 }
@@ -32,6 +38,7 @@ bool Region::contains(double x, double y) const {
 void Region::bounds(Point& lo, Point& hi) const {
   switch (shape) {
     case Shape::Rectangle:
+    case Shape::Expression:
       lo = min;
       hi = max;
       return;

@@ -11,7 +11,7 @@ constexpr int kMaxRegionDepth = 32;
 
 bool parseRegionList(IssueLog& log, const YAML::Node& node, const std::string& path,
                      const YAML::Mark& where, std::vector<Region>& parts, std::size_t minParts,
-                     const char* meaning, int depth) {
+                     const char* meaning, ExpressionMarks& expressions, int depth) {
   if (!node.IsSequence() || node.size() < minParts) {
     log.add(markOr(node, where), path, displayValue(node),
             fmt::format("must be a list of at least {} region{} ({})", minParts,
@@ -22,7 +22,8 @@ bool parseRegionList(IssueLog& log, const YAML::Node& node, const std::string& p
   parts.clear();
   for (std::size_t i = 0; i < node.size(); ++i) {
     Region r;
-    if (parseRegion(log, node[i], fmt::format("{}[{}]", path, i), markOr(node, where), r, depth + 1))
+    if (parseRegion(log, node[i], fmt::format("{}[{}]", path, i), markOr(node, where), r,
+                    expressions, depth + 1))
       parts.push_back(std::move(r));
     else
       ok = false;
@@ -33,11 +34,13 @@ bool parseRegionList(IssueLog& log, const YAML::Node& node, const std::string& p
 }  // namespace
 
 bool parseRegion(IssueLog& log, const YAML::Node& node, const std::string& path,
-                 const YAML::Mark& where, Region& out, int depth) {
-  static const std::vector<std::string> kShapes = {"rectangle", "circle", "union", "difference"};
+                 const YAML::Mark& where, Region& out, ExpressionMarks& expressions, int depth) {
+  static const std::vector<std::string> kShapes = {"rectangle", "circle", "union", "difference",
+                                                   "expression"};
   const std::string grammar =
       "one of {rectangle: {min: [x, y], max: [x, y]}}, {circle: {center: [x, y], radius: r}}, "
-      "{union: [region, ...]}, {difference: [region, region, ...]}";
+      "{union: [region, ...]}, {difference: [region, region, ...]}, "
+      "{expression: \"...\", bounds: {min: [x, y], max: [x, y]}}";
   if (depth > kMaxRegionDepth) {
     log.add(markOr(node, where), path, "", fmt::format("regions nest deeper than {}", kMaxRegionDepth));
     return false;
@@ -51,6 +54,7 @@ bool parseRegion(IssueLog& log, const YAML::Node& node, const std::string& path,
   std::vector<std::string> given;
   for (const auto& s : kShapes)
     if (m.present(s)) given.push_back(s);
+  const bool boundsGiven = m.present("bounds");  // belongs to expression, checked below
   const std::size_t before = log.size();
   m.finish();
   if (given.empty()) {
@@ -67,6 +71,11 @@ bool parseRegion(IssueLog& log, const YAML::Node& node, const std::string& path,
   }
   const std::string& shape = given.front();
   const std::string sub = m.childPath(shape);
+  if (boundsGiven && shape != "expression") {
+    log.add(m.markOf("bounds"), m.childPath("bounds"), displayValue(m.get("bounds")),
+            fmt::format("is only used with expression: a {} has its own bounds", shape));
+    return false;
+  }
   Region r;
   bool ok = true;
   if (shape == "rectangle") {
@@ -91,11 +100,35 @@ bool parseRegion(IssueLog& log, const YAML::Node& node, const std::string& path,
   } else if (shape == "union") {
     r.shape = Region::Shape::Union;
     ok = parseRegionList(log, m.get(shape), sub, m.markOf(shape), r.parts, 1,
-                         "points in any of them", depth);
-  } else {
+                         "points in any of them", expressions, depth);
+  } else if (shape == "difference") {
     r.shape = Region::Shape::Difference;
     ok = parseRegionList(log, m.get(shape), sub, m.markOf(shape), r.parts, 2,
-                         "points in the first and in none of the others", depth);
+                         "points in the first and in none of the others", expressions, depth);
+  } else {
+    r.shape = Region::Shape::Expression;
+    ok = readExpression(m, shape, r.expression,
+                        "an expression in x, y [m] as a string, inside where it is non-zero, "
+                        "e.g. \"y < 0.5 + 0.01*cos(2*pi*x)\"",
+                        true, expressions);
+    // The region is sampled on the lattice inside its bounds, which the text cannot give.
+    if (!boundsGiven) {
+      m.requiredMissing("bounds", "{min: [x, y], max: [x, y]}, the box the expression region "
+                                  "lies in; it is inside only where min <= (x, y) < max [m]");
+      ok = false;
+    } else {
+      MapNode box(log, m.get("bounds"), m.childPath("bounds"), m.markOf("bounds"));
+      if (!box.ok()) return false;
+      bool boxOk = box.point("min", r.min, "m", true);
+      boxOk = box.point("max", r.max, "m", true) && boxOk;
+      box.finish();
+      if (boxOk && !(r.min.x < r.max.x && r.min.y < r.max.y)) {
+        log.add(box.markOf("max"), m.childPath("bounds"), displayValue(m.get("bounds")),
+                "min must be below max in both x and y (empty bounds)");
+        boxOk = false;
+      }
+      ok = ok && boxOk;
+    }
   }
   if (ok) out = std::move(r);
   return ok;

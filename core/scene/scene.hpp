@@ -15,6 +15,7 @@
 #include "core/kernel.hpp"
 #include "core/laplacian.hpp"
 #include "core/param_tree.hpp"
+#include "core/scene/expression.hpp"
 #include "solvers/pressure_solver.hpp"
 
 namespace fipsph {
@@ -23,16 +24,20 @@ struct Point {
   double x = 0.0, y = 0.0;  // [m]
 };
 
-// A region of the plane: a rectangle, a circle, a union of regions, or a difference
-// (the first part minus all the others).
+// A region of the plane: a rectangle, a circle, a union of regions, a difference (the first
+// part minus all the others), or the points of a box where an expression in x, y is non-zero.
 struct Region {
-  enum class Shape { Rectangle, Circle, Union, Difference };
+  enum class Shape { Rectangle, Circle, Union, Difference, Expression };
   Shape shape = Shape::Rectangle;
-  Point min, max;        // rectangle corners [m]
+  Point min, max;        // rectangle corners, or the bounds of an expression region [m]
   Point center;          // circle centre [m]
   double radius = 0.0;   // circle radius [m]
   std::vector<Region> parts;
+  // Expression region: inside where it is non-zero (true), within min <= x < max; its bounding
+  // box cannot be derived from the text, so the scene gives it.
+  Expression expression;
 
+  // Throws ExpressionValueError where an expression region evaluates to NaN or an infinity.
   [[nodiscard]] bool contains(double x, double y) const;
   // Axis-aligned bounding box of the region [m].
   void bounds(Point& lo, Point& hi) const;
@@ -46,11 +51,12 @@ struct FluidSpec {
 };
 
 struct InitialVelocitySpec {
-  enum class Type { Zero, Uniform, Strain };
+  enum class Type { Zero, Uniform, Strain, Expression };
   Type type = Type::Zero;
   Point value;         // uniform velocity [m/s]
   double rate = 0.0;   // strain rate A0 [1/s]: u = A0 (x - cx), v = -A0 (y - cy)
   Point center;        // strain centre [m]
+  Expression u, v;     // expression: the velocity [m/s] in x, y [m], at each fluid particle
 };
 
 // A rectangular tank: wall particles in `layers` rows outside the inner faces min..max on the

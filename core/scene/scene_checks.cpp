@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -63,6 +64,33 @@ void growBox(Point& lo, Point& hi, Point l, Point h, bool& first) {
   lo = {std::min(lo.x, l.x), std::min(lo.y, l.y)};
   hi = {std::max(hi.x, h.x), std::max(hi.y, h.y)};
 }
+
+// An expression that is not finite somewhere, reported once, at the field that holds it.
+class NonFiniteReport {
+ public:
+  NonFiniteReport(IssueLog& log, const SceneMarks& marks) : log_(log), marks_(marks) {}
+
+  void add(const std::string& field, const std::string& text, double value, Point at,
+           const char* requirement, const YAML::Mark& fallback) {
+    if (!reported_.insert(field).second) return;
+    const auto mark = marks_.expressions.find(field);
+    log_.add(mark != marks_.expressions.end() ? mark->second : fallback, field,
+             "\"" + text + "\"",
+             fmt::format("evaluates to {} at x = {:.6g}, y = {:.6g}: {}",
+                         std::isnan(value) ? std::string("nan") : fmt::format("{}", value), at.x,
+                         at.y, requirement));
+  }
+  void add(const ExpressionValueError& e, const char* requirement, const YAML::Mark& fallback) {
+    const auto& v = e.values();
+    add(e.name(), e.text(), e.result(), {v.size() > 0 ? v[0] : 0.0, v.size() > 1 ? v[1] : 0.0},
+        requirement, fallback);
+  }
+
+ private:
+  IssueLog& log_;
+  const SceneMarks& marks_;
+  std::set<std::string> reported_;
+};
 
 }  // namespace
 
@@ -151,6 +179,11 @@ void resolveAndCheckLattice(Scene& scene, const SceneMarks& marks, IssueLog& log
             "must lie inside the " + domainText, {"domain"});
 
   const Point o = scene.latticeOrigin;
+  NonFiniteReport nonFinite(log, marks);
+  std::vector<bool> broken(nf, false);  // an expression region that is not finite somewhere
+  const InitialVelocitySpec* velocity =
+      scene.initialVelocity.type == InitialVelocitySpec::Type::Expression ? &scene.initialVelocity
+                                                                          : nullptr;
   const std::string latticeText =
       fmt::format("lattice origin {} + (i d, j d), d = {:.6g} m", pt(o), d);
   for (std::size_t f = 0; f < nf; ++f) {
@@ -172,11 +205,26 @@ void resolveAndCheckLattice(Scene& scene, const SceneMarks& marks, IssueLog& log
     long long inside = 0;
     std::optional<Point> outsideWalls, outsideDomain;
     std::vector<std::optional<Point>> overlap(nf);
-    for (long long j = j0; j <= j1; ++j) {
+    // Membership of fluid g at a point; an expression region that is not finite there is
+    // reported (once) and its fluid left out of the remaining checks.
+    auto contains = [&](std::size_t g, double x, double y) {
+      if (broken[g]) return false;
+      try {
+        return scene.fluids[g].region.contains(x, y);
+      } catch (const ExpressionValueError& e) {
+        nonFinite.add(e,
+                      "must be finite at every lattice point inside its bounds (guard it, e.g. "
+                      "sqrt(abs(x)), or narrow the bounds)",
+                      marks.fluidRegion[g]);
+        broken[g] = true;
+        return false;
+      }
+    };
+    for (long long j = j0; j <= j1 && !broken[f]; ++j) {
       const double y = o.y + double(j) * d;
-      for (long long i = i0; i <= i1; ++i) {
+      for (long long i = i0; i <= i1 && !broken[f]; ++i) {
         const double x = o.x + double(i) * d;
-        if (!scene.fluids[f].region.contains(x, y)) continue;
+        if (!contains(f, x, y)) continue;
         ++inside;
         if (!outsideWalls && marks.wallsOk && !scene.walls.empty() &&
             std::none_of(scene.walls.begin(), scene.walls.end(),
@@ -185,11 +233,20 @@ void resolveAndCheckLattice(Scene& scene, const SceneMarks& marks, IssueLog& log
         if (!outsideDomain && domainOk && !insideBox(scene.domainMin, scene.domainMax, x, y))
           outsideDomain = Point{x, y};
         for (std::size_t g = f + 1; g < nf; ++g)
-          if (!overlap[g] && marks.fluidOk[g] && insideBox(lo[g], hi[g], x, y) &&
-              scene.fluids[g].region.contains(x, y))
+          if (!overlap[g] && marks.fluidOk[g] && insideBox(lo[g], hi[g], x, y) && contains(g, x, y))
             overlap[g] = Point{x, y};
+        // The initial velocity is evaluated at exactly these points (one per fluid particle).
+        if (velocity)
+          for (const Expression* e : {&velocity->u, &velocity->v}) {
+            if (e->empty()) continue;  // did not compile: reported already
+            const double value = (*e)(x, y);
+            if (!std::isfinite(value))
+              nonFinite.add(e->name(), e->text(), value, {x, y},
+                            "must be a finite velocity [m/s] at every fluid particle", marks.root);
+          }
       }
     }
+    if (broken[f]) continue;
     if (inside == 0)
       log.add(mark, field, "",
               fmt::format("fluid {} has no particles: its region (box {} .. {}) contains no "

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/scene/expression_field.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/yaml_reader.hpp"
 
@@ -27,6 +28,7 @@ struct SceneMarks {
   std::vector<YAML::Mark> wall;
   bool probeGiven = false;
   YAML::Mark probe;
+  ExpressionMarks expressions;        // every expression that compiled, by field path
 };
 
 // Wall layer count actually used: `layers`, or ceil(r_s / d) = ceil(2 h/d) when 0.
@@ -34,8 +36,9 @@ int resolvedWallLayers(const WallSpec& wall, double hOverD);
 
 // Fills the lattice origin and domain when the file left them out (see
 // docs/scene-reference.md), then checks every fluid's lattice points: some exist, none is in
-// two fluids, none is outside the tank or the domain; and that walls and probe lie inside the
-// domain.
+// two fluids, none is outside the tank or the domain, every expression is finite at each of
+// them (region expressions at every lattice point inside their bounds); and that walls and
+// probe lie inside the domain.
 void resolveAndCheckLattice(Scene& scene, const SceneMarks& marks, IssueLog& log);
 
 }  // namespace fipsph::scene_detail

@@ -65,7 +65,10 @@ inline const NameTable<LaplacianCorrection>& laplacianCorrectionNames() {
 }
 inline const NameTable<InitialVelocitySpec::Type>& initialVelocityNames() {
   using T = InitialVelocitySpec::Type;
-  static const NameTable<T> t = {{"zero", T::Zero}, {"uniform", T::Uniform}, {"strain", T::Strain}};
+  static const NameTable<T> t = {{"zero", T::Zero},
+                                 {"uniform", T::Uniform},
+                                 {"strain", T::Strain},
+                                 {"expression", T::Expression}};
   return t;
 }
 inline const NameTable<std::string>& onFailureNames() {

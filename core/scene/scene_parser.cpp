@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "core/scene/expression_field.hpp"
 #include "core/scene/scene_checks.hpp"
 #include "core/scene/scene_names.hpp"
 #include "core/scene/scene_overrides.hpp"
@@ -107,7 +108,7 @@ void parseFluids(MapNode& root, Scene& scene, SceneMarks& marks) {
       } else {
         regionMark = f.markOf("region");
         regionOk = parseRegion(log, f.get("region"), f.childPath("region"), regionMark,
-                               fluid.region);
+                               fluid.region, marks.expressions);
       }
       f.finish();
     }
@@ -206,7 +207,7 @@ void parseWalls(MapNode& root, Scene& scene, SceneMarks& marks) {
   }
 }
 
-void parseInitialVelocity(MapNode& root, Scene& scene) {
+void parseInitialVelocity(MapNode& root, Scene& scene, SceneMarks& marks) {
   if (!root.present("initial_velocity")) return;
   MapNode m(root.log(), root.get("initial_velocity"), "initial_velocity",
             root.markOf("initial_velocity"));
@@ -220,18 +221,26 @@ void parseInitialVelocity(MapNode& root, Scene& scene) {
       m.real("rate", v.rate, anyFinite("1/s"), true);
       m.point("center", v.center, "m");
     }
+    if (v.type == T::Expression)
+      for (const auto& [key, field] : {std::pair{"u", &v.u}, std::pair{"v", &v.v}})
+        readExpression(m, key, *field,
+                       fmt::format("{} [m/s] as an expression in x, y [m], e.g. "
+                                   "\"0.01*sin(2*pi*x)\" or \"0\"",
+                                   key),
+                       true, marks.expressions);
     const std::string typeName = nameOf(initialVelocityNames(), v.type);
-    const std::vector<std::pair<std::string, T>> uses = {
-        {"value", T::Uniform}, {"rate", T::Strain}, {"center", T::Strain}};
+    const std::vector<std::pair<std::string, T>> uses = {{"value", T::Uniform},
+                                                         {"rate", T::Strain},
+                                                         {"center", T::Strain},
+                                                         {"u", T::Expression},
+                                                         {"v", T::Expression}};
     for (const auto& [key, user] : uses)
       if (user != v.type && m.present(key))
         m.log().add(m.markOf(key), m.childPath(key), displayValue(m.get(key)),
                     fmt::format("is only used with type: {} (this is type: {})",
-                                user == T::Uniform ? "uniform" : "strain", typeName));
+                                nameOf(initialVelocityNames(), user), typeName));
   } else {
-    m.get("value");
-    m.get("rate");
-    m.get("center");
+    for (const char* key : {"value", "rate", "center", "u", "v"}) m.get(key);
   }
   m.finish();
 }
@@ -476,7 +485,7 @@ Scene parseScene(const YAML::Node& rootNode, IssueLog& log) {
   marks.dOk = root.real("resolution", scene.d, positive("m"), true);
   parseDomainAndLattice(root, scene, marks);
   parseFluids(root, scene, marks);
-  parseInitialVelocity(root, scene);
+  parseInitialVelocity(root, scene, marks);
   parseWalls(root, scene, marks);
   parseEffects(root, scene);
   parseScheme(root, scene, marks);

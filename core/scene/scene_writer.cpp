@@ -80,6 +80,9 @@ std::string region(const Region& r) {
       return fmt::format("{{{}: [{}]}}", r.shape == Region::Shape::Union ? "union" : "difference",
                          parts);
     }
+    case Region::Shape::Expression:
+      return fmt::format("{{expression: {}, bounds: {{min: {}, max: {}}}}}",
+                         quote(r.expression.text()), point(r.min), point(r.max));
   }
   return "{}";
 }
@@ -138,6 +141,10 @@ std::string toYaml(const Scene& s) {
     line(fmt::format("  rate: {}  # u = rate (x - cx), v = -rate (y - cy) [1/s]",
                      real(s.initialVelocity.rate)));
     line(fmt::format("  center: {}  # [m]", point(s.initialVelocity.center)));
+  }
+  if (s.initialVelocity.type == InitialVelocitySpec::Type::Expression) {
+    line(fmt::format("  u: {}  # [m/s] in x, y [m]", quote(s.initialVelocity.u.text())));
+    line(fmt::format("  v: {}  # [m/s] in x, y [m]", quote(s.initialVelocity.v.text())));
   }
 
   if (s.walls.empty()) {

@@ -48,6 +48,10 @@ inline std::string diffRegion(const Region& a, const Region& b, const std::strin
       return same(a.min, b.min) && same(a.max, b.max) ? "" : path + ".rectangle";
     case Region::Shape::Circle:
       return same(a.center, b.center) && same(a.radius, b.radius) ? "" : path + ".circle";
+    case Region::Shape::Expression:
+      return a.expression == b.expression && same(a.min, b.min) && same(a.max, b.max)
+                 ? ""
+                 : path + ".expression";
     default:
       if (a.parts.size() != b.parts.size()) return path + ".parts";
       for (std::size_t i = 0; i < a.parts.size(); ++i) {
@@ -86,7 +90,7 @@ inline std::string diffScenes(const Scene& a, const Scene& b) {
   const auto& va = a.initialVelocity;
   const auto& vb = b.initialVelocity;
   FIPSPH_SAME(va.type == vb.type && same(va.value, vb.value) && same(va.rate, vb.rate) &&
-                  same(va.center, vb.center),
+                  same(va.center, vb.center) && va.u == vb.u && va.v == vb.v,
               "initial_velocity");
   FIPSPH_SAME(a.effects.gravity.has_value() == b.effects.gravity.has_value() &&
                   (!a.effects.gravity || same(a.effects.gravity->g, b.effects.gravity->g)),
