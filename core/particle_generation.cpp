@@ -9,7 +9,8 @@ namespace fipsph {
 
 namespace {
 
-// Index of the fluid whose region holds (x, y), or -1.
+// Index of the fluid whose region holds (x, y), or -1. An expression region that is not finite
+// at the point throws ExpressionValueError (the scene checks report it before this runs).
 int fluidAt(const Scene& scene, double x, double y) {
   for (std::size_t f = 0; f < scene.fluids.size(); ++f)
     if (scene.fluids[f].region.contains(x, y)) return static_cast<int>(f);
@@ -77,7 +78,8 @@ Particles generateParticles(const Scene& scene, double supportRadius) {
   const double d = scene.d;
   Particles P;
   GlobalId nextId = 0;
-  // Fluid: lattice points origin + (i d, j d) inside the union of the fluids' bounding boxes.
+  // Fluid: lattice points origin + (i d, j d) inside the union of the fluids' bounding boxes
+  // (an expression region's box is the `bounds` its scene gives).
   Point lo, hi;
   fluidBounds(scene, lo, hi);
   const Point o = scene.latticeOrigin;
@@ -103,6 +105,9 @@ Particles generateParticles(const Scene& scene, double supportRadius) {
       } else if (iv.type == InitialVelocitySpec::Type::Strain) {
         u = iv.rate * (x - iv.center.x);
         v = -iv.rate * (y - iv.center.y);
+      } else if (iv.type == InitialVelocitySpec::Type::Expression) {
+        u = iv.u.finite(x, y);  // [m/s]; throws ExpressionValueError (an invalid_argument)
+        v = iv.v.finite(x, y);
       }
       const double rho = scene.fluids[f].density;
       P.add(x, y, u, v, rho * d * d, rho, static_cast<std::uint8_t>(f), Kind::Fluid, nextId++);
