@@ -29,6 +29,7 @@ StepDiagnostics Diagnostics::compute(const IsphStepper& stepper) const {
     const double m = P.m[i];
     const double u2 = P.u[i] * P.u[i] + P.v[i] * P.v[i];
     s.kinetic += 0.5 * m * u2;
+    if (P.phase[i] < StepDiagnostics::kPhaseSlots) s.kineticByPhase[P.phase[i]] += 0.5 * m * u2;
     // Phi with grad Phi = -f: uniform part -g.x (datum y_ref), central part Omega^2 |x-c|^2 / 2
     const double rx = P.x[i] - f.cx, ry = P.y[i] - f.cy;
     s.potential += m * (-f.gx * P.x[i] - f.gy * (P.y[i] - yRef_) + 0.5 * f.omega2 * (rx * rx + ry * ry));

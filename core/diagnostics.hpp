@@ -23,6 +23,7 @@ struct StepDiagnostics {
   // scattered particles of each phase (fluids 0 .. kPhaseSlots-1 of the scene)
   static constexpr int kPhaseSlots = 4;
   std::array<std::int64_t, kPhaseSlots> scatteredByPhase{};
+  std::array<double, kPhaseSlots> kineticByPhase{};  // [J/m]: where an energy gain goes
 };
 
 class Diagnostics {

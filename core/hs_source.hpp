@@ -28,17 +28,24 @@ struct PairVelocity {
   }
 };
 
-// Dn_i/Dt [1/s] over the pairs of i that `include(i, k)` accepts.
-template <class PairFilter>
+// A pair weight of 1: every pair counts as it is.
+struct UnitPairWeight {
+  double operator()(std::int64_t) const { return 1.0; }
+};
+
+// Dn_i/Dt [1/s] over the pairs of i that `include(i, k)` accepts, each pair weighted by
+// `weight(k)` (1 in the published HS; the adjoint cross-phase source weights pairs across an
+// interface like the pressure gradient does, docs/method.md section 6).
+template <class PairFilter, class PairWeight = UnitPairWeight>
 double numberDensityRate(Index i, const SupportList& pairs, const Particles& P,
-                         const PairVelocity& vel, PairFilter include) {
+                         const PairVelocity& vel, PairFilter include, PairWeight weight = {}) {
   const double ui = vel.u(i), vi = vel.v(i);
   double s = 0.0;
   for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
     if (!include(i, k)) continue;
     const Index j = pairs.j[k];
     // r_ij . u_ij with r_ij = x_j - x_i = -(dx, dy)
-    s -= P.V[j] * pairs.f[k] * (pairs.dx[k] * (vel.u(j) - ui) + pairs.dy[k] * (vel.v(j) - vi));
+    s -= weight(k) * P.V[j] * pairs.f[k] * (pairs.dx[k] * (vel.u(j) - ui) + pairs.dy[k] * (vel.v(j) - vi));
   }
   return s;
 }
@@ -49,17 +56,17 @@ double numberDensityRate(Index i, const SupportList& pairs, const Particles& P,
 // counterpart only where the support is isotropic: under an anisotropic (but area-preserving)
 // deformation of the particle lattice n changes, so Dn/Dt = 0 is not div u = 0 there
 // (docs/method.md, "source").
-template <class PairFilter>
+template <class PairFilter, class PairWeight = UnitPairWeight>
 double correctedDivergence(Index i, const SupportList& pairs, const Particles& P,
                            const PairVelocity& vel, double lxx, double lxy, double lyy,
-                           PairFilter include) {
+                           PairFilter include, PairWeight weight = {}) {
   const double ui = vel.u(i), vi = vel.v(i);
   // T = sum V (u_j - u_i) (x) grad W, grad W = f (dx, dy); div = tr(L T) with L symmetric
   double txx = 0.0, txy = 0.0, tyx = 0.0, tyy = 0.0;
   for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
     if (!include(i, k)) continue;
     const Index j = pairs.j[k];
-    const double c = P.V[j] * pairs.f[k];
+    const double c = weight(k) * P.V[j] * pairs.f[k];
     const double du = vel.u(j) - ui, dv = vel.v(j) - vi;
     txx += c * du * pairs.dx[k];
     txy += c * du * pairs.dy[k];

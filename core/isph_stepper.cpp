@@ -436,7 +436,7 @@ void IsphStepper::stabilise(double dt, StepReport& rep) {
   auto t = timer_.scope(Stage::Stabilisation);
   const StabilisationParams sp{scene_.scheme.stabilisation,
                                scene_.scheme.stabilisationDistance * scene_.d,
-                               scene_.scheme.stabilisationCap};
+                               scene_.scheme.stabilisationCap, scene_.scheme.stabilisationIsolated};
   rep.stabilisation = stabilisation_.apply(sp, dt, P_, pairs_, xs_, ys_, surface_);
   rep.stabilisationMax = describeMover(rep.stabilisation.maxDisplacement, rep.stabilisation.maxParticle);
   if (scene_.scheme.shifting) {

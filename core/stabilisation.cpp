@@ -28,6 +28,17 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
     }
   }
   const double dDS2 = dDS * dDS;
+  const bool isolatedRule = active && params.isolatedNeighbours > 0;
+  if (isolatedRule) {
+    samePhase_.assign(n, 0);
+    for (Index i = 0; i < n; ++i) {
+      if (P.kind[i] != Kind::Fluid) continue;
+      for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+        const Index j = pairs.j[k];
+        samePhase_[i] += P.kind[j] == Kind::Fluid && P.phase[j] == P.phase[i];
+      }
+    }
+  }
   for (Index i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
@@ -61,17 +72,31 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
       const double rPar = rx * ex + ry * ey;
       const double perp2 = std::max(0.0, rx * rx + ry * ry - rPar * rPar);
       if (perp2 >= dDS2) continue;
-      // how far along e to separate [m], bounded per pair and step
-      const double gap = std::min(std::sqrt(dDS2 - perp2) - rPar, maxGap);
+      // How far along e to separate [m], bounded per pair and step: at most the cap plus
+      // what the pair closed in this step (dt times its approach speed), so that a bounded DS
+      // still stops every approach (the kick then cancels the approach velocity, bounded by
+      // the flow's own speed) while the accumulated overlap is removed at most cap per step.
+      double bound = maxGap;
+      if (std::isfinite(maxGap)) {
+        const double approach = -dt * ((P.u[i] - (fluidJ ? P.u[j] : 0.0)) * ex + (P.v[i] - (fluidJ ? P.v[j] : 0.0)) * ey);
+        bound += std::max(0.0, approach);
+      }
+      const double gap = std::min(std::sqrt(dDS2 - perp2) - rPar, bound);
       if (gap <= 0.0) continue;
       ++res.activations;
-      const double mi = P.m[i];
-      const double shareI = fluidJ ? P.m[j] / (mi + P.m[j]) : 1.0;
+      // shares by mass (momentum conserved), or by volume next to an isolated particle
+      double mi = P.m[i], mj = fluidJ ? P.m[j] : 0.0;
+      if (isolatedRule && fluidJ && P.phase[i] != P.phase[j] &&
+          (samePhase_[i] < params.isolatedNeighbours || samePhase_[j] < params.isolatedNeighbours)) {
+        mi = P.V[i];
+        mj = P.V[j];
+      }
+      const double shareI = fluidJ ? mj / (mi + mj) : 1.0;
       const double dvel = gap / dt;  // [m/s]
       du_[i] += shareI * dvel * ex;
       dv_[i] += shareI * dvel * ey;
       if (fluidJ) {
-        const double shareJ = mi / (mi + P.m[j]);
+        const double shareJ = mi / (mi + mj);
         du_[j] -= shareJ * dvel * ex;
         dv_[j] -= shareJ * dvel * ey;
       }

@@ -24,11 +24,17 @@ namespace fipsph {
 struct StabilisationParams {
   StabilisationType type = StabilisationType::DS;
   double dDS = 0.0;      // d_DS [m]
-  // Bounded DS: the separation one pair may be given in one step, as a fraction of d_DS
-  // (0 = unbounded, the published DS). Unbounded, a close pair gets the velocity gap/dt; when
+  // Bounded DS: the separation one pair may be given in one step beyond undoing its approach
+  // in that step, as a fraction of d_DS (0 = unbounded, the published DS). Unbounded, a close pair gets the velocity gap/dt; when
   // gap > alpha_dt d that velocity makes the next dt smaller than this one, and the kick of
   // the next step larger: a geometric runaway (docs/method.md section 9).
   double pairCap = 0.0;
+  // Isolated particles: a particle with fewer than this many fluid neighbours of its own
+  // phase (an air particle caged by water) shares the correction of a pair across phases by
+  // volume (1/2 each) instead of by mass. By mass the caged light particle takes all of it
+  // and, pinned against a wall or its neighbours, cannot move, while the heavy particle closes
+  // in unopposed (docs/method.md section 9). 0 = off (always by mass).
+  int isolatedNeighbours = 0;
 };
 
 struct StabilisationResult {
@@ -55,6 +61,7 @@ class Stabilisation {
  private:
   void shift(double dt, Particles& P, const SupportList& pairs, std::span<const std::uint8_t> surface);
   std::vector<double> du_, dv_, pendingX_, pendingY_;
+  std::vector<std::int32_t> samePhase_;  // fluid neighbours of the own phase (isolated rule)
 };
 
 }  // namespace fipsph

@@ -50,7 +50,16 @@ void ContinuumModel::assemblePressureSystem(const StepContext& ctx, PressureSyst
       continue;
     }
     writer_.diagonal(extraDiagonal);
-    writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], allPairs));
+    if (crossPhaseSource_ == CrossPhaseSource::Adjoint) {
+      // w_ij = rho_j beta_ij across an interface (strategies/cross_phase_source.hpp)
+      const auto adjoint = [&](std::int64_t k) {
+        const Index j = pairs.j[k];
+        return P.kind[j] == Kind::Fluid && P.phase[j] != P.phase[i] ? P.rho[j] * linkInverseDensity(ctx, i, j) : 1.0;
+      };
+      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], allPairs, adjoint));
+    } else {
+      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], allPairs));
+    }
     writer_.finishRow(P.p[i], P.x[i], P.y[i]);
   }
   writer_.end();

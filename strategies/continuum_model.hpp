@@ -10,6 +10,7 @@
 
 #include "core/gradient_correction.hpp"
 #include "strategies/interface_model.hpp"
+#include "strategies/cross_phase_source.hpp"
 #include "strategies/pair_coefficients.hpp"
 #include "strategies/pressure_poisson_row.hpp"
 
@@ -37,6 +38,7 @@ class ContinuumModel : public InterfaceModel {
   }
 
   bool interfaceAware_ = false;
+  CrossPhaseSource crossPhaseSource_ = CrossPhaseSource::NumberDensity;
   CorrectionMatrices L_;
   PressureRowWriter writer_;
   std::vector<double> a_;  // coefficients of the row being written

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <stdexcept>
 
 #include "core/hs_source.hpp"
@@ -28,23 +29,30 @@ std::string optionString(const ParamList& options, const std::string& key, const
 }  // namespace
 
 double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
-  // theta = phi_i / (phi_i + phi_j), kept inside [0.05, 0.95] so that a particle sitting on
-  // the interface makes neither half-pair link infinite; the clamp is symmetric, so
-  // theta_ki = 1 - theta_ik still holds
-  constexpr double kMinFraction = 0.05;
+  // theta = phi_i / (phi_i + phi_j), kept inside [theta_min, 1 - theta_min] with
+  // theta_min = (d/4) / r_s: no particle is taken to be closer than a quarter spacing to the
+  // interface, for a pair as long as the support. Smaller values come from a poorly estimated
+  // phi (a particle among the other phase's particles) and multiply the half-pair links by up
+  // to 1/theta. Measured (docs/method.md section 11): theta_min = 0.05 let a free-surface water
+  // particle at the front of the gas-liquid dam break (d = 1 m) reach 90 m/s and the energy
+  // 1.27 E0; (d/2) / r_s holds the dam break but moves the drop's period by 2.5 % (its lattice
+  // is compressed to 0.52 d, so phi < d/2 is real there); (d/4) / r_s does both. The clamp
+  // is symmetric, so theta_ki = 1 - theta_ik still holds.
   if (ctx.phi.empty()) return 0.5;
+  const double tMin = 0.25 * ctx.lattice.d / ctx.kernel.supportRadius();
   const double t = ctx.phi[i] / (ctx.phi[i] + ctx.phi[j]);
-  return std::isfinite(t) ? std::clamp(t, kMinFraction, 1.0 - kMinFraction) : 0.5;
+  return std::isfinite(t) ? std::clamp(t, tMin, 1.0 - tMin) : 0.5;
 }
 
 FipModel::FipModel(const ParamList& options) {
   for (const ParamEntry& e : options.entries)
     if (e.key != "row" && e.key != "correction" && e.key != "interface_coefficient" &&
-        e.key != "stiffness")
+        e.key != "stiffness" && e.key != "source")
       throw std::invalid_argument(fmt::format(
           "interface.options.{}: unknown option of interface.model = fip; allowed: row, "
-          "correction, interface_coefficient, stiffness",
+          "correction, interface_coefficient, stiffness, source",
           e.key));
+  if (const ParamEntry* e = options.find("source")) crossPhaseSource_ = parseCrossPhaseSource(*e, "fip");
   const std::string row = optionString(options, "row", "flux_balance", {"flux_balance", "H1a", "H1b", "H2"});
   row_ = row == "H1a" ? Row::H1a : row == "H1b" ? Row::H1b : row == "H2" ? Row::H2 : Row::FluxBalance;
   interfaceAware_ = optionString(options, "interface_coefficient", "harmonic",
@@ -94,8 +102,7 @@ void FipModel::prepare(const StepContext& ctx) {
   aggGx_.assign(n, 0.0);
   aggGy_.assign(n, 0.0);
   aggW_.assign(n, 0.0);
-  fipParticle_.clear();
-  std::int32_t next = ctx.particleRows;
+  active_.assign(n, 0);
   for (Index i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     double lap = 0.0, gx = 0.0, gy = 0.0, w = 0.0;
@@ -114,14 +121,69 @@ void FipModel::prepare(const StepContext& ctx) {
       w += P.V[j] * pairs.w[k];
     }
     if (!any) continue;
-    fipRow_[i] = next++;
-    fipParticle_.push_back(i);
+    active_[i] = 1;
     aggLap_[i] = lap / P.rho[i];
     aggGx_[i] = gx;
     aggGy_[i] = gy;
     aggW_[i] = w;
   }
-  fips_ = static_cast<std::int64_t>(fipParticle_.size());
+  assignSlots(ctx);
+}
+
+// FIP unknowns keep their rows across steps: each gets a slot, by particle id, that lasts
+// until a particle without one needs a FIP (or the particle rows change). Slots are given to
+// the particles with a FIP now and to their same-phase neighbours, the margin the interface
+// may move into; a slot whose particle has no FIP this step is an identity row. The matrix
+// then keeps its row map while the interface moves within the margin, and a preconditioner
+// can be reused over steps (with FIPs renumbered every step it had to be rebuilt every step).
+void FipModel::assignSlots(const StepContext& ctx) {
+  const Particles& P = ctx.particles;
+  const SupportList& pairs = ctx.pairs;
+  const Index n = P.size();
+  GlobalId maxGid = 0;
+  for (Index i = 0; i < n; ++i) maxGid = std::max(maxGid, P.gid[i]);
+  if (static_cast<GlobalId>(slotOfGid_.size()) <= maxGid) {
+    slotOfGid_.assign(static_cast<std::size_t>(maxGid) + 1, -1);
+    slotGuess_.clear();
+    slots_ = 0;
+  }
+  bool renumber = ctx.particleRows != lastParticleRows_;
+  for (Index i = 0; i < n && !renumber; ++i)
+    renumber = active_[i] && slotOfGid_[P.gid[i]] < 0;
+  renumbered_ = renumber;
+  if (renumber) {
+    std::fill(slotOfGid_.begin(), slotOfGid_.end(), -1);
+    slots_ = 0;
+    for (Index i = 0; i < n; ++i) {
+      if (P.kind[i] != Kind::Fluid) continue;
+      bool near = active_[i] != 0;
+      for (std::int64_t k = pairs.begin(i); k < pairs.end(i) && !near; ++k) {
+        const Index j = pairs.j[k];
+        near = P.kind[j] == Kind::Fluid && active_[j] && P.phase[j] == P.phase[i];
+      }
+      if (near) slotOfGid_[P.gid[i]] = slots_++;
+    }
+    slotGuess_.assign(static_cast<std::size_t>(slots_), std::numeric_limits<double>::quiet_NaN());
+    slotActive_.assign(static_cast<std::size_t>(slots_), 0);
+    lastParticleRows_ = ctx.particleRows;
+  }
+  slotParticle_.assign(static_cast<std::size_t>(slots_), -1);
+  slotActive_.resize(static_cast<std::size_t>(slots_), 0);
+  fips_ = 0;
+  for (Index i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    const std::int32_t slot = slotOfGid_[P.gid[i]];
+    if (slot < 0) continue;
+    slotParticle_[slot] = i;
+    if (active_[i]) {
+      fipRow_[i] = ctx.particleRows + slot;
+      ++fips_;
+    }
+    // a slot switching between a FIP row and an identity row changes the matrix too much for
+    // a kept preconditioner (measured on the drop: 200 BiCGStab iterations instead of 14)
+    if (slotActive_[slot] != active_[i]) renumbered_ = true;
+    slotActive_[slot] = active_[i];
+  }
 }
 
 void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& system) {
@@ -131,11 +193,12 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
   const auto same = [&](Index i, std::int64_t k) { return samePhase(P, i, pairs.j[k]); };
   const auto cross = [&](Index i, std::int64_t k) { return !samePhase(P, i, pairs.j[k]); };
   const auto all = [](Index, std::int64_t) { return true; };
-  const std::int32_t rows = ctx.particleRows + static_cast<std::int32_t>(fips_);
-  writer_.begin(system, rows, static_cast<std::int32_t>(fips_), laplacianKeepsSymmetry(ctx.scheme) && row_ != Row::FluxBalance);
+  const std::int32_t rows = ctx.particleRows + slots_;
+  writer_.begin(system, rows, slots_, laplacianKeepsSymmetry(ctx.scheme) && row_ != Row::FluxBalance);
   system.oneSidedCouplings = row_ == Row::FluxBalance && fips_ > 0;
 
   // real rows: same-phase neighbours and the particle's own FIP
+  realDiagonal_.assign(static_cast<std::size_t>(P.size()), 1.0);
   for (Index i = 0; i < P.size(); ++i) {
     if (ctx.row[i] < 0) continue;
     writer_.startRow(ctx.row[i]);
@@ -159,6 +222,7 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       writer_.diagonal(aggLap_[i]);
       writer_.entry(fipRow_[i], -aggLap_[i]);
     }
+    if (P.kind[i] == Kind::Fluid) realDiagonal_[i] = writer_.currentDiagonal();
     if (ctx.role[i] == PpeRole::Surface) {
       // the FIP term of the gradient is left out of the surface closure (docs/method.md)
       const double scale = writer_.currentDiagonal();
@@ -174,15 +238,25 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       continue;
     }
     writer_.diagonal(extraDiagonal);
-    writer_.addRhs(P.kind[i] != Kind::Fluid || row_ != Row::H1b
-                       ? pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], all)
-                       : pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], same));
+    if (row_ == Row::H1b && P.kind[i] == Kind::Fluid)
+      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], same));
+    else if (crossPhaseSource_ == CrossPhaseSource::Adjoint && P.kind[i] == Kind::Fluid)
+      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], all,
+                                    [&](std::int64_t k) { return adjointWeight(ctx, i, pairs.j[k]); }));
+    else
+      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], all));
     writer_.finishRow(P.p[i], P.x[i], P.y[i]);
   }
 
-  // FIP rows
-  for (const Index i : fipParticle_) {
-    writer_.startRow(fipRow_[i]);
+  // FIP rows, in slot order; a slot without a FIP this step is an identity row
+  for (std::int32_t slot = 0; slot < slots_; ++slot) {
+    const Index i = slotParticle_[slot];
+    writer_.startRow(ctx.particleRows + slot);
+    if (i < 0 || fipRow_[i] < 0) {
+      const double scale = i >= 0 && realDiagonal_[i] > 0.0 ? realDiagonal_[i] : 1.0;
+      writer_.finishDirichletRow(scale, i >= 0 ? P.x[i] : 0.0, i >= 0 ? P.y[i] : 0.0);
+      continue;
+    }
     if (row_ == Row::FluxBalance) {
       writeFluxBalanceRow(ctx, i);
       continue;
@@ -207,9 +281,21 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       else
         writer_.addRhs(ctx.lattice.cS / (ctx.lattice.n0 * ctx.dt) * numberDensityRate(i, pairs, P, vel, cross));
     }
-    writer_.finishRow(P.p[i], P.x[i], P.y[i]);
+    writer_.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
   }
   writer_.end();
+}
+
+double FipModel::adjointWeight(const StepContext& ctx, Index i, Index j) const {
+  // w_ij = rho_j beta_ij across an interface, beta the inverse density of the pair's link
+  // (strategies/cross_phase_source.hpp); 1 within a phase and for walls
+  const Particles& P = ctx.particles;
+  if (P.kind[j] != Kind::Fluid || P.phase[j] == P.phase[i]) return 1.0;
+  if (interfaceNode()) {
+    const double t = interfaceFraction(ctx, i, j);
+    return P.rho[j] / (t * P.rho[i] + (1.0 - t) * P.rho[j]);
+  }
+  return P.rho[j] * (interfaceAware_ ? seriesInverseDensity(P, ctx.phi, i, j) : 2.0 / (P.rho[i] + P.rho[j]));
 }
 
 void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i) {
@@ -232,7 +318,13 @@ void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i) {
     writer_.entry(fipRow_[j], ck - s);
   }
   writer_.diagonal(diag);
-  writer_.finishRow(P.p[i], P.x[i], P.y[i]);
+  writer_.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
+}
+
+double FipModel::fipGuess(const StepContext& ctx, Index i) const {
+  // the FIP's own last pressure while it keeps its slot, else its particle's
+  const double g = slotGuess_[fipRow_[i] - ctx.particleRows];
+  return std::isfinite(g) ? g : ctx.particles.p[i];
 }
 
 void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> solution,
@@ -241,6 +333,11 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
   const SolvedPressure pressure{ctx, solution};
   const bool symmetric = ctx.scheme.gradient == GradientType::CorrectedSymmetric;
   const auto one = [](std::int64_t) { return 1.0; };
+  // keep each FIP's pressure as the next step's initial guess of its slot
+  for (std::int32_t slot = 0; slot < slots_; ++slot) {
+    const Index i = slotParticle_[slot];
+    slotGuess_[slot] = i >= 0 && fipRow_[i] >= 0 ? solution[fipRow_[i]] : std::numeric_limits<double>::quiet_NaN();
+  }
   for (Index i = 0; i < P.size(); ++i) {
     gradX[i] = 0.0;
     gradY[i] = 0.0;

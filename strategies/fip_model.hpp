@@ -32,6 +32,7 @@
 
 #include "core/gradient_correction.hpp"
 #include "core/param_tree.hpp"
+#include "strategies/cross_phase_source.hpp"
 #include "strategies/interface_model.hpp"
 #include "strategies/pressure_poisson_row.hpp"
 
@@ -57,7 +58,7 @@ class FipModel final : public InterfaceModel {
   [[nodiscard]] bool viscousCouplingAcrossPhases() const override { return false; }
   [[nodiscard]] ModelReport report() const override;
   // FIPs are rebuilt every step
-  [[nodiscard]] bool renumberedExtraUnknowns() const override { return fips_ > 0; }
+  [[nodiscard]] bool renumberedExtraUnknowns() const override { return renumbered_; }
 
   [[nodiscard]] Row row() const { return row_; }
   // FIP row of particle i in the last system (-1: no FIP).
@@ -71,6 +72,9 @@ class FipModel final : public InterfaceModel {
   // Rows H2 and flux_balance: i_F holds the interface pressure between i and K_i.
   [[nodiscard]] bool interfaceNode() const { return row_ == Row::H2 || row_ == Row::FluxBalance; }
   void writeFluxBalanceRow(const StepContext& ctx, Index i);
+  void assignSlots(const StepContext& ctx);
+  [[nodiscard]] double fipGuess(const StepContext& ctx, Index i) const;
+  [[nodiscard]] double adjointWeight(const StepContext& ctx, Index i, Index j) const;
 
   // theta_ij: the part of the segment i -> j on i's side of the interface (row H2)
   [[nodiscard]] static double interfaceFraction(const StepContext& ctx, Index i, Index j);
@@ -86,8 +90,17 @@ class FipModel final : public InterfaceModel {
   std::vector<double> aggLap_;              // A_i [1/(m^2) / (kg/m^3)]
   std::vector<double> aggGx_, aggGy_;       // g_i [1/m]
   std::vector<double> aggW_;                // V_iF w_iF [-]
-  std::vector<Index> fipParticle_;          // particle of each FIP, in row order
+  // stable FIP rows (assignSlots): slot of each particle id, the particle in each slot
+  std::vector<std::uint8_t> active_;        // i has a FIP this step
+  std::vector<std::int32_t> slotOfGid_;     // -1: no slot
+  std::vector<Index> slotParticle_;         // -1: the slot's particle is gone
+  std::vector<double> slotGuess_;           // last FIP pressure of each slot (NaN: none)
+  std::vector<std::uint8_t> slotActive_;    // the slot had a FIP row in the last system
+  std::vector<double> realDiagonal_;        // diagonal of each real row (scale of identity rows)
+  std::int32_t slots_ = 0, lastParticleRows_ = -1;
+  bool renumbered_ = false;
   bool interfaceAware_ = false;
+  CrossPhaseSource crossPhaseSource_ = CrossPhaseSource::NumberDensity;
   std::int64_t fips_ = 0;
 };
 

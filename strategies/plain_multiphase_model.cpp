@@ -15,10 +15,14 @@ void requireSeveralPhases(const Scene& scene, std::string_view model) {
 
 PlainMultiphaseModel::PlainMultiphaseModel(const ParamList& options) {
   for (const ParamEntry& e : options.entries) {
+    if (e.key == "source") {
+      crossPhaseSource_ = parseCrossPhaseSource(e, "plain_multiphase");
+      continue;
+    }
     if (e.key != "interface_coefficient")
       throw std::invalid_argument(fmt::format(
           "interface.options.{}: unknown option of interface.model = plain_multiphase; allowed: "
-          "interface_coefficient",
+          "interface_coefficient, source",
           e.key));
     const auto* v = std::get_if<std::string>(&e.value.value);
     if (!v || (*v != "harmonic" && *v != "interface_aware"))

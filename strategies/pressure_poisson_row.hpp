@@ -302,10 +302,11 @@ inline double sourceTerm(const StepContext& ctx, Index i, double dndt) {
   return b;
 }
 
-// The right-hand side b_i of a real row from the pairs `include` accepts, by scheme.source.
-template <class PairFilter>
+// The right-hand side b_i of a real row from the pairs `include` accepts, by scheme.source,
+// each pair weighted by `weight(k)` (the adjoint cross-phase source; 1 otherwise).
+template <class PairFilter, class PairWeight = UnitPairWeight>
 double pressureSource(const StepContext& ctx, Index i, double lxx, double lxy, double lyy,
-                      PairFilter include) {
+                      PairFilter include, PairWeight weight = {}) {
   const PairVelocity vel{ctx.particles, ctx.bodyForce, ctx.dt};
   // relaxed density invariance (Asai et al. 2012): a compressed cluster (n* > n0) raises its
   // pressure in proportion to the error, the linear restoring that HS alone does not have
@@ -314,8 +315,8 @@ double pressureSource(const StepContext& ctx, Index i, double lxx, double lxy, d
           ? ctx.scheme.densityInvariance * (ctx.n[i] - ctx.lattice.n0) / (ctx.lattice.n0 * ctx.dt * ctx.dt)
           : 0.0;
   if (ctx.scheme.source == SourceType::CorrectedDivergence)
-    return invariance - correctedDivergence(i, ctx.pairs, ctx.particles, vel, lxx, lxy, lyy, include) / ctx.dt;
-  return invariance + sourceTerm(ctx, i, numberDensityRate(i, ctx.pairs, ctx.particles, vel, include));
+    return invariance - correctedDivergence(i, ctx.pairs, ctx.particles, vel, lxx, lxy, lyy, include, weight) / ctx.dt;
+  return invariance + sourceTerm(ctx, i, numberDensityRate(i, ctx.pairs, ctx.particles, vel, include, weight));
 }
 
 }  // namespace fipsph

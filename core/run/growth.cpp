@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -108,32 +109,41 @@ GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
     }
     size = target;
   }
-  res.factor = res.factors.empty() ? 0.0 : res.factors.back();
+  // The estimate: the geometric mean of the factors over the second half of the iterations.
+  // A single factor is enough for a real dominant eigenvalue; a complex pair (an oscillating
+  // mode) makes the single factors swing about its modulus.
+  {
+    double logSum = 0.0;
+    const std::size_t from = res.factors.size() / 2;
+    for (std::size_t k = from; k < res.factors.size(); ++k) logSum += std::log(res.factors[k]);
+    res.factor = res.factors.empty() ? 0.0 : std::exp(logSum / static_cast<double>(res.factors.size() - from));
+  }
   res.perSecond = std::pow(res.factor, 1.0 / res.dt);
 
-  // where the mode sits
-  double best = -1.0, wsum = 0.0, cx = 0.0, cy = 0.0, vel = 0.0;
+  // where the mode sits: by its kinetic energy m |du|^2 (what the factor measures)
+  double best = -1.0, wsum = 0.0, cx = 0.0, cy = 0.0;
   Index peak = -1;
   std::vector<double> amp(n, 0.0);
+  res.phaseShare.assign(sceneIn.fluids.size(), 0.0);
   for (Index i = 0; i < n; ++i) {
     if (rest.kind[i] != Kind::Fluid) continue;
-    const double pos = (dx[i] * dx[i] + dy[i] * dy[i]) / (xScale * xScale);
-    const double v = (du[i] * du[i] + dv[i] * dv[i]) / (uScale * uScale);
-    amp[i] = std::sqrt(pos + v);
-    vel += v;
-    wsum += pos + v;
-    cx += (pos + v) * rest.x[i];
-    cy += (pos + v) * rest.y[i];
-    if (pos + v > best) {
-      best = pos + v;
+    const double e = rest.m[i] * (du[i] * du[i] + dv[i] * dv[i]);
+    amp[i] = std::sqrt((du[i] * du[i] + dv[i] * dv[i])) / uScale;
+    wsum += e;
+    cx += e * rest.x[i];
+    cy += e * rest.y[i];
+    if (rest.phase[i] < res.phaseShare.size()) res.phaseShare[rest.phase[i]] += e;
+    if (e > best) {
+      best = e;
       peak = i;
     }
   }
   if (wsum > 0.0) {
     res.centroidX = cx / wsum;
     res.centroidY = cy / wsum;
-    res.velocityShare = vel / wsum;
+    for (double& v : res.phaseShare) v /= wsum;
   }
+  (void)xScale;
   if (peak >= 0) {
     res.peakX = rest.x[peak];
     res.peakY = rest.y[peak];
@@ -166,13 +176,13 @@ GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
 std::string formatGrowth(const Scene& scene, const GrowthResult& r) {
   std::string s = fmt::format(
       "growth of the step map at rest, scene '{}', interface {}, {} iterations, dt = {:.4g} s\n"
-      "  factor per step {:.6f} ({:.4g} per simulated second): the rest state is {}\n"
-      "  mode: peak at ({:.4g}, {:.4g}) m, phase {}, neighbours {} same-phase / {} other-phase / {} wall;\n"
-      "        centroid ({:.4g}, {:.4g}) m; {:.0f} % of it in the velocities\n",
+      "  factor per step {:.6f} (geometric mean of the second half; {:.4g} per simulated second): the rest state is {}\n"
+      "  mode (by kinetic energy): peak at ({:.4g}, {:.4g}) m, phase {}, neighbours {} same-phase / {} other-phase / {} wall;\n"
+      "        centroid ({:.4g}, {:.4g}) m; share of its kinetic energy by phase: {}\n",
       scene.name, scene.interface.model, r.factors.size(), r.dt, r.factor, r.perSecond,
       r.factor > 1.0 + 1e-6 ? "UNSTABLE" : "stable", r.peakX, r.peakY, r.peakPhase,
       r.peakSamePhaseNeighbours, r.peakOtherPhaseNeighbours, r.peakWallNeighbours, r.centroidX,
-      r.centroidY, 100.0 * r.velocityShare);
+      r.centroidY, fmt::join(r.phaseShare, " / "));
   s += "  factors:";
   for (std::size_t k = 0; k < r.factors.size(); ++k) s += fmt::format("{}{:.5f}", k % 10 ? " " : "\n    ", r.factors[k]);
   s += "\n";

@@ -27,13 +27,13 @@ struct GrowthOptions {
 struct GrowthResult {
   std::vector<double> factors;    // |delta_{k+1}| / |delta_k| per iteration
   double dt = 0.0;                // the step the map takes [s]
-  double factor = 0.0;            // the last factor (the estimate)
+  double factor = 0.0;            // the estimate: geometric mean of the second half of factors
   double perSecond = 0.0;         // factor^(1/dt): growth per simulated second [1/s]
   // where the mode sits: its largest particle and the |delta|^2-weighted centroid
   double peakX = 0.0, peakY = 0.0, centroidX = 0.0, centroidY = 0.0;  // [m]
   int peakPhase = -1;
   int peakSamePhaseNeighbours = 0, peakOtherPhaseNeighbours = 0, peakWallNeighbours = 0;
-  double velocityShare = 0.0;     // share of |delta|^2 in the velocities (rest: positions) [-]
+  std::vector<double> phaseShare; // share of the mode's kinetic energy in each fluid [-]
 };
 
 // Throws std::invalid_argument for a scene without a body force (no rest state to perturb).

@@ -216,6 +216,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
                                ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
                                : 0;
   for (int f = 0; f < phaseColumns; ++f) columns.push_back("scattered_" + scene.fluids[f].name);
+  for (int f = 0; f < phaseColumns; ++f) columns.push_back("kinetic_energy_" + scene.fluids[f].name);
   std::optional<PressureProbe> probe;
   if (scene.reference.hasProbe) {
     probe.emplace(scene.reference.probe.x, scene.reference.probe.y);
@@ -288,6 +289,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
       }
       csv.add(rep.maxPressureAcceleration).add(rep.rejections);
       for (int f = 0; f < phaseColumns; ++f) csv.add(diag.scatteredByPhase[f]);
+      for (int f = 0; f < phaseColumns; ++f) csv.add(diag.kineticByPhase[f]);
       if (probe) csv.add(probe->sample(stepper));
       for (double v : refValues) csv.add(v);
       csv.endRow();

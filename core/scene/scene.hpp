@@ -120,7 +120,12 @@ struct SchemeSpec {
                                          // gamma (n* - n0)/(n0 dt^2) (Asai et al. 2012); 0 = off [-]
   StabilisationType stabilisation = StabilisationType::DS;
   double stabilisationDistance = 0.9;    // d_DS / d [-]; default d (1 - alpha_dt)
-  double stabilisationCap = 0.0;         // bounded DS: max separation per pair and step / d_DS; 0 = unbounded [-]
+  // Bounded DS (docs/method.md section 9): beyond undoing a pair's approach in the step, at
+  // most this separation per pair and step / d_DS; 0 = unbounded (the published DS) [-]
+  double stabilisationCap = 0.05;
+  // A particle with fewer fluid neighbours of its own phase than this shares the DS of its
+  // pairs across phases by volume, not by mass; 0 = off (by mass always)
+  int stabilisationIsolated = 3;
   bool shifting = false;                 // Fickian particle shifting (core/particle_shifting.hpp)
   double shiftingCoefficient = 2.0;      // A in dr = -A h |u| dt grad C [-]
   double shiftingMax = 0.1;              // cap on the shift per step / d [-]

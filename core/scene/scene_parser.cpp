@@ -296,6 +296,12 @@ void parseScheme(MapNode& root, Scene& scene, SceneMarks& marks) {
   m.choice("stabilisation", s.stabilisation, stabilisationNames());
   m.real("stabilisation_distance", s.stabilisationDistance, interval(0.0, true, 1.0, false, "d"));
   m.real("stabilisation_cap", s.stabilisationCap, interval(0.0, false, 1.0, false, "d_DS"));
+  {
+    IntegerRule isolated;
+    isolated.lo = 0;
+    isolated.hi = 100;
+    m.integer("stabilisation_isolated", s.stabilisationIsolated, isolated);
+  }
   m.choice("shifting", s.shifting, shiftingNames());
   m.real("shifting_coefficient", s.shiftingCoefficient, interval(0.0, true, 100.0, false, "-"));
   m.real("shifting_max", s.shiftingMax, interval(0.0, true, 0.5, false, "d"));

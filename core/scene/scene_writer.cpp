@@ -189,6 +189,7 @@ std::string toYaml(const Scene& s) {
   line(fmt::format("  density_invariance: {}  # gamma of gamma (n* - n0)/(n0 dt^2); 0 = off [-]", real(sc.densityInvariance)));
   line(fmt::format("  stabilisation: {}", nameOf(stabilisationNames(), sc.stabilisation)));
   line(fmt::format("  stabilisation_distance: {}  # d_DS / d [-]", real(sc.stabilisationDistance)));
+  line(fmt::format("  stabilisation_isolated: {}  # fewer same-phase neighbours: cross-phase DS by volume; 0 = off", sc.stabilisationIsolated));
   line(fmt::format("  stabilisation_cap: {}  # max separation per pair and step / d_DS; 0 = unbounded [-]", real(sc.stabilisationCap)));
   line(fmt::format("  shifting: {}", nameOf(shiftingNames(), sc.shifting)));
   line(fmt::format("  shifting_coefficient: {}  # A in dr = -A h |u| dt grad C [-]", real(sc.shiftingCoefficient)));

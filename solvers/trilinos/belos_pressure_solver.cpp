@@ -141,6 +141,7 @@ class BelosPressureSolver final : public PressureSolver {
       }
       if (build) {
         rebuiltLast_ = true;
+        itersAfterBuild_ = -1;
         prec_.build(matrix_, system);
         havePrec_ = true;
         precRows_ = n;
@@ -202,6 +203,15 @@ class BelosPressureSolver final : public PressureSolver {
     stats.relativeResidual = relativeResidual(system, std::span<const double>(solution));
     stats.converged = failure.empty() && result == Belos::Converged &&
                       stats.relativeResidual <= 10.0 * spec_.tolerance;
+    // A kept preconditioner that has gone stale (the matrix changed more than the particles'
+    // motion explains, e.g. FIP rows on the moving drop: 54 iterations with reuse 5 against
+    // 14 with a fresh one) is rebuilt at the next solve: when a solve with it needs more
+    // than twice the iterations of its first (and at least 8 more).
+    if (itersAfterBuild_ < 0) {
+      itersAfterBuild_ = stats.iterations;
+    } else if (stats.iterations > std::max(2 * itersAfterBuild_, itersAfterBuild_ + 8)) {
+      usesSincePrec_ = spec_.preconditionerReuse;
+    }
     if (!stats.converged) {
       stats.message = fmt::format(
           "{} + {} did not converge: {} iterations, relative residual ||b - A p||/||b|| = "
@@ -236,6 +246,7 @@ class BelosPressureSolver final : public PressureSolver {
   std::uint64_t precLayout_ = 0;  // PressureSystem::layout the preconditioner was built for
   int precSlot_ = 0;
   int usesSincePrec_ = 0;
+  int itersAfterBuild_ = -1;    // iterations of the first solve with the current preconditioner
   bool rebuiltLast_ = true;     // the last solveOnce built its preconditioner afresh
   std::vector<double> guess_;   // the caller's initial guess, for a retry
 };

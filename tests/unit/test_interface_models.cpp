@@ -86,16 +86,40 @@ TEST_CASE("FIP unknowns = particles with other-phase neighbours (seed eq. 4)", "
     }
   }
   CHECK(st.model().report().extraUnknowns == expected);
-  CHECK(st.lastSystem().numExtraRows == expected);
-  CHECK(st.lastSystem().numRows == st.context().particleRows + expected);
+  // FIP rows keep slots across steps (docs/method.md section 11): the particles with a FIP
+  // and a margin of their same-phase neighbours; a slot without a FIP is an identity row
+  const PressureSystem& A = st.lastSystem();
+  CHECK(A.numExtraRows >= expected);
+  CHECK(A.numRows == st.context().particleRows + A.numExtraRows);
+  std::int64_t identity = 0;
+  for (std::int32_t r = st.context().particleRows; r < A.numRows; ++r)
+    identity += A.rowPtr[r + 1] - A.rowPtr[r] == 1 && A.col[A.rowPtr[r]] == r;
+  CHECK(identity == A.numExtraRows - expected);
   CHECK(expected > 0);
 }
 
-TEST_CASE("PPE symmetry: FIP and plain are symmetric with the symmetric Laplacians", "[fip][plain]") {
+TEST_CASE("FIP rows keep their slots while the interface stays put", "[fip]") {
+  // the column at rest: after the first step no slot is renumbered, so a kept
+  // preconditioner stays valid (PressureSystem::layout does not change)
+  Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
+  IsphStepper st = makeStepper(s, 0.2);
+  st.step();
+  const std::uint64_t layout = st.lastSystem().layout;
+  const std::int32_t rows = st.lastSystem().numRows;
+  for (int k = 0; k < 3; ++k) {
+    st.step();
+    CHECK_FALSE(st.model().renumberedExtraUnknowns());
+  }
+  CHECK(st.lastSystem().layout == layout);
+  CHECK(st.lastSystem().numRows == rows);
+}
+
+TEST_CASE("PPE symmetry: FIP H1a and plain are symmetric with the symmetric Laplacians", "[fip][plain]") {
   for (const char* model : {"fip", "plain_multiphase"})
     for (auto lc : {LaplacianCorrection::None, LaplacianCorrection::SurfaceDiagonal}) {
       Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, model);
       s.scheme.laplacianCorrection = lc;
+      if (std::string(model) == "fip") s.interface.options = testing::params("row", "H1a");
       IsphStepper st = makeStepper(s, 0.2);
       st.step();
       INFO(model << " laplacian_correction " << static_cast<int>(lc));
@@ -106,6 +130,14 @@ TEST_CASE("PPE symmetry: FIP and plain are symmetric with the symmetric Laplacia
   IsphStepper st = makeStepper(s, 0.2);
   st.step();
   CHECK_FALSE(st.lastSystem().symmetric);  // the consistent correction is not symmetric
+  // the flux-balance FIP row reaches the other phase's real pressures, which do not reach back
+  Scene fb = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
+  fb.scheme.laplacianCorrection = LaplacianCorrection::None;
+  IsphStepper sf = makeStepper(fb, 0.2);
+  sf.step();
+  CHECK_FALSE(sf.lastSystem().symmetric);
+  CHECK(sf.lastSystem().oneSidedCouplings);
+  CHECK(asymmetry(sf.lastSystem()) > 1e-3);
 }
 
 TEST_CASE("symmetric pressure gradient conserves linear momentum to round-off", "[fip][plain][momentum]") {

@@ -1,0 +1,32 @@
+// How pairs across an interface enter the PPE source (interface.options.source).
+//
+//   number_density (the published HS): Dn_i/Dt = sum_j V_j W'_ij (r_ij . u_ij) / r_ij, every
+//     pair with weight 1;
+//   adjoint: a pair across an interface is weighted by w_ij = rho_j beta_ij, beta_ij the link's
+//     inverse density (the series or harmonic mean the PPE and the gradient use). The
+//     corrector moves particle i by -(dt/rho_i) grad p_i with pair weights rho_i beta_ij; the
+//     source whose pair weights are rho_j beta_ij is the adjoint of that gradient in the
+//     kinetic-energy inner product sum m u . v, so the projection cannot move kinetic energy
+//     from the light phase into the heavy one (docs/method.md section 6). At theta = 1/2 this
+//     is Hu & Adams' 2 rho_j / (rho_i + rho_j). Walls and dummies keep weight 1.
+#pragma once
+
+#include <fmt/format.h>
+#include <stdexcept>
+#include <string>
+
+#include "core/param_tree.hpp"
+
+namespace fipsph {
+
+enum class CrossPhaseSource { NumberDensity, Adjoint };
+
+inline CrossPhaseSource parseCrossPhaseSource(const ParamEntry& e, const char* model) {
+  const auto* v = std::get_if<std::string>(&e.value.value);
+  if (!v || (*v != "number_density" && *v != "adjoint"))
+    throw std::invalid_argument(fmt::format(
+        "interface.options.source: must be number_density or adjoint (interface.model = {})", model));
+  return *v == "adjoint" ? CrossPhaseSource::Adjoint : CrossPhaseSource::NumberDensity;
+}
+
+}  // namespace fipsph
