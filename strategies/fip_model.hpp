@@ -11,21 +11,33 @@
 // The FIP pressures p_iF are extra PPE unknowns, solved with the real pressures in one system:
 //   real row  sum_L a_il (p_i - p_l) + A_i (p_i - p_iF) = b_i
 //   FIP row   A_i (p_iF - p_i) + sum_K B_ik (p_iF - p_kF) = b_iF,  B_ik = 2 c_K V_k K_ik / (rho_i + rho_k)
-// with two readings of b (numerics.md 2.3), `interface.options.row`:
-//   H1a  flux continuity: b_i from Dn_i/Dt over all neighbours, b_iF = 0;
+// `interface.options.row` chooses the FIP row (docs/method.md section 11):
+//   flux_balance  (default; derived here, issue 9) i_F holds the interface pressure between i
+//        and K_i. The pair (i, k) is cut at the interface, theta_ik = phi_i / (phi_i + phi_k)
+//        on i's side (clamped to [theta_min, 1 - theta_min], theta_min = (d/4) / r_s), so
+//        its two half-links are c_i = k_ik / (theta rho_i) and c_k = k_ik / ((1 - theta) rho_k):
+//          real row  sum_L a_il (p_i - p_l) + A'_i (p_i - p_iF) = b_i,  A'_i = sum_K c_i
+//          FIP row   sum_K [c_i (p_iF - p_i) + c_k (p_kF - p_k)] + sum_K s_ik (p_iF - p_kF) = 0,
+//                    s_ik = k_ik / min(rho_i, rho_k)
+//        The first sum says what leaves i through the interface arrives at k (the flux balance
+//        of the pair, summed over K_i); the second ties the FIPs of one interface together.
+//        A hydrostatic field solves every row exactly, at any density ratio. Not symmetric.
+//   H1a  the literal seed chain, flux continuity: b_i from Dn_i/Dt over all neighbours, b_iF = 0;
 //   H1b  the FIP carries the cross-phase volume error: b_i from the same-phase part of Dn_i/Dt,
-//        b_iF from the cross-phase part.
-//   H2   derived here: i_F holds the interface pressure; A_i and g_i weight each pair by
-//        1/theta_ik (theta_ik = phi_i / (phi_i + phi_k), the part of the pair on i's side),
-//        B_ik = stiffness k_ik / min(rho_i, rho_k), b_iF = 0; exact at rest as the stiffness
-//        grows, unstable in time (docs/method.md section 11, results-multiphase.md).
-// B_ik uses the harmonic mean of 1/rho, or with interface_coefficient: interface_aware the
-// series mean at the estimated interface position (pair_coefficients.hpp).
-// The i <-> i_F link has the same coefficient in both rows and B_ik = B_ki for equal volumes,
-// so the FIP block is symmetric. Momentum (eq. 6):
+//        b_iF from the cross-phase part;
+//   H2   i_F holds the interface pressure through stiff FIP-FIP links only: A_i and g_i weight
+//        each pair by 1/theta_ik, B_ik = stiffness k_ik / min(rho_i, rho_k), b_iF = 0; exact at
+//        rest as the stiffness grows, unstable in time.
+// H1a/H1b: B_ik uses the harmonic mean of 1/rho, or with interface_coefficient:
+// interface_aware the series mean at the estimated interface position
+// (pair_coefficients.hpp); the i <-> i_F link has the same coefficient in both rows and
+// B_ik = B_ki for equal volumes, so the FIP block is symmetric. Momentum (eq. 6):
 //   grad p_i = L_i [ sum_L V_l (p_l - p_i) grad W_il + (p_iF - p_i) g_i ]
-// with L_i from the same-phase neighbours (`correction: same_phase`, default) or from all of
-// them (`correction: all`).
+// with g_i weighted by 1/theta for flux_balance and H2, and L_i from the same-phase
+// neighbours (`correction: same_phase`, H1a/H1b default) or from all of them (`correction:
+// all`, flux_balance/H2 default). `source: adjoint` weights cross-phase pairs of the PPE
+// source by rho_j beta_ij (cross_phase_source.hpp). FIP unknowns keep stable slots across
+// steps (assignSlots), so warm starts and kept preconditioners stay valid.
 #pragma once
 
 #include <vector>
@@ -43,7 +55,7 @@ class FipModel final : public InterfaceModel {
   enum class Row { H1a, H1b, H2, FluxBalance };
   enum class Correction { SamePhase, All };
 
-  // Reads interface.options (row, correction, interface_coefficient); throws
+  // Reads interface.options (row, correction, interface_coefficient, stiffness, source); throws
   // std::invalid_argument naming the option.
   explicit FipModel(const ParamList& options);
 
@@ -57,7 +69,7 @@ class FipModel final : public InterfaceModel {
   // Viscosity acts within a phase; the phases meet through the pressure only.
   [[nodiscard]] bool viscousCouplingAcrossPhases() const override { return false; }
   [[nodiscard]] ModelReport report() const override;
-  // FIPs are rebuilt every step
+  // the FIP rows moved (a particle needed a slot it did not have, or one changed state)
   [[nodiscard]] bool renumberedExtraUnknowns() const override { return renumbered_; }
 
   [[nodiscard]] Row row() const { return row_; }
@@ -76,10 +88,10 @@ class FipModel final : public InterfaceModel {
   [[nodiscard]] double fipGuess(const StepContext& ctx, Index i) const;
   [[nodiscard]] double adjointWeight(const StepContext& ctx, Index i, Index j) const;
 
-  // theta_ij: the part of the segment i -> j on i's side of the interface (row H2)
+  // theta_ij: the part of the segment i -> j on i's side of the interface (flux_balance, H2)
   [[nodiscard]] static double interfaceFraction(const StepContext& ctx, Index i, Index j);
 
-  Row row_ = Row::H1a;
+  Row row_ = Row::FluxBalance;
   double stiffness_ = 1.0e3;  // row H2: B_ik = stiffness k_ik / min(rho_i, rho_k)
   Correction correction_ = Correction::SamePhase;
   CorrectionMatrices L_;

@@ -6,9 +6,11 @@
 #include <fmt/ranges.h>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
+#include "core/io/output_directory.hpp"
 #include "core/io/vtu_writer.hpp"
 #include "core/isph_stepper.hpp"
 #include "core/particle_generation.hpp"
@@ -73,10 +75,12 @@ GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
   };
   double size = norm();
   const double target = size;
+  // staged like a run's output: an interrupted or failing measurement leaves what was there
+  std::optional<io::OutputDirectory> out;
   std::ofstream csv;
   if (!opt.outDir.empty()) {
-    std::filesystem::create_directories(opt.outDir);
-    csv.open(std::filesystem::path(opt.outDir) / "growth.csv");
+    out.emplace(opt.outDir);
+    csv.open(out->path("growth.csv"));
     csv << "iteration,factor,per_second\n";
   }
   for (int it = 0; it < opt.iterations; ++it) {
@@ -166,9 +170,13 @@ GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
     vtu.addScalar("mode_amplitude", std::span<const double>(amp));
     vtu.addScalar("phase", std::span<const std::uint8_t>(rest.phase));
     vtu.addScalar("kind", rest.kind);
-    vtu.write((std::filesystem::path(opt.outDir) / "mode.vtu").string());
-    std::ofstream md(std::filesystem::path(opt.outDir) / "growth.md");
-    md << formatGrowth(scene, res);
+    vtu.write(out->path("mode.vtu").string());
+    {
+      std::ofstream md(out->path("growth.md"));
+      md << formatGrowth(scene, res);
+    }
+    csv.close();
+    out->publish();
   }
   return res;
 }

@@ -10,6 +10,8 @@
 //              (experiments/dam_break_large/scene.yaml; d = 1/m with m = round(sqrt(N / 2)))
 //   drop_fip, drop_plain   the 1:1000 oscillating drop (experiments/oscillating_drop/full.yaml;
 //              fluid area pi m^2, d = sqrt(pi / N)) with FIP or plain multiphase
+//   bubbles_fip, bubbles_plain   the 1000:100 rising bubbles (experiments/rising_bubbles/scene.yaml;
+//              0.8 m x 1.6 m of fluid, d = 0.1/m m with m = round(sqrt(N / 128)))
 //
 // `stages` runs W warm-up steps (neighbour lists, preconditioner and first-touch costs), then
 // K timed steps, and reports microseconds per particle-step for every stage of the loop plus
@@ -77,7 +79,7 @@ std::vector<std::string> splitList(const std::string& list) {
 [[noreturn]] void usage(const std::string& message) {
   fmt::print(stderr,
              "fipsph_bench: {}\n"
-             "usage: fipsph_bench stages|solvers [--case dam_break|drop_fip|drop_plain] [--sizes N1,N2,...]\n"
+             "usage: fipsph_bench stages|solvers [--case dam_break|drop_fip|drop_plain|bubbles_fip|bubbles_plain] [--sizes N1,N2,...]\n"
              "                    [--steps K|auto] [--warmup W] [--set key=value ...] [--csv FILE]\n"
              "                    [--methods CG,GMRES,BICGSTAB] [--preconditioners jacobi,sgs,riluk,muelu]\n",
              message);
@@ -110,8 +112,9 @@ Options parseOptions(int argc, char** argv) {
     };
     if (opt == "--case") {
       o.caseName = value();
-      if (o.caseName != "dam_break" && o.caseName != "drop_fip" && o.caseName != "drop_plain")
-        usage(fmt::format("--case got '{}': allowed dam_break, drop_fip, drop_plain", o.caseName));
+      if (o.caseName != "dam_break" && o.caseName != "drop_fip" && o.caseName != "drop_plain" &&
+          o.caseName != "bubbles_fip" && o.caseName != "bubbles_plain")
+        usage(fmt::format("--case got '{}': allowed dam_break, drop_fip, drop_plain, bubbles_fip, bubbles_plain", o.caseName));
     } else if (opt == "--sizes") {
       o.sizes.clear();
       for (const auto& item : splitList(value())) o.sizes.push_back(parseCount(item, "--sizes"));
@@ -147,6 +150,15 @@ Scene caseScene(const Options& o, long n) {
     // d = 1/m m, so that the 4 m x 3 m tank is a whole number of spacings; 2 m^2 -> 2 m^2 fluid
     const double m = std::max(4.0, std::round(std::sqrt(static_cast<double>(n) / 2.0)));
     set.push_back(fmt::format("resolution={:.17g}", 1.0 / m));
+  } else if (o.caseName.rfind("bubbles", 0) == 0) {
+    file = dir + "rising_bubbles/scene.yaml";
+    // d = 0.1/m m: the 0.8 m x 1.7 m tank and the 1.6 m fill are whole numbers of spacings
+    const double m = std::max(2.0, std::round(std::sqrt(static_cast<double>(n) / 128.0)));
+    const double d = 0.1 / m;
+    set.push_back(fmt::format("resolution={:.17g}", d));
+    set.push_back(fmt::format("domain.min=[{:.10g},{:.10g}]", -5 * d, -5 * d));
+    set.push_back(fmt::format("domain.max=[{:.10g},{:.10g}]", 0.8 + 5 * d, 1.9));
+    set.push_back(o.caseName == "bubbles_fip" ? "interface.model=fip" : "interface.model=plain_multiphase");
   } else {
     file = dir + "oscillating_drop/full.yaml";
     const double d = std::sqrt(std::numbers::pi / static_cast<double>(n));  // area pi R^2, R = 1 m

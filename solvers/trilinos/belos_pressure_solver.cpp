@@ -52,6 +52,7 @@ class BelosPressureSolver final : public PressureSolver {
       p.set("Num Blocks", std::min(100, spec.maxIterations));
     }
     applyParamList(spec.belos, p, "solver.belos");
+    maxIterations_ = iterationCap_ = p.get<int>("Maximum Iterations");  // solver.belos may set it
     if (spec.method == "GMRES" && spec.belos.find("Maximum Restarts") == nullptr) {
       // Let Maximum Iterations, not the restart count, end the solve.
       const int blocks = p.get<int>("Num Blocks");
@@ -170,6 +171,20 @@ class BelosPressureSolver final : public PressureSolver {
     }
     stats.setupSeconds = secondsSince(t0);
 
+    // A kept preconditioner gets only the iterations that would call it stale (below): past
+    // them the solve stops and solve() retries with a fresh one, instead of letting a
+    // hierarchy that no longer fits run to max_iterations first. Measured on the 1:1000 drop
+    // with FIP (d = 0.04 m): 18 of 1067 steps ran a kept hierarchy to 200-2000 iterations,
+    // half of the run's PPE time.
+    const int cap = rebuiltLast_ || itersAfterBuild_ < 0
+                        ? maxIterations_
+                        : std::min(maxIterations_, std::max(2 * itersAfterBuild_, itersAfterBuild_ + 8));
+    if (cap != iterationCap_) {
+      belosParams_->set("Maximum Iterations", cap);
+      solver_->setParameters(belosParams_);
+      iterationCap_ = cap;
+    }
+
     const auto t1 = Clock::now();
     Belos::ReturnType result = Belos::Unconverged;
     std::string failure;
@@ -247,6 +262,8 @@ class BelosPressureSolver final : public PressureSolver {
   int precSlot_ = 0;
   int usesSincePrec_ = 0;
   int itersAfterBuild_ = -1;    // iterations of the first solve with the current preconditioner
+  int maxIterations_ = 0;       // the solve's iteration limit (solver.max_iterations or solver.belos)
+  int iterationCap_ = 0;        // the Maximum Iterations Belos was last given
   bool rebuiltLast_ = true;     // the last solveOnce built its preconditioner afresh
   std::vector<double> guess_;   // the caller's initial guess, for a retry
 };

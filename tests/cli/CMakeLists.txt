@@ -70,3 +70,13 @@ fipsph_cli_test(run_bad_set_keeps_out 1 "--set time.courant=0.9" MARKER
                 ARGS run ${valid} --set time.courant=0.9 --out out --quiet)
 fipsph_cli_test(run_setup_error_keeps_out 1 "no_such_model" MARKER
                 ARGS run ${FIPSPH_CLI_SCENES}/unknown_model.yaml --out out --quiet)
+
+# growth: usage errors and a measurement on the valid column (single phase, open: stable).
+fipsph_cli_test(growth_needs_scene 2 "growth needs a scene file" ARGS growth)
+fipsph_cli_test(growth_bad_iterations 2 "--iterations '0': must be an integer in \\[1, 100000\\]"
+                ARGS growth ${valid} --iterations 0)
+fipsph_cli_test(growth_bad_amplitude 2 "--amplitude '2': must be a number in \\(0, 1\\]"
+                ARGS growth ${valid} --amplitude 2)
+fipsph_cli_test(growth_bad_scene 1 "3 errors in scene" ARGS growth ${bad})
+fipsph_cli_test(growth_single_phase_stable 0 "factor per step 0\\.9[0-9]+ .*the rest state is stable"
+                ARGS growth ${valid} --iterations 20 --out growth)

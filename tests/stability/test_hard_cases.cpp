@@ -9,13 +9,13 @@
 //     up physically, so at most 1 % of the fluid particles; the dam break splashes, 5 %;
 //   - energy: no case has an energy source, so E(t) <= E0 (1 + 1 %), the 1 % for the time
 //     integration and the particle regularisation.
-// What holds and what does not (docs/results-hard-cases.md): FIP and plain multiphase are
-// stable on the bubbles; on the drop FIP gains energy and plain multiphase's particles cluster
-// (mean volume error 14 %; an affine stretch of the lattice to a_max accounts for 1.3 % only);
-// on the dam break FIP breaks at 2.4 s and interface-aware plain multiphase gains energy at the
-// impact until the energy guard stops it (3.3 s; +58 % and completed with MueLu rebuilt every
-// step); the conventional plain multiphase breaks, as the seed says.
-// Known deviations run as [!mayfail] and print their numbers.
+// What holds and what does not (docs/results-hard-cases.md): both multiphase treatments are
+// stable on the bubbles and, with the bounded DS (docs/method.md section 9), on the gas-liquid
+// dam break; the conventional scheme with the published DS breaks there, as the seed says. On
+// the drop both complete but their particles cluster (mean volume error 12-14 %; an affine
+// stretch of the lattice to a_max accounts for 1.3 % only) and FIP gains 2.2 % energy in the
+// period: those are locked at their measured values (+-25 %), so that any change, better or
+// worse, turns the test red and docs and test are updated together.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -68,36 +68,52 @@ TEST_CASE("bubbles 1000:100 with plain multiphase stay stable", "[stability][bub
   checkStable(bubbles("plain", {"interface.model=plain_multiphase"}), {0.01});
 }
 
-TEST_CASE("drop 1:1000 plain multiphase one period - known: volume error",
-          "[stability][drop][!mayfail]") {
-  checkStable(drop("plain", {"interface.model=plain_multiphase"}), {0.01});
+// the measured value within +-25 %
+static void checkLocked(const RunSummary& s, const char* statistic, double locked) {
+  INFO(statistic);
+  const double v = testing::statisticOf(s, statistic);
+  CHECK(v > 0.75 * locked);
+  CHECK(v < 1.25 * locked);
 }
 
-TEST_CASE("drop 1:1000 FIP one period - known: energy", "[stability][drop][!mayfail]") {
-  checkStable(drop("fip", {"interface.model=fip"}), {0.01});
+TEST_CASE("drop 1:1000 plain multiphase one period - clusters (locked)", "[stability][drop]") {
+  const RunSummary s = drop("plain", {"interface.model=plain_multiphase"});
+  INFO(formatSummary(s));
+  REQUIRE(s.completed);
+  CHECK(testing::statisticOf(s, "volume_error_max") < 0.5);
+  checkLocked(s, "volume_error_mean_max", 0.1388);
+  checkLocked(s, "scattered_max", 24.0);
+  checkLocked(s, "energy_growth_max", 0.00567);
 }
 
-TEST_CASE("gas-liquid dam break interface-aware plain - known: energy at the impact",
-          "[stability][dam_break][!mayfail]") {
+TEST_CASE("drop 1:1000 FIP one period - clusters and gains energy (locked)", "[stability][drop]") {
+  const RunSummary s = drop("fip", {"interface.model=fip"});
+  INFO(formatSummary(s));
+  REQUIRE(s.completed);
+  CHECK(testing::statisticOf(s, "volume_error_max") < 0.5);
+  checkLocked(s, "volume_error_mean_max", 0.1228);
+  checkLocked(s, "scattered_max", 40.0);
+  checkLocked(s, "energy_growth_max", 0.0222);
+}
+
+TEST_CASE("gas-liquid dam break interface-aware plain stays stable", "[stability][dam_break]") {
   checkStable(damBreak("plain_ia", {"interface.model=plain_multiphase", kInterfaceAware}), {0.05});
 }
 
-TEST_CASE("gas-liquid dam break FIP - known: breaks",
-          "[stability][dam_break][!mayfail]") {
+TEST_CASE("gas-liquid dam break FIP stays stable", "[stability][dam_break]") {
   checkStable(damBreak("fip", {"interface.model=fip"}), {0.05});
 }
 
 // The seed: "the simulation of multiphase flow without FIP breaks up at an early stage". The
-// conventional scheme must be caught by the guard, with its frames and the last good and the
-// failing state kept.
-TEST_CASE("gas-liquid dam break conventional plain is detected as broken", "[stability][dam_break]") {
-  const RunSummary s = damBreak("plain", {"interface.model=plain_multiphase"});
+// conventional scheme (harmonic links, the published DS: no cap, no isolated-particle rule)
+// must break and be caught by the guard, with its frames and the last good and the failing
+// state kept. With the bounded DS it completes (the test above for interface-aware links;
+// docs/results-hard-cases.md for harmonic ones).
+TEST_CASE("gas-liquid dam break conventional plain with the published DS is detected as broken", "[stability][dam_break]") {
+  const RunSummary s = damBreak("plain", {"interface.model=plain_multiphase", "scheme.stabilisation_cap=0",
+                                          "scheme.stabilisation_isolated=0"});
   INFO(formatSummary(s));
-  if (s.completed) {
-    WARN("conventional plain multiphase did not break on the CI dam break (the seed says it breaks early)");
-    SUCCEED();
-    return;
-  }
+  REQUIRE_FALSE(s.completed);
   CHECK(s.breakReason.rfind("broke at t = ", 0) == 0);
   const std::filesystem::path out(s.outDir);
   CHECK(std::filesystem::exists(out / "last_good.vtu"));

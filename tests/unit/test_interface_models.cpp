@@ -114,6 +114,26 @@ TEST_CASE("FIP rows keep their slots while the interface stays put", "[fip]") {
   CHECK(st.lastSystem().numRows == rows);
 }
 
+// docs/method.md section 11: a layered fluid at rest solves every flux-balance row exactly, the
+// densities cancelling pair by pair, so the column stays at rest at any density ratio (on the
+// lattice, where phi and theta are exact). Reference: u = 0; PPE tolerance 1e-10.
+TEST_CASE("FIP flux-balance row holds a column at rest for density ratios 2 to 1e5", "[fip]") {
+  for (const double light : {500.0, 100.0, 1.0, 0.01}) {
+    INFO("light density " << light);
+    Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, light, "fip");
+    s.solver.method = "BICGSTAB";
+    s.solver.preconditioner = "muelu";
+    s.solver.tolerance = 1e-10;
+    IsphStepper st = makeStepper(s);
+    for (int k = 0; k < 3; ++k) REQUIRE(st.step().solve.converged);
+    double umax = 0.0;
+    const Particles& P = st.particles();
+    for (Index i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::Fluid) umax = std::max(umax, std::hypot(P.u[i], P.v[i]));
+    CHECK(umax / std::sqrt(9.81 * 0.3) < 1e-8);
+  }
+}
+
 TEST_CASE("PPE symmetry: FIP H1a and plain are symmetric with the symmetric Laplacians", "[fip][plain]") {
   for (const char* model : {"fip", "plain_multiphase"})
     for (auto lc : {LaplacianCorrection::None, LaplacianCorrection::SurfaceDiagonal}) {

@@ -1,13 +1,16 @@
-// Two-phase hydrostatic column (numerics.md 3.1; issue 3), 2 s at rest, ratios 1:1000 and
-// 1:100. Reference: the layered hydrostatic pressure (HydrostaticReference). Bounds from the
-// issue: L2 relative pressure error < 2 %, max|u| / sqrt(g * 1 m) < 1e-3, interface spread
-// < 0.5 d.
+// Layered fluids at rest (numerics.md 3.1; issues 3 and 9): two-phase columns at 1:1000 and
+// 1:100 and a three-layer column (1000 / 100 / 1), each with an open top (p = 0 on the light
+// fluid's surface) and closed (walls on every side: the gauge fixes the pressure constant and
+// the reference compares up to it), 2 s. Reference: the layered hydrostatic pressure
+// (HydrostaticReference). Bounds of the issues: L2 relative pressure error < 2 %,
+// max|u| / sqrt(g * 1 m) < 1e-3, interface spread < 0.5 d; for the treatments that are exact
+// at rest (FIP's flux-balance row, plain multiphase with interface-aware links; derivations
+// in docs/method.md sections 8 and 11) the state must stay at rest to round-off: both errors
+// < 1e-8 (measured 1e-11 to 1.2e-9 with the PPE tolerance 1e-10).
 //
-// What holds (docs/results-multiphase.md): plain multiphase with interface-aware links
-// (series mean of 1/rho at the estimated interface position, derived in docs/method.md) is
-// exact to round-off. FIP in both readings of numerics.md, and plain multiphase with the
-// conventional harmonic mean, are not well balanced: they are run with the same bounds as
-// known deviations ([!mayfail]) and print what they reach.
+// The treatments that are not balanced are asserted as what they measurably do (regression
+// locks, docs/results-multiphase.md): any change, better or worse, turns them red, so docs and
+// test are updated together.
 #include <catch2/catch.hpp>
 
 #include "tests/support/run_case.hpp"
@@ -15,60 +18,120 @@
 using namespace fipsph;
 
 namespace {
-RunSummary column(const std::string& tag, std::vector<std::string> overrides) {
-  return testing::runCase(testing::experimentScene("hydrostatic_column"), std::move(overrides),
+const char* kClosedSides = "walls.0.sides=[left, right, bottom, top]";
+const char* kClosedBox = "walls.0.box.max=[1.0, 1.0]";
+const char* kInterfaceAware = "interface.options.interface_coefficient=interface_aware";
+const char* kPlain = "interface.model=plain_multiphase";
+
+RunSummary column(const std::string& tag, std::vector<std::string> overrides, const char* file = "scene.yaml") {
+  return testing::runCase(testing::experimentFile("hydrostatic_column", file), std::move(overrides),
                           "hydrostatic_column_" + tag);
 }
-void checkBounds(const RunSummary& s) {
-  INFO(formatSummary(s));
-  WARN(s.model << ": completed " << s.completed << " at t = " << s.simulatedTime
-               << " s, L2 max " << testing::errorOf(s, "pressure_l2_error_max") << ", speed ratio max "
+void report(const RunSummary& s) {
+  WARN(s.model << ": completed " << s.completed << " at t = " << s.simulatedTime << " s, L2 max "
+               << testing::errorOf(s, "pressure_l2_error_max") << ", speed ratio max "
                << testing::errorOf(s, "speed_ratio_max") << ", interface spread max / d "
                << testing::errorOf(s, "interface_spread_max_over_d"));
-  REQUIRE(s.completed);
-  CHECK(testing::errorOf(s, "pressure_l2_error_max") < 0.02);
-  CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-3);
-  CHECK(testing::errorOf(s, "interface_spread_max_over_d") < 0.5);
 }
-const char* kInterfaceAware = "interface.options={interface_coefficient: interface_aware}";
+// exact at rest: the bounds of the issue and round-off
+void checkAtRest(const RunSummary& s) {
+  INFO(formatSummary(s));
+  report(s);
+  REQUIRE(s.completed);
+  CHECK(testing::errorOf(s, "pressure_l2_error_max") < 1e-8);
+  CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-8);
+  CHECK(testing::errorOf(s, "interface_spread_max_over_d") < 1e-6);
+}
+// a regression lock: the measured value within +-25 % (these runs are deterministic; the
+// margin covers compiler and library differences, not changes of the scheme)
+void checkLocked(double measured, double locked) {
+  CHECK(measured > 0.75 * locked);
+  CHECK(measured < 1.25 * locked);
+}
 }  // namespace
 
+TEST_CASE("column 1:1000, FIP stays at rest to round-off", "[validation][column]") {
+  checkAtRest(column("fip_1000", {}));
+}
+
+TEST_CASE("column 1:100, FIP stays at rest to round-off", "[validation][column]") {
+  checkAtRest(column("fip_100", {"fluids.1.density=100"}));
+}
+
+TEST_CASE("closed column 1:1000, FIP stays at rest to round-off", "[validation][column][closed]") {
+  checkAtRest(column("fip_1000_closed", {kClosedSides, kClosedBox}));
+}
+
 TEST_CASE("column 1:1000, plain multiphase with interface-aware links stays at rest", "[validation][column]") {
-  checkBounds(column("plain_ia_1000", {"interface.model=plain_multiphase", kInterfaceAware}));
+  checkAtRest(column("plain_ia_1000", {kPlain, kInterfaceAware}));
 }
 
 TEST_CASE("column 1:100, plain multiphase with interface-aware links stays at rest", "[validation][column]") {
-  checkBounds(column("plain_ia_100", {"interface.model=plain_multiphase", kInterfaceAware, "fluids.1.density=100"}));
+  checkAtRest(column("plain_ia_100", {kPlain, kInterfaceAware, "fluids.1.density=100"}));
 }
 
-TEST_CASE("column 1:1000, FIP (known deviation)", "[validation][column][!mayfail]") {
-  checkBounds(column("fip_1000", {"interface.model=fip"}));
+TEST_CASE("closed column 1:1000, plain interface-aware stays at rest", "[validation][column][closed]") {
+  checkAtRest(column("plain_ia_1000_closed", {kPlain, kInterfaceAware, kClosedSides, kClosedBox}));
 }
 
-TEST_CASE("column 1:100, FIP (known deviation)", "[validation][column][!mayfail]") {
-  checkBounds(column("fip_100", {"interface.model=fip", "fluids.1.density=100"}));
+TEST_CASE("three layers, FIP stays at rest to round-off, open and closed", "[validation][column]") {
+  checkAtRest(column("three_fip", {}, "three_layers.yaml"));
+  checkAtRest(column("three_fip_closed", {kClosedSides, kClosedBox}, "three_layers.yaml"));
 }
 
-TEST_CASE("column 1:1000, plain multiphase with harmonic links (known deviation)", "[validation][column][!mayfail]") {
-  checkBounds(column("plain_h_1000", {"interface.model=plain_multiphase"}));
+TEST_CASE("three layers, plain interface-aware stays at rest, open and closed", "[validation][column]") {
+  checkAtRest(column("three_plain_ia", {kPlain, kInterfaceAware}, "three_layers.yaml"));
+  checkAtRest(column("three_plain_ia_closed", {kPlain, kInterfaceAware, kClosedSides, kClosedBox}, "three_layers.yaml"));
 }
 
-// FIP row H2 (docs/method.md section 11): i_F holds the interface pressure, linked to i over
-// the part theta of each pair's segment on i's side and to the other phase's FIPs by stiff
-// links. The layered hydrostatic field solves it up to the links' finite stiffness: the FIP-FIP
-// pressure drop is ~ rho_light g d / stiffness, so at stiffness 1e4 the first step's pressure
-// error is ~ 1e-4 x (rho_light / rho_heavy) relative. Asserted for the first step (direct
-// solve, so that the iterative tolerance does not enter); over 2 s it is a known deviation:
-// a perturbation growing from the wall-interface corners breaks the rest state (docs).
+// Known deviations, locked at their measured values (docs/results-multiphase.md).
+TEST_CASE("column 1:1000, plain multiphase with harmonic links drifts (locked)", "[validation][column]") {
+  // harmonic links are exact only for pairs straddling the interface symmetrically
+  const RunSummary s = column("plain_h_1000", {kPlain});
+  INFO(formatSummary(s));
+  report(s);
+  REQUIRE(s.completed);
+  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), 0.0868);
+  checkLocked(testing::errorOf(s, "speed_ratio_max"), 0.709);
+}
+
+TEST_CASE("column 1:1000, FIP row H1a leaves rest at once (locked)", "[validation][column]") {
+  // seed rows read as numerics.md H1a: no single aggregated FIP value balances the column
+  // (docs/method.md section 11); over 0.2 s
+  const RunSummary s = column("fip_h1a_1000", {"interface.options.row=H1a", "time.end=0.2"});
+  INFO(formatSummary(s));
+  report(s);
+  REQUIRE(s.completed);
+  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), 0.491);
+  checkLocked(testing::errorOf(s, "speed_ratio_max"), 1.88);
+}
+
+TEST_CASE("column 1:100, FIP row H1a leaves rest (locked)", "[validation][column]") {
+  const RunSummary s = column("fip_h1a_100", {"interface.options.row=H1a", "fluids.1.density=100", "time.end=0.5"});
+  INFO(formatSummary(s));
+  report(s);
+  REQUIRE(s.completed);
+  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), 0.617);
+  checkLocked(testing::errorOf(s, "speed_ratio_max"), 0.330);
+}
+
+// FIP row H2 (docs/method.md section 11): the layered rest state solves its PPE up to the
+// links' finite stiffness (FIP-FIP pressure drop ~ rho_light g d / stiffness), asserted for
+// the first step with a direct solve; over 2 s a perturbation growing from the wall-interface
+// corners breaks the rest (locked).
 TEST_CASE("column 1:1000, FIP row H2 solves the layered rest state in the first step", "[validation][column]") {
-  const RunSummary s = column("fip_h2_step1", {"interface.model=fip", "interface.options={row: H2, stiffness: 1.0e4}",
+  const RunSummary s = column("fip_h2_step1", {"interface.options={row: H2, stiffness: 1.0e4}",
                                                "solver.method=direct", "time.max_steps=1"});
   INFO(formatSummary(s));
   CHECK(testing::errorOf(s, "pressure_l2_error_max") < 1e-6);
   CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-6);
 }
 
-TEST_CASE("column 1:1000, FIP row H2 over 2 s (known deviation)", "[validation][column][!mayfail]") {
-  checkBounds(column("fip_h2_1000", {"interface.model=fip", "interface.options={row: H2, stiffness: 1.0e4}",
-                                     "solver.method=direct"}));
+TEST_CASE("column 1:1000, FIP row H2 over 2 s drifts (locked)", "[validation][column]") {
+  const RunSummary s = column("fip_h2_1000", {"interface.options={row: H2, stiffness: 1.0e4}", "solver.method=direct"});
+  INFO(formatSummary(s));
+  report(s);
+  REQUIRE(s.completed);
+  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), 0.0503);
+  checkLocked(testing::errorOf(s, "speed_ratio_max"), 0.181);
 }

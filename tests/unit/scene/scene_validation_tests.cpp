@@ -244,3 +244,19 @@ TEST_CASE("scene: every issue in a file is reported in one pass", "[scene]") {
     CHECK(fipsph::test::lines(e.what()).size() == issues.size());
   }
 }
+
+TEST_CASE("scene: issue-9 fields (bounded DS, time-step controls, gauge) report bad values", "[scene]") {
+  expectIssue(kHead + kWater + "scheme:\n  stabilisation_cap: 2\n", 6, "scheme.stabilisation_cap", "2",
+              "must be a finite number in [0, 1] [d_DS]");
+  expectIssue(kHead + kWater + "scheme:\n  stabilisation_isolated: -1\n", 6, "scheme.stabilisation_isolated",
+              "-1", "must be an integer in [0, 100]");
+  expectIssue(kHead + kWater + "time: {end: 1, pressure_acceleration: -1}\n", 5, "time.pressure_acceleration",
+              "-1", "must be a finite number in [0, 10] [-]");
+  expectIssue(kHead + kWater + "time: {end: 1, max_displacement: 20}\n", 5, "time.max_displacement", "20",
+              "must be a finite number in [0, 10] [d]");
+  expectIssue(kHead + kWater + "gauge: {type: median}\n", 5, "gauge.type", "median",
+              "must be one of point, mean (did you mean 'mean'?)");
+  expectIssue(kHead + kWater + "gauge: {pressure: abc}\n", 5, "gauge.pressure", "abc", "must be a finite number [Pa]");
+  expectIssue(kHead + kWater + "gauge: {point: [1]}\n", 5, "gauge.point", "[1]",
+              "must be a point [x, y] of two finite numbers [m]");
+}
