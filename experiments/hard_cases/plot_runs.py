@@ -1,0 +1,66 @@
+#!/usr/bin/python3
+"""Energy and a second diagnostics column against time for several runs, one figure.
+
+usage: plot_runs.py OUT.png TITLE COLUMN LABEL=RUN_DIR [LABEL=RUN_DIR ...]
+
+Top panel: E(t) / E0 = 1 + energy_drift (the dashed line is E0: no case plotted here has an
+energy source, so a curve above it is energy the scheme created). Bottom panel: COLUMN of
+diagnostics.csv (e.g. front_x, volume_error_mean, ppe_iterations;
+max_* columns on a log scale). A run that broke ends with an
+x and its label says when. Used for the issue-9 figures of docs/results-hard-cases.md.
+"""
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
+from fipsph_output import read_diagnostics, read_manifest, save_figure  # noqa: E402
+
+
+def main():
+    if len(sys.argv) < 5:
+        sys.exit(__doc__)
+    out, title, column = sys.argv[1:4]
+    runs = []
+    for arg in sys.argv[4:]:
+        if "=" not in arg:
+            sys.exit(f"plot_runs.py: '{arg}' is not LABEL=RUN_DIR")
+        label, run = arg.rsplit("=", 1)  # a label may contain "=" ("d = 1 m")
+        if not os.path.isdir(run):
+            print(f"plot_runs.py: no run at {run}: skipped")
+            continue
+        runs.append((label, run))
+    if not runs:
+        sys.exit("plot_runs.py: no runs to plot")
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7.5, 6.5), sharex=True)
+    for label, run in runs:
+        d = read_diagnostics(run)
+        status, _, _ = read_manifest(run)
+        t = d["time"]
+        broke = status != "completed"
+        name = f"{label} (broke at {t[-1]:.2f} s)" if broke else label
+        line, = top.plot(t, 1.0 + d["energy_drift"], lw=1.0, label=name)
+        if column not in d:
+            sys.exit(f"plot_runs.py: {run}/diagnostics.csv has no column '{column}'")
+        bottom.plot(t, d[column], lw=1.0, color=line.get_color())
+        if broke:
+            top.plot(t[-1], 1.0 + d["energy_drift"][-1], "x", color=line.get_color(), ms=8)
+            bottom.plot(t[-1], d[column][-1], "x", color=line.get_color(), ms=8)
+    top.axhline(1.0, color="k", ls="--", lw=0.8)
+    top.set_ylabel("E / E0")
+    lo, hi = top.get_ylim()
+    top.set_ylim(max(lo, 0.0), min(hi, 1.5))  # a blow-up would hide the rest; its x still shows
+    top.legend(fontsize=7)
+    top.set_title(title, fontsize=9)
+    bottom.set_xlabel("t [s]")
+    bottom.set_ylabel(column)
+    if column.startswith("max_"):  # a blow-up spans decades: show them all
+        bottom.set_yscale("log")
+    save_figure(fig, out, dpi=120)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,47 @@
+// The growth factor of one step at rest (fipsph growth; docs/method.md section 15).
+// References: a fluid at rest under gravity is a stable equilibrium (any perturbation's
+// kinetic energy must not grow); the single-phase step map damps it (factor < 1). What the
+// two-phase treatments do is locked at the measured values (docs/results-multiphase.md):
+// FIP's flux-balance row holds the column exactly, but the step map at rest grows
+// perturbations by 1.050 per step at Courant 0.1 (150 iterations; 1.058 with 300) and by
+// 1.0041 at Courant 0.025: the rate per second falls like dt^2, a time-integration
+// instability, not a spatial one.
+#include <catch2/catch.hpp>
+
+#include "core/run/growth.hpp"
+#include "tests/support/run_case.hpp"
+
+using namespace fipsph;
+
+namespace {
+GrowthResult growth(const std::string& scene, std::vector<std::string> overrides, int iterations) {
+  const Scene s = loadScene(scene, overrides);
+  GrowthOptions o;
+  o.iterations = iterations;
+  return measureGrowth(s, o);
+}
+// (factor - 1) within +-25 % of the locked value
+void checkLockedGrowth(double factor, double locked) {
+  CHECK(factor - 1.0 > 0.75 * (locked - 1.0));
+  CHECK(factor - 1.0 < 1.25 * (locked - 1.0));
+}
+}  // namespace
+
+TEST_CASE("growth: a single-phase tank at rest damps perturbations", "[validation][growth]") {
+  const GrowthResult r = growth(testing::experimentScene("hydrostatic_tank"), {}, 60);
+  INFO("factor " << r.factor);
+  CHECK(r.factor < 1.0);
+}
+
+TEST_CASE("growth: FIP column 1:1000 at rest grows 1.05 per step at Courant 0.1 (locked)", "[validation][growth]") {
+  const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {}, 150);
+  WARN("FIP column growth factor per step " << r.factor << ", heavy-phase share " << r.phaseShare.at(0));
+  checkLockedGrowth(r.factor, 1.050);
+  CHECK(r.phaseShare.at(0) > 0.9);  // the mode's kinetic energy is in the heavy phase
+}
+
+TEST_CASE("growth: FIP column 1:1000 at Courant 0.025 grows 1.0041 per step (locked)", "[validation][growth]") {
+  const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {"time.courant=0.025"}, 150);
+  WARN("FIP column growth factor per step at Courant 0.025: " << r.factor);
+  checkLockedGrowth(r.factor, 1.0041);
+}
