@@ -1,4 +1,4 @@
-// Free-surface detection (numerics.md 1.6).
+// Free-surface detection (docs/method.md section 4).
 //
 // A fluid particle is on the free surface when its all-phase number density is low AND its
 // neighbourhood is lopsided: n_i < beta n0 and |c_i| > offset d, where

@@ -1,4 +1,4 @@
-// CISPH gradient correction (Khayyer, Gotoh & Shao 2008; numerics.md 1.1):
+// CISPH gradient correction (Khayyer, Gotoh & Shao 2008; docs/method.md section 5):
 //   L_i = [ sum_j V_j grad_i W_ij (x) (x_j - x_i) ]^-1
 // so that sum_j V_j (phi_j - phi_i) L_i grad_i W_ij is exact for any linear phi on any particle
 // set. Where the moment matrix is nearly singular (det below `minDet`, e.g. an isolated
@@ -6,7 +6,7 @@
 // amplified one.
 //
 // Which neighbours build L is the caller's choice (a pair filter): single phase uses all of
-// them, FIP may use only the particle's own phase (numerics.md 2.3).
+// them, FIP may use only the particle's own phase (docs/method.md section 11).
 #pragma once
 
 #include <span>

@@ -1,4 +1,4 @@
-// HS: the higher-order source (Khayyer, Gotoh & Shao 2009; numerics.md 1.2), the exact time
+// HS: the higher-order source (Khayyer, Gotoh & Shao 2009; docs/method.md section 6), the exact time
 // derivative of the number density,
 //   Dn_i/Dt = sum_j V_j W'(r_ij) (r_ij . u_ij) / r_ij,   r_ij = x_j - x_i, u_ij = u_j - u_i,
 // which is the SPH form of -n0 div u up to the lattice factor c_S (LatticeConstants::cS).

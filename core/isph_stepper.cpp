@@ -23,7 +23,7 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
       P_(std::move(particles)),
       model_(std::move(model)),
       solver_(std::move(solver)),
-      // list radius r_s (1 + 2 alpha_dt): valid for a whole step (numerics.md 1, step 1)
+      // list radius r_s (1 + 2 alpha_dt): valid for a whole step (docs/method.md section 1, step 1)
       search_(kernel_.supportRadius(), kernel_.supportRadius() * (1.0 + 2.0 * scene.time.courant)) {
   double radius = 0.0;
   if (scene.effects.centralForce)

@@ -1,4 +1,4 @@
-// The one ISPH time loop shared by every interface treatment (numerics.md 1):
+// The one ISPH time loop shared by every interface treatment (docs/method.md section 1):
 //
 //   1. neighbour list (Verlet skin, rebuilt only when needed)
 //   2. start-of-step pairs, only if an effect or ECS needs them

@@ -2,7 +2,7 @@
 //
 //   <lap phi>_i = c_K * sum_j V_j K(r_ij) (phi_j - phi_i)
 //
-// c_K is calibrated once on the initial lattice so that lap(x^2) = 2 there (numerics.md 1.3).
+// c_K is calibrated once on the initial lattice so that lap(x^2) = 2 there (docs/method.md section 7).
 // Only K changes between variants, so a researcher who wants to try another Laplacian adds one
 // case here and one name in the scene parser.
 #pragma once
@@ -18,8 +18,8 @@ enum class LaplacianType {
   // Morris (1997) / Shao & Lo (2003): K = -2 W'(r) r / (r^2 + eta^2), eta = 0.01 h (only guards r -> 0).
   // Positive for every pair, so the PPE matrix is an M-matrix.
   Morris,
-  // Higher-order Laplacian (Khayyer & Gotoh) in the SPH reading "W'' + W'/r" of numerics.md
-  // 1.3 (the 2D Laplacian of the kernel). Negative for q < 0.8 with Wendland C2.
+  // Higher-order Laplacian (Khayyer & Gotoh) in the SPH reading "W'' + W'/r" (docs/method.md
+  // section 7: the 2D Laplacian of the kernel). Negative for q < 0.8 with Wendland C2.
   HigherOrder,
 };
 

@@ -1,5 +1,5 @@
 // Constants measured on a perfect square lattice of spacing d, never typed in by hand
-// (numerics.md 1): the reference number density n0, and the factors that make the HS source
+// (docs/method.md section 1): the reference number density n0, and the factors that make the HS source
 // and the Laplacian exact for linear and quadratic fields on that lattice.
 #pragma once
 

@@ -1,6 +1,6 @@
 // Initial particles from a scene: fluid on a square lattice of spacing d inside each fluid's
 // region, then the tank walls (one PPE wall layer at d/2 outside each inner face, dummy layers
-// behind it). Masses are m = rho d^2 (numerics.md 2).
+// behind it). Masses are m = rho d^2 (docs/method.md section 2).
 #pragma once
 
 #include "core/particles.hpp"

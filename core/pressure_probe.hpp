@@ -1,4 +1,4 @@
-// A pressure probe (reference.probe, numerics.md 3.4: the impact-wall probe of the dam break):
+// A pressure probe (reference.probe, docs/cases.md 3.4: the impact-wall probe of the dam break):
 // the Shepard average of the pressure of the fluid and wall particles within one kernel
 // support of the point, p_probe = sum_j p_j V_j W(|x - x_j|) / sum_j V_j W(|x - x_j|) [Pa].
 // Dummies are left out: their pressure is an extrapolation behind the wall, not a measurement.

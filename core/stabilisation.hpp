@@ -1,4 +1,4 @@
-// Dynamic stabilisation (numerics.md 1.5): pairs that have come closer than d_DS are pushed
+// Dynamic stabilisation (docs/method.md section 9): pairs that have come closer than d_DS are pushed
 // apart along their line of centres, with momentum shared by mass,
 //   du_i = -(m_j / (m_i + m_j)) (1/dt) (sqrt(d_DS^2 - |r_perp|^2) - r_par) e,
 // where e is the pair direction before the corrector and r = r_par e + r_perp the separation

@@ -1,4 +1,4 @@
-// The treatments in which every neighbour enters every operator directly (numerics.md 2.1,
+// The treatments in which every neighbour enters every operator directly (docs/method.md section 11,
 // 2.2): single phase (one fluid; any other phase is void) and plain multiphase (all phases one
 // continuum, harmonic-mean 1/rho links). They share the whole discretisation; the subclasses
 // differ only in which scenes they accept and which particles they simulate.

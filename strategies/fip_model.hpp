@@ -1,5 +1,5 @@
 // FIP: the Fluid Interphase Particle scheme (Tsuruta, Gotoh, Khayyer & Gotoh; seed eqs. 4-7,
-// numerics.md 2.3), the method under test.
+// docs/method.md section 11), the method under test.
 //
 // For particle i, L_i are its same-phase neighbours (walls and dummies count as the
 // particle's own phase) and K_i its other-phase fluid neighbours. Where K_i is not empty, i

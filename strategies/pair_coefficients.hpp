@@ -1,7 +1,7 @@
 // Pair coefficients shared by the interface treatments.
 //
 // (1/rho)_ij, the inverse density of a link in the PPE and in the pressure gradient:
-//   - two fluid particles: the harmonic mean of 1/rho, 2 / (rho_i + rho_j) (numerics.md 2.2;
+//   - two fluid particles: the harmonic mean of 1/rho, 2 / (rho_i + rho_j) (docs/method.md section 11;
 //     it makes the flux (1/rho) dp/dn continuous across an interface halfway between them);
 //   - a wall or dummy neighbour adopts the density of the particle whose row it is in
 //     (1/rho_i), and a wall row adopts its fluid neighbour's (1/rho_j): the wall is not a phase,

@@ -1,4 +1,4 @@
-// Plain multiphase (numerics.md 2.2): the conventional number-density ISPH for several fluids,
+// Plain multiphase (docs/method.md section 11): the conventional number-density ISPH for several fluids,
 // the control of every FIP ablation. All particles form one continuum: n_i over all
 // neighbours, the PPE over all neighbours with the harmonic-mean link 2/(rho_i + rho_j), the
 // source from n, and the pressure gradient with the same harmonic link. Its known flaw (seed

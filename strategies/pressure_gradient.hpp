@@ -1,4 +1,4 @@
-// The corrected SPH pressure gradient (numerics.md 1.1), shared by every treatment:
+// The corrected SPH pressure gradient (docs/method.md section 5), shared by every treatment:
 //
 //   difference:     (grad p)_i = sum_j V_j (p_j - p_i) L_i    grad_i W_ij
 //   antisymmetric:  (grad p)_i = sum_j V_j (p_j - p_i) Lbar_ij grad_i W_ij
@@ -7,7 +7,7 @@
 // with Lbar_ij = (L_i + L_j)/2 (an antisymmetric corrected kernel gradient). The difference
 // form is exact for linear p on any particle set, free-surface particles included; the
 // symmetric form makes pairwise forces equal and opposite (linear momentum conserved to
-// round-off) at the price of that consistency; the antisymmetric form (numerics.md 1.1 read
+// round-off) at the price of that consistency; the antisymmetric form (docs/method.md section 5 read
 // literally) has neither property and is kept for comparison. Neumann neighbours (dummies, dry
 // walls) enter with p_j = p_i + Delta_ij from the wall-pressure treatment and L_j := L_i.
 #pragma once

@@ -1,4 +1,4 @@
-// Single phase (numerics.md 2.1): only the liquid is simulated; the gas is void and the liquid
+// Single phase (docs/method.md section 11): only the liquid is simulated; the gas is void and the liquid
 // surface is a free surface (p = 0). On a scene with several fluids the densest one is the
 // liquid and the others are dropped, so the same scene file serves an ablation.
 #pragma once

@@ -13,7 +13,7 @@ class CentralForce final : public Effect {
   [[nodiscard]] std::string_view name() const override { return "central_force"; }
   void accumulate(const EffectContext& ctx, std::span<double> ax,
                   std::span<double> ay) const override;
-  // As for gravity with g -> Omega^2 R (numerics.md 1, step 7).
+  // As for gravity with g -> Omega^2 R (docs/method.md section 1, step 7).
   [[nodiscard]] double timeStepLimit(double d, double courant) const override;
 
  private:

@@ -32,7 +32,7 @@ class Effect {
   // Adds this effect's acceleration [m/s^2] to (ax, ay) for every fluid particle.
   virtual void accumulate(const EffectContext& ctx, std::span<double> ax,
                           std::span<double> ay) const = 0;
-  // The largest stable step this effect allows [s] (numerics.md 1, step 7).
+  // The largest stable step this effect allows [s] (docs/method.md section 1, step 7).
   [[nodiscard]] virtual double timeStepLimit(double d, double courant) const {
     (void)d;
     (void)courant;

@@ -1,4 +1,4 @@
-// reference.type = bubbles: tracks rising bubbles (numerics.md 3.3). Without surface tension
+// reference.type = bubbles: tracks rising bubbles (docs/cases.md 3.3). Without surface tension
 // there is neither an exact solution nor recoverable published data (Grenier et al. 2013's
 // level-set curves are in a figure only), so this reference measures what a comparison needs:
 //   - each bubble's centroid and mean vertical velocity, the bubble being the light particles

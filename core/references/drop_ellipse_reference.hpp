@@ -1,10 +1,10 @@
-// The two-fluid oscillating drop under a central force (Monaghan & Rafiee 2013; numerics.md
+// The two-fluid oscillating drop under a central force (Monaghan & Rafiee 2013; docs/cases.md
 // 3.2). Exact solution for any density ratio: u = A x, v = -A y, the outer boundary an ellipse
 // with semi-axes (a, b), the inner one (a, b) r/R, with
 //   dA/dt = (A^2 + Omega^2)(b^2 - a^2)/(a^2 + b^2),  da/dt = A a,  db/dt = -A b,
 //   a(0) = b(0) = R, A(0) = A0, ab = R^2,
 // integrated here with classical RK4 (step 1e-4 s: the solution is smooth; the table in
-// numerics.md, period 4.8272 s and a_max/R = 1.93185 at A0 = Omega = 1, is reproduced to 1e-5,
+// docs/cases.md, period 4.8272 s and a_max/R = 1.93185 at A0 = Omega = 1, is reproduced to 1e-5,
 // tests/unit/test_drop_reference.cpp).
 //
 // Measured from the particles: a_sim = (R/r) 2 sqrt(<x^2>) over the heavy core (a uniform

@@ -1,4 +1,4 @@
-// Hydrostatic pressure (numerics.md 3.1): a fluid at rest under gravity along -y has
+// Hydrostatic pressure (docs/cases.md 3.1): a fluid at rest under gravity along -y has
 //   p(y) = g * integral_y^{y_s} rho(y') dy'
 // from the free surface y_s down, whatever the layering of phases. y_s is where the discrete
 // problem puts p = 0: the height of the top particle layer at the start (zero_level centre) or

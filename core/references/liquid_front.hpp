@@ -1,6 +1,6 @@
 // The leading edge of the densest fluid: the largest x of one of its particles that is not
 // scattered (its same-phase kernel support, n over same-phase neighbours, walls included, is
-// at least 0.3 n0, numerics.md 4). With a lighter fluid around it, the total n of a splash
+// at least 0.3 n0, docs/output.md). With a lighter fluid around it, the total n of a splash
 // droplet is that of the air it flies in; only the same-phase part says it is detached.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Dam-break front against Martin & Moyce (1952), numerics.md 3.5: Z = x_front / a against
+// Dam-break front against Martin & Moyce (1952), docs/cases.md 3.5: Z = x_front / a against
 // T = t sqrt(2 g / a), for a column a wide and 2a high. x_front is measured from the wall the
 // column stands against to the leading edge of the densest fluid (liquid_front.hpp) plus d/2,
 // so Z(0) = 1. The

@@ -86,7 +86,7 @@ struct EffectsSpec {
 
 enum class GradientType {
   CorrectedDifference,     // sum V_j (p_j - p_i) L_i grad W: exact for linear p
-  CorrectedAntisymmetric,  // sum V_j (p_j - p_i) (L_i + L_j)/2 grad W: numerics.md 1.1 literally
+  CorrectedAntisymmetric,  // sum V_j (p_j - p_i) (L_i + L_j)/2 grad W: docs/method.md section 5 literally
   CorrectedSymmetric,      // sum V_j (p_j + p_i) (L_i + L_j)/2 grad W: conserves momentum
 };
 enum class StabilisationType { None, DS, ADS, Shift };
@@ -107,7 +107,7 @@ enum class WallPressureType {
   Copy,         // dummy pressure = row particle's pressure (homogeneous Neumann)
 };
 
-// The shared ISPH discretisation (numerics.md section 1). Defaults: docs/method.md.
+// The shared ISPH discretisation (docs/method.md section 1). Defaults: docs/method.md.
 struct SchemeSpec {
   KernelType kernel = KernelType::WendlandC2;
   double hOverD = 1.2;                   // h / d [-]
@@ -177,16 +177,16 @@ struct OutputSpec {
 
 // What the run compares itself with (every run reports an error against a reference).
 struct ReferenceSpec {
-  // "none", "hydrostatic" (p = rho g depth, numerics.md 3.1), "martin_moyce" (front position,
-  // numerics.md 3.5), "drop_ellipse" (numerics.md 3.2), "liquid_front" (dam-break front of the
-  // densest fluid, no data), "bubbles" (bubble centroids and merging, numerics.md 3.3).
+  // "none", "hydrostatic" (p = rho g depth, docs/cases.md 3.1), "martin_moyce" (front position,
+  // docs/cases.md 3.5), "drop_ellipse" (docs/cases.md 3.2), "liquid_front" (dam-break front of the
+  // densest fluid, no data), "bubbles" (bubble centroids and merging, docs/cases.md 3.3).
   std::string type = "none";
   double columnWidth = 0.0;   // martin_moyce: a [m]
   Point probe;                // optional pressure probe [m]
   bool hasProbe = false;
 };
 
-// Limits beyond which a run is declared broken (numerics.md 4, issue 4).
+// Limits beyond which a run is declared broken (docs/output.md, issue 4).
 struct GuardSpec {
   double maxVolumeError = 0.5;  // max |n/n0 - 1| over non-surface fluid particles [-]
   std::int64_t maxScattered = std::numeric_limits<std::int64_t>::max();

@@ -37,9 +37,15 @@ def main():
             ax.set_title(title)
     for ax in axes[1]:
         ax.set_xlabel("t [s]")
-    axes[0][0].legend()
+    # a blow-up would flatten every other curve: clip the energy panel (the label says when a
+    # run broke), and show the PPE iterations on a log scale (a failed solve is 1e3 times a good one)
+    lo, hi = axes[0][0].get_ylim()
+    axes[0][0].set_ylim(max(lo, -1.0), min(hi, 1.0))
+    axes[1][1].set_yscale("log")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=8)
     fig.suptitle(f"Ablation: {os.path.basename(os.path.normpath(root))}")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.04 + 0.025 * ((len(labels) + 1) // 2), 1, 1))
     fig.savefig(out, dpi=110)
     print("wrote", out)
 

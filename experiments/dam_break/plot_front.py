@@ -16,7 +16,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "common"))
 from fipsph_output import read_diagnostics  # noqa: E402
 
-# Martin & Moyce (1952), a = 2.25 in, n^2 = 2 (numerics.md 3.5)
+# Martin & Moyce (1952), a = 2.25 in, n^2 = 2 (docs/cases.md 3.5)
 MM_T = [0.410, 0.855, 1.189, 1.424, 1.633, 1.827, 1.980, 2.194, 2.310, 2.499, 2.631, 2.825, 2.961, 3.093]
 MM_Z = [1.109, 1.222, 1.438, 1.670, 1.894, 2.110, 2.334, 2.569, 2.777, 3.002, 3.229, 3.442, 3.679, 3.893]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes a gas-liquid dam-break scene (numerics.md 3.4; Colagrossi & Landrini 2003 geometry at
+"""Writes a gas-liquid dam-break scene (docs/cases.md 3.4; Colagrossi & Landrini 2003 geometry at
 prototype scale, the seed's Fig. 4) from the column height H.
 
 Water column 2H long and H high against the left wall of a tank 5.366 H long and 3 H high, the
@@ -39,7 +39,7 @@ def main():
         raise SystemExit(f"--resolution {d} m: fewer than 4 particles over H = {H} m")
     # the wall lattice needs whole numbers of spacings: 5.366 H rounded to them
     L, T = round(5.366 * H / d) * d, round(3.0 * H / d) * d
-    text = f"""# Gas-liquid dam break (numerics.md 3.4; Colagrossi & Landrini 2003 geometry at prototype
+    text = f"""# Gas-liquid dam break (docs/cases.md 3.4; Colagrossi & Landrini 2003 geometry at prototype
 # scale, the seed's Fig. 4), written by experiments/gas_liquid_dam_break/make_scene.py
 #   --height {H:g} --resolution {d:g} --end {a.end:g}
 # Water column 2H x H = {2 * H:g} m x {H:g} m in a tank {L:.6g} m x {T:g} m (5.366 H and 3 H

@@ -1,4 +1,4 @@
-# Gas-liquid dam break (numerics.md 3.4; Colagrossi & Landrini 2003 geometry at prototype
+# Gas-liquid dam break (docs/cases.md 3.4; Colagrossi & Landrini 2003 geometry at prototype
 # scale, the seed's Fig. 4), written by experiments/gas_liquid_dam_break/make_scene.py
 #   --height 10 --resolution 0.25 --end 10
 # Water column 2H x H = 20 m x 10 m in a tank 53.75 m x 30 m (5.366 H and 3 H

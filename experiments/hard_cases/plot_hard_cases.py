@@ -159,7 +159,10 @@ def dam_break_figures(figdir, root):
     if not runs:
         print("no gas-liquid dam break runs: skipped")
         return
-    shown = [(m, r) for m, r in runs if m in ("single_phase", "fip")]
+    # the seed's comparison: FIP against the conventional scheme (single phase if either is missing)
+    shown = [(m, r) for m, r in runs if m in ("fip", "plain_multiphase")]
+    if len(shown) < 2:
+        shown = [(m, r) for m, r in runs if m in ("single_phase", "fip")]
     times = [7.4, 9.4]
     fig, axes = plt.subplots(len(shown), len(times) + 1, figsize=(5.0 * (len(times) + 1), 2.6 * len(shown)),
                              squeeze=False)

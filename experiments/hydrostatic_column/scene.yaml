@@ -1,10 +1,13 @@
-# Two-phase hydrostatic column (numerics.md 3.1): heavy fluid below y = 0.5 m, light fluid
+# Two-phase hydrostatic column (docs/cases.md 3.1): heavy fluid below y = 0.5 m, light fluid
 # above, up to y = 1 m, open top, 1 m wide tank, 2 s at rest. Reference: the layered
 # hydrostatic pressure, p = rho_l g (y_s - y) above the interface and
 # rho_l g (y_s - 0.5) + rho_h g (0.5 - y) below (core/references/hydrostatic_reference.hpp).
-# numerics.md runs it at d = 0.01 m for 10 s; the default here is the CI size, d = 0.02 m.
+# docs/cases.md runs it at d = 0.01 m for 10 s; the default here is the CI size, d = 0.02 m.
 #   --set fluids.1.density=100          ratio 1:10 instead of 1:1000
 #   --set interface.model=plain_multiphase | single_phase
+#   --set "walls.0.sides=[left, right, bottom, top]" --set "walls.0.box.max=[1.0, 1.0]"   closed tank
+#     (no free surface: the gauge fixes the pressure constant, docs/method.md section 14)
+# three_layers.yaml: the same tank with 1000 / 100 / 1 kg/m^3.
 name: hydrostatic_column
 description: "Two-phase hydrostatic column, 1000 / 1 kg/m^3, 1 m x 1 m, d = 0.02 m, 2 s"
 resolution: 0.02                   # d [m]

@@ -1,4 +1,4 @@
-# The full oscillating-drop case of numerics.md 3.2: d = 0.01 m (~31,400 particles), 30 s.
+# The full oscillating-drop case of docs/cases.md 3.2: d = 0.01 m (~31,400 particles), 30 s.
 # Same physics as scene.yaml; the shifting coefficient is 5 (at d = 0.02 m the default 2 let
 # particles cluster at the tips of the light annulus by t = 0.6 s; 5 kept them apart and met
 # every bound of the one-period check there; docs/results-multiphase.md).

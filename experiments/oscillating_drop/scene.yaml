@@ -1,9 +1,9 @@
-# Two-fluid oscillating drop under a central force (Monaghan & Rafiee 2013; numerics.md 3.2):
+# Two-fluid oscillating drop under a central force (Monaghan & Rafiee 2013; docs/cases.md 3.2):
 # heavy core (rho 1000) inside r = 0.5 m, light annulus (rho 1) out to R = 1 m, free outer
 # surface, no walls, no viscosity; f = -Omega^2 x; u = A0 x, v = -A0 y at t = 0.
 # Exact: the boundaries stay ellipses with semi-axes (a, b) (outer) and (a, b) r/R (inner),
 # period 4.8272 s and a_max = 1.93185 R at A0 = Omega = 1 (reference: drop_ellipse).
-# numerics.md runs d = 0.01 m (~31,400 particles) to t = 30 s; this file is the CI size.
+# docs/cases.md runs d = 0.01 m (~31,400 particles) to t = 30 s; this file is the CI size.
 # Scheme choices for this case (docs/results-multiphase.md): the affine stretching of the
 # lattice (x spacing up to 1.93 d at a_max) leaves h = 1.2 d with too few neighbours along the
 # stretch, so h = 2 d; DS at 0.9 d fires on every pair the strain brings closer than 0.9 d and

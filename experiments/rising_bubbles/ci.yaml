@@ -1,4 +1,4 @@
-# Merging of two rising bubbles (Grenier et al. 2013; numerics.md 3.3), written by
+# Merging of two rising bubbles (Grenier et al. 2013; docs/cases.md 3.3), written by
 # experiments/rising_bubbles/make_scene.py --resolution 0.02 --radius 0.1 --spacing 0.25 --offset 0 --reynolds 35 --density-ratio 10 --end 0.4
 # Liquid 1000 kg/m^3 with two bubbles of 100 kg/m^3 (ratio 10), radius 0.1 m,
 # Re = 35 (mu_l = 8.0041 Pa s, bubbles mu_l / 10), no surface tension (Bo = inf),

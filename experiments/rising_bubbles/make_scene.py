@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Writes a merging-rising-bubbles scene (numerics.md 3.3) from its physical parameters.
+"""Writes a merging-rising-bubbles scene (docs/cases.md 3.3) from its physical parameters.
 
 Two bubbles of radius R_b in a liquid box with walls and an open top; the lower bubble at
 (x0, y0), the upper one `spacing` centre-to-centre away at `offset` degrees from the vertical.
 Viscosities from the Reynolds number Re = rho_l sqrt(g 2 R_b) 2 R_b / mu_l, the bubbles' a
-tenth of the liquid's (numerics.md's proposal; the seed says "consistent with [Grenier 2013]").
+tenth of the liquid's (docs/cases.md's proposal; the seed says "consistent with [Grenier 2013]").
 
     python3 make_scene.py --resolution 0.005 --out scene.yaml          # paper resolution
     python3 make_scene.py --resolution 0.02 --end 0.4 --out ci.yaml    # the CI size
@@ -60,7 +60,7 @@ def main():
     circle = lambda cx, cy: f"{{circle: {{center: [{cx:.6g}, {cy:.6g}], radius: {R:.6g}}}}}"
     bubbles = f"{{union: [{circle(x0, y0)}, {circle(x1, y1)}]}}"
     box = f"{{rectangle: {{min: [0.0, 0.0], max: [{a.width:.6g}, {a.height:.6g}]}}}}"
-    text = f"""# Merging of two rising bubbles (Grenier et al. 2013; numerics.md 3.3), written by
+    text = f"""# Merging of two rising bubbles (Grenier et al. 2013; docs/cases.md 3.3), written by
 # experiments/rising_bubbles/make_scene.py {'--resolution %g --radius %g --spacing %g --offset %g --reynolds %g --density-ratio %g --end %g' % (d, R, a.spacing, a.offset, a.reynolds, a.density_ratio, a.end)}
 # Liquid {rho_l:g} kg/m^3 with two bubbles of {rho_b:g} kg/m^3 (ratio {a.density_ratio:g}), radius {R:g} m,
 # Re = {a.reynolds:g} (mu_l = {mu_l:.5g} Pa s, bubbles mu_l / 10), no surface tension (Bo = inf),

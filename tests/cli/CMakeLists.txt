@@ -7,7 +7,7 @@ set(FIPSPH_CLI_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 function(fipsph_cli_test name rc expect)
   cmake_parse_arguments(T "MARKER" "REJECT" "ARGS" ${ARGN})
   string(REPLACE ";" "@@" joined "${T_ARGS}")
-  set(defs -DFIPSPH=$<TARGET_FILE:fipsph> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+  set(defs -DFIPSPH=$<TARGET_FILE:fipsph> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cases/${name}
            -DEXPECT_RC=${rc} "-DARGS=${joined}")
   if(NOT expect STREQUAL "")
     list(APPEND defs "-DEXPECT=${expect}")

@@ -1,4 +1,4 @@
-// Stability suite (issue 4; numerics.md 3.2-3.4): the hard cases at CI sizes, run to a
+// Stability suite (issue 4; docs/cases.md 3.2-3.4): the hard cases at CI sizes, run to a
 // physically meaningful time (not to a step count chosen to end before trouble). A run that
 // completes has, by the run guard, finite positions and velocities, every particle inside the
 // domain, a converged PPE at every step and a time step above time.dt_min. On top of that:

@@ -1,4 +1,4 @@
-// The exact oscillating-drop solution against the table in numerics.md 3.2 [D]:
+// The exact oscillating-drop solution against the table in docs/cases.md 3.2 [D]:
 // A0 = Omega = 1: period 4.8272 s, a_max / R = 1.93185 at t = 1.2070 s;
 // A0 = 0.5, Omega = 1: period 4.5674 s, a_max / R = 1.41421 at t = 1.1420 s.
 // The bounds are half a unit in the last digit given, except for the first period: the ODE's
@@ -12,7 +12,7 @@
 
 using namespace fipsph;
 
-TEST_CASE("drop ODE reproduces the numerics.md table", "[reference][drop]") {
+TEST_CASE("drop ODE reproduces the docs/cases.md table", "[reference][drop]") {
   struct Row {
     double A0, period, aMax, tMax;
   };

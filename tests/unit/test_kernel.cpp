@@ -1,6 +1,6 @@
 // Kernels and the lattice constants derived from them.
 // References: kernel normalisation int W dA = 1 (definition); n0 and the raw gradient factor
-// on a square lattice from numerics.md section 1 [D] (1.0180, 1.0105, 0.9998; 0.9638).
+// on a square lattice from docs/method.md section 1 [D] (1.0180, 1.0105, 0.9998; 0.9638).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -49,13 +49,13 @@ TEST_CASE("kernel derivatives match finite differences", "[kernel]") {
   }
 }
 
-TEST_CASE("lattice constants match numerics.md", "[kernel][lattice]") {
+TEST_CASE("lattice constants match docs/method.md section 2", "[kernel][lattice]") {
   const double d = 0.01;
   SECTION("Wendland C2, h = 1.2 d") {
     const auto c = calibrateOnLattice(Kernel(KernelType::WendlandC2, 1.2 * d), LaplacianType::Morris, d);
     CHECK(c.n0 == Approx(1.0180).margin(5e-5));
     CHECK(c.rawGradient == Approx(0.9638).margin(5e-5));
-    // the Morris Laplacian of x^2 before calibration is 1.93 (numerics.md 1.3)
+    // the Morris Laplacian of x^2 before calibration is 1.93 (docs/method.md section 7)
     CHECK(2.0 / c.cK == Approx(1.93).margin(5e-3));
   }
   SECTION("Wendland C2, h = 1.3 d") {

@@ -1,8 +1,8 @@
 // Discrete operators against fields with known derivatives.
 // References: the corrected gradient is exact for linear fields by construction (Khayyer,
 // Gotoh & Shao 2008), so the bound is round-off; the calibrated Laplacian of x^2 is 2 and of a
-// linear field 0 on the lattice (numerics.md 1.3); the calibrated HS source equals -n0 div u
-// for a linear velocity field on the lattice (numerics.md 1.2).
+// linear field 0 on the lattice (docs/method.md section 7); the calibrated HS source equals -n0 div u
+// for a linear velocity field on the lattice (docs/method.md section 6).
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
@@ -110,7 +110,7 @@ TEST_CASE("calibrated HS source equals -n0 div u for a linear velocity on the la
     if (!s.interior(i)) continue;
     const double rate = numberDensityRate(i, s.pairs, s.P, vel, all);
     REQUIRE(c.cS * rate == Approx(-c.n0 * 1.1).epsilon(1e-12));
-    // uncalibrated ratio 0.947 of numerics.md 1.2
+    // uncalibrated ratio 0.947 of docs/method.md section 6
     REQUIRE(rate / (-c.n0 * 1.1) == Approx(0.947).margin(5e-4));
   }
 }

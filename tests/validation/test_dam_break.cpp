@@ -1,4 +1,4 @@
-// Single-phase dam break against Martin & Moyce (1952), numerics.md 3.5, at a/d = 20.
+// Single-phase dam break against Martin & Moyce (1952), docs/cases.md 3.5, at a/d = 20.
 //
 // What is asserted, and why:
 //  - The bar |Z - Z_MM| < 0.15 for T <= 2.5 is not met: the simulated front leads the

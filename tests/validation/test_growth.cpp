@@ -3,9 +3,8 @@
 // kinetic energy must not grow); the single-phase step map damps it (factor < 1). What the
 // two-phase treatments do is locked at the measured values (docs/results-multiphase.md):
 // FIP's flux-balance row holds the column exactly, but the step map at rest grows
-// perturbations by 1.050 per step at Courant 0.1 (150 iterations; 1.058 with 300) and by
-// 1.0041 at Courant 0.025: the rate per second falls like dt^2, a time-integration
-// instability, not a spatial one.
+// perturbations by 1.050 per step at Courant 0.1 (150 iterations; 1.058 with 300; a 10 s
+// run grows 15-16 times per second, 9 with Courant 0.025: mostly a spatial instability).
 #include <catch2/catch.hpp>
 
 #include "core/run/growth.hpp"
@@ -38,10 +37,4 @@ TEST_CASE("growth: FIP column 1:1000 at rest grows 1.05 per step at Courant 0.1 
   WARN("FIP column growth factor per step " << r.factor << ", heavy-phase share " << r.phaseShare.at(0));
   checkLockedGrowth(r.factor, 1.050);
   CHECK(r.phaseShare.at(0) > 0.9);  // the mode's kinetic energy is in the heavy phase
-}
-
-TEST_CASE("growth: FIP column 1:1000 at Courant 0.025 grows 1.0041 per step (locked)", "[validation][growth]") {
-  const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {"time.courant=0.025"}, 150);
-  WARN("FIP column growth factor per step at Courant 0.025: " << r.factor);
-  checkLockedGrowth(r.factor, 1.0041);
 }

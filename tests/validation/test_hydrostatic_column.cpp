@@ -1,4 +1,4 @@
-// Layered fluids at rest (numerics.md 3.1; issues 3 and 9): two-phase columns at 1:1000 and
+// Layered fluids at rest (docs/cases.md 3.1; issues 3 and 9): two-phase columns at 1:1000 and
 // 1:100 and a three-layer column (1000 / 100 / 1), each with an open top (p = 0 on the light
 // fluid's surface) and closed (walls on every side: the gauge fixes the pressure constant and
 // the reference compares up to it), 2 s. Reference: the layered hydrostatic pressure
@@ -96,7 +96,7 @@ TEST_CASE("column 1:1000, plain multiphase with harmonic links drifts (locked)",
 }
 
 TEST_CASE("column 1:1000, FIP row H1a leaves rest at once (locked)", "[validation][column]") {
-  // seed rows read as numerics.md H1a: no single aggregated FIP value balances the column
+  // seed rows read as H1a (docs/method.md section 11): no single aggregated FIP value balances the column
   // (docs/method.md section 11); over 0.2 s
   const RunSummary s = column("fip_h1a_1000", {"interface.options.row=H1a", "time.end=0.2"});
   INFO(formatSummary(s));

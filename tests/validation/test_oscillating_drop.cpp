@@ -1,6 +1,6 @@
 // Two-fluid oscillating drop, 1:1000, over one period at the CI resolution d = 0.04 m
-// (numerics.md 3.2; issue 3). Reference: the exact ellipse ODE integrated in the code
-// (DropEllipseReference; its values are checked against numerics.md in
+// (docs/cases.md 3.2; issue 3). Reference: the exact ellipse ODE integrated in the code
+// (DropEllipseReference; its values are checked against docs/cases.md in
 // tests/unit/test_drop_reference.cpp). Bounds from the issue: period error < 2 %, a_max error
 // < 3 %, energy drift < 1 %, no heavy particle outside the exact inner ellipse + 2 d.
 //

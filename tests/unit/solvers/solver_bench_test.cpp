@@ -1,6 +1,6 @@
 // Timing of the PPE solvers on the SPH test matrix: hidden by default (tag [.bench]), no
 // assertions on time. Produces the tables of docs/solvers.md:
-//   /work/build-solvers/tests/solver_tests "[.bench]"
+//   build/tests/solver_tests "[.bench]"
 // FIPSPH_BENCH_SIZES=128,512 (lattice side; default 128 and 512, i.e. 16k and 262k unknowns).
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
