@@ -14,8 +14,8 @@
 // dam break; the conventional scheme with the published DS breaks there, as the seed says. On
 // the drop both complete but their particles cluster (mean volume error 12-14 %; an affine
 // stretch of the lattice to a_max accounts for 1.3 % only) and FIP gains 2.2 % energy in the
-// period: those are locked at their measured values (+-25 %), so that any change, better or
-// worse, turns the test red and docs and test are updated together.
+// period: tests/validation/test_oscillating_drop.cpp locks those at their measured values
+// (+-25 %), so that any change, better or worse, turns the test red.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -68,33 +68,8 @@ TEST_CASE("bubbles 1000:100 with plain multiphase stay stable", "[stability][bub
   checkStable(bubbles("plain", {"interface.model=plain_multiphase"}), {0.01});
 }
 
-// the measured value within +-25 %
-static void checkLocked(const RunSummary& s, const char* statistic, double locked) {
-  INFO(statistic);
-  const double v = testing::statisticOf(s, statistic);
-  CHECK(v > 0.75 * locked);
-  CHECK(v < 1.25 * locked);
-}
-
-TEST_CASE("drop 1:1000 plain multiphase one period - clusters (locked)", "[stability][drop]") {
-  const RunSummary s = drop("plain", {"interface.model=plain_multiphase"});
-  INFO(formatSummary(s));
-  REQUIRE(s.completed);
-  CHECK(testing::statisticOf(s, "volume_error_max") < 0.5);
-  checkLocked(s, "volume_error_mean_max", 0.1388);
-  checkLocked(s, "scattered_max", 24.0);
-  checkLocked(s, "energy_growth_max", 0.00567);
-}
-
-TEST_CASE("drop 1:1000 FIP one period - clusters and gains energy (locked)", "[stability][drop]") {
-  const RunSummary s = drop("fip", {"interface.model=fip"});
-  INFO(formatSummary(s));
-  REQUIRE(s.completed);
-  CHECK(testing::statisticOf(s, "volume_error_max") < 0.5);
-  checkLocked(s, "volume_error_mean_max", 0.1228);
-  checkLocked(s, "scattered_max", 40.0);
-  checkLocked(s, "energy_growth_max", 0.0222);
-}
+// The drop (one period at d = 0.04 m) runs once per treatment, in
+// tests/validation/test_oscillating_drop.cpp, which asserts this suite's bounds on it too.
 
 TEST_CASE("gas-liquid dam break interface-aware plain stays stable", "[stability][dam_break]") {
   checkStable(damBreak("plain_ia", {"interface.model=plain_multiphase", kInterfaceAware}), {0.05});

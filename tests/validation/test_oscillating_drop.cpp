@@ -4,8 +4,8 @@
 // tests/unit/test_drop_reference.cpp). Bounds from the issue: period error < 2 %, a_max error
 // < 3 %, energy drift < 1 %, no heavy particle outside the exact inner ellipse + 2 d.
 //
-// Each bound is its own test case. What holds is asserted; what does not is locked at its
-// measured value (docs/results-multiphase.md), so that a change of the scheme, better or worse,
+// One test case per treatment (one run each). What holds is asserted; what does not is locked
+// at its measured value (docs/results-multiphase.md), so that a change of the scheme, better or worse,
 // turns it red: the energy bound fails for both multiphase treatments (FIP ends one period at
 // -1.07 % after a +2.2 % excursion, plain multiphase at -2.1 %) and FIP lets 4 heavy particles
 // (of about 490) out of the inner ellipse + 2 d.
@@ -35,32 +35,37 @@ void report(const RunSummary& s) {
 }
 }  // namespace
 
-TEST_CASE("drop, FIP: period and a_max", "[validation][drop]") {
-  const RunSummary& s = drop("fip");
-  INFO(formatSummary(s));
-  report(s);
-  REQUIRE(s.completed);
-  CHECK(testing::errorOf(s, "period_error") < 0.02);
-  CHECK(testing::errorOf(s, "a_max_error") < 0.03);
-}
-
 // a regression lock: the measured value within +-25 % (deterministic runs; the margin covers
 // compiler and library differences)
 static void checkLocked(double measured, double locked) {
   CHECK(measured > locked - 0.25 * std::abs(locked));
   CHECK(measured < locked + 0.25 * std::abs(locked));
 }
+// What the stability suite asks of a hard case (tests/stability/test_hard_cases.cpp), asserted
+// here on the same run: no particle has lost or gained half its neighbourhood's volume; the
+// clustering (mean volume error, scattered particles) and the energy growth are locked.
+static void checkStability(const RunSummary& s, double volumeMean, double scattered, double energyGrowth) {
+  CHECK(testing::statisticOf(s, "volume_error_max") < 0.5);
+  checkLocked(testing::statisticOf(s, "volume_error_mean_max"), volumeMean);
+  checkLocked(testing::statisticOf(s, "scattered_max"), scattered);
+  checkLocked(testing::statisticOf(s, "energy_growth_max"), energyGrowth);
+}
 
-TEST_CASE("drop, FIP: energy and heavy particles outside the ellipse (locked)", "[validation][drop]") {
+// One run per treatment, every measure of it in one test case (a drop period costs minutes).
+TEST_CASE("drop, FIP: period and a_max met, energy and clustering locked", "[validation][drop]") {
   const RunSummary& s = drop("fip");
   INFO(formatSummary(s));
+  report(s);
   REQUIRE(s.completed);
+  CHECK(testing::errorOf(s, "period_error") < 0.02);
+  CHECK(testing::errorOf(s, "a_max_error") < 0.03);
   checkLocked(testing::errorOf(s, "energy_drift_final"), -0.0107);
   checkLocked(testing::errorOf(s, "energy_drift_max_abs"), 0.0222);
   checkLocked(testing::errorOf(s, "heavy_outside_inner_ellipse_max"), 4.0);
+  checkStability(s, 0.1228, 40.0, 0.0222);
 }
 
-TEST_CASE("drop, plain multiphase: period, a_max and heavy particles inside the ellipse", "[validation][drop]") {
+TEST_CASE("drop, plain multiphase: bounds met, energy and clustering locked", "[validation][drop]") {
   const RunSummary& s = drop("plain_multiphase");
   INFO(formatSummary(s));
   report(s);
@@ -68,11 +73,6 @@ TEST_CASE("drop, plain multiphase: period, a_max and heavy particles inside the 
   CHECK(testing::errorOf(s, "period_error") < 0.02);
   CHECK(testing::errorOf(s, "a_max_error") < 0.03);
   CHECK(testing::errorOf(s, "heavy_outside_inner_ellipse_max") == 0.0);
-}
-
-TEST_CASE("drop, plain multiphase: energy (locked)", "[validation][drop]") {
-  const RunSummary& s = drop("plain_multiphase");
-  INFO(formatSummary(s));
-  REQUIRE(s.completed);
   checkLocked(testing::errorOf(s, "energy_drift_final"), -0.0211);
+  checkStability(s, 0.1388, 24.0, 0.00567);
 }
