@@ -16,7 +16,7 @@ Usage:
   fipsph run [SCENE] [--set KEY=VALUE ...] [--out DIR] [--quiet]
   fipsph validate SCENE [--set KEY=VALUE ...]
   fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--quiet]
-  fipsph growth SCENE [--iterations N] [--amplitude A] [--set KEY=VALUE ...] [--out DIR]
+  fipsph growth SCENE [--iterations N] [--amplitude A] [--rest-positions] [--set KEY=VALUE ...] [--out DIR]
   fipsph --help | --version
   fipsph run --help | fipsph validate --help | fipsph ablate --help | fipsph growth --help
 
@@ -85,7 +85,7 @@ Exit codes: 0 every treatment ran (completed or broke: broken runs are results h
 1 scene error or a treatment could not be set up, 2 usage error.
 )";
 
-const char* kGrowthUsage = R"(Usage: fipsph growth SCENE [--iterations N] [--amplitude A] [--set KEY=VALUE ...] [--out DIR]
+const char* kGrowthUsage = R"(Usage: fipsph growth SCENE [--iterations N] [--amplitude A] [--rest-positions] [--set KEY=VALUE ...] [--out DIR]
 
 Measures whether the scene's rest state is stable under one step of the scheme: power
 iteration on the step map (perturb the rest state, take one step, subtract the step of the
@@ -98,6 +98,8 @@ is replaced by rest; dt is the rest state's (the body-force cap).
 Options:
   --iterations N    power iterations (default 30)
   --amplitude A     perturbation of the velocity / sqrt(|f| d) (default 1e-6: linear)
+  --rest-positions  perturb velocities only: each iteration starts from the rest positions,
+                    so the map leaves out how a displaced particle changes the operators
   --set KEY=VALUE   override a scene field (repeatable), as for `fipsph run`
   --out DIR         output directory (default runs/<scene name>-growth)
   --help, -h        this text
@@ -182,6 +184,8 @@ Arguments parseArguments(const std::vector<std::string>& args) {
     } else if (out.command != Command::Validate && optionValue(args, i, "--out", topic, value)) {
       if (value.empty()) throw UsageError("option --out needs a directory", topic);
       out.outDir = value;
+    } else if (out.command == Command::Growth && a == "--rest-positions") {
+      out.restPositions = true;
     } else if (out.command != Command::Validate && (a == "--quiet" || a == "-q")) {
       out.quiet = true;
     } else if (out.command == Command::Ablate && optionValue(args, i, "--models", topic, value)) {

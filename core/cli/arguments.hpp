@@ -19,6 +19,7 @@ struct Arguments {
   std::vector<std::string> models;      // ablate --models a,b,c (empty: all three)
   int iterations = 30;                  // growth --iterations N
   double amplitude = 1e-6;              // growth --amplitude A
+  bool restPositions = false;           // growth --rest-positions
 };
 
 // A usage error: the message says what was wrong; exit code 2.

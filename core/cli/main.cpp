@@ -161,6 +161,7 @@ int growth(const cli::Arguments& args) {
   GrowthOptions options;
   options.iterations = args.iterations;
   options.amplitude = args.amplitude;
+  options.restPositions = args.restPositions;
   options.outDir = args.outDir.empty() ? (std::filesystem::path("runs") / (scene.name + "-growth")).string()
                                        : args.outDir;
   try {

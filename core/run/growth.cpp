@@ -49,6 +49,7 @@ GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
   for (Index i = 0; i < rest.size(); ++i) rest.u[i] = rest.v[i] = 0.0;
   scene.initialVelocity = {};
   GrowthResult res;
+  res.restPositions = opt.restPositions;
   Particles base = stepFrom(scene, rest, res.dt);
   scene.time.dtMax = res.dt;
   scene.time.courant = 0.5;  // so that the perturbation never sets dt below the cap
@@ -86,8 +87,10 @@ GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
   for (int it = 0; it < opt.iterations; ++it) {
     Particles start = rest;
     for (Index i = 0; i < n; ++i) {
-      start.x[i] += dx[i];
-      start.y[i] += dy[i];
+      if (!opt.restPositions) {
+        start.x[i] += dx[i];
+        start.y[i] += dy[i];
+      }
       start.u[i] += du[i];
       start.v[i] += dv[i];
     }
@@ -183,11 +186,11 @@ GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
 
 std::string formatGrowth(const Scene& scene, const GrowthResult& r) {
   std::string s = fmt::format(
-      "growth of the step map at rest, scene '{}', interface {}, {} iterations, dt = {:.4g} s\n"
+      "growth of the step map at rest{}, scene '{}', interface {}, {} iterations, dt = {:.4g} s\n"
       "  factor per step {:.6f} (geometric mean of the second half; {:.4g} per simulated second): the rest state is {}\n"
       "  mode (by kinetic energy): peak at ({:.4g}, {:.4g}) m, phase {}, neighbours {} same-phase / {} other-phase / {} wall;\n"
       "        centroid ({:.4g}, {:.4g}) m; share of its kinetic energy by phase: {}\n",
-      scene.name, scene.interface.model, r.factors.size(), r.dt, r.factor, r.perSecond,
+      r.restPositions ? " (velocities only, rest positions)" : "", scene.name, scene.interface.model, r.factors.size(), r.dt, r.factor, r.perSecond,
       r.factor > 1.0 + 1e-6 ? "UNSTABLE" : "stable", r.peakX, r.peakY, r.peakPhase,
       r.peakSamePhaseNeighbours, r.peakOtherPhaseNeighbours, r.peakWallNeighbours, r.centroidX,
       r.centroidY, fmt::join(r.phaseShare, " / "));

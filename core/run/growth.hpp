@@ -21,6 +21,9 @@ struct GrowthOptions {
   int iterations = 30;
   double amplitude = 1e-6;     // initial velocity perturbation / sqrt(|f| d) [-]
   std::string outDir;          // growth.csv, mode.vtu, growth.md
+  // velocities only: every iteration starts from the rest positions, so the map leaves out
+  // the geometric feedback (a displaced particle changing n, the interface distance, links)
+  bool restPositions = false;
   unsigned seed = 12345;
 };
 
@@ -34,6 +37,7 @@ struct GrowthResult {
   int peakPhase = -1;
   int peakSamePhaseNeighbours = 0, peakOtherPhaseNeighbours = 0, peakWallNeighbours = 0;
   std::vector<double> phaseShare; // share of the mode's kinetic energy in each fluid [-]
+  bool restPositions = false;     // measured with GrowthOptions::restPositions
 };
 
 // Throws std::invalid_argument for a scene without a body force (no rest state to perturb).

@@ -80,3 +80,5 @@ fipsph_cli_test(growth_bad_amplitude 2 "--amplitude '2': must be a number in \\(
 fipsph_cli_test(growth_bad_scene 1 "3 errors in scene" ARGS growth ${bad})
 fipsph_cli_test(growth_single_phase_stable 0 "factor per step 0\\.9[0-9]+ .*the rest state is stable"
                 ARGS growth ${valid} --iterations 20 --out growth)
+fipsph_cli_test(growth_rest_positions 0 "at rest \\(velocities only, rest positions\\).*the rest state is stable"
+                ARGS growth ${valid} --iterations 20 --rest-positions --out growth)

@@ -38,3 +38,16 @@ TEST_CASE("growth: FIP column 1:1000 at rest grows 1.05 per step at Courant 0.1 
   checkLockedGrowth(r.factor, 1.050);
   CHECK(r.phaseShare.at(0) > 0.9);  // the mode's kinetic energy is in the heavy phase
 }
+
+// The same map with every iteration started from the rest positions (velocities only): the
+// projection at fixed geometry removes energy for FIP as for single phase, so the growth
+// above comes from how displaced particles change the operators (docs/results-multiphase.md).
+TEST_CASE("growth: FIP column 1:1000 with velocities only is stable", "[validation][growth]") {
+  const Scene s = loadScene(testing::experimentScene("hydrostatic_column"), {});
+  GrowthOptions o;
+  o.iterations = 150;
+  o.restPositions = true;
+  const GrowthResult r = measureGrowth(s, o);
+  WARN("FIP column growth factor per step, velocities only: " << r.factor);
+  CHECK(r.factor < 1.0);
+}
