@@ -54,7 +54,7 @@ void ContinuumModel::assemblePressureSystem(const StepContext& ctx, PressureSyst
       // w_ij = rho_j beta_ij across an interface (strategies/cross_phase_source.hpp)
       const auto adjoint = [&](std::int64_t k) {
         const Index j = pairs.j[k];
-        return P.kind[j] == Kind::Fluid && P.phase[j] != P.phase[i] ? P.rho[j] * linkInverseDensity(ctx, i, j) : 1.0;
+        return adjointPairWeight(P, i, j, linkInverseDensity(ctx, i, j));
       };
       writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], allPairs, adjoint));
     } else {

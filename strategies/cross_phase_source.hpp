@@ -16,6 +16,7 @@
 #include <string>
 
 #include "core/param_tree.hpp"
+#include "core/particles.hpp"
 
 namespace fipsph {
 
@@ -25,8 +26,15 @@ inline CrossPhaseSource parseCrossPhaseSource(const ParamEntry& e, const char* m
   const auto* v = std::get_if<std::string>(&e.value.value);
   if (!v || (*v != "number_density" && *v != "adjoint"))
     throw std::invalid_argument(fmt::format(
-        "interface.options.source: must be number_density or adjoint (interface.model = {})", model));
+        "interface.options.source = '{}': must be number_density or adjoint (interface.model = {})",
+        v ? *v : std::string("(not a string)"), model));
   return *v == "adjoint" ? CrossPhaseSource::Adjoint : CrossPhaseSource::NumberDensity;
+}
+
+// The adjoint weight of pair (i, j), beta its link's inverse density [m^3/kg]: rho_j beta
+// across an interface, 1 within a phase and for walls and dummies.
+inline double adjointPairWeight(const Particles& P, Index i, Index j, double beta) {
+  return P.kind[j] == Kind::Fluid && P.phase[j] != P.phase[i] ? P.rho[j] * beta : 1.0;
 }
 
 }  // namespace fipsph

@@ -290,12 +290,11 @@ double FipModel::adjointWeight(const StepContext& ctx, Index i, Index j) const {
   // w_ij = rho_j beta_ij across an interface, beta the inverse density of the pair's link
   // (strategies/cross_phase_source.hpp); 1 within a phase and for walls
   const Particles& P = ctx.particles;
-  if (P.kind[j] != Kind::Fluid || P.phase[j] == P.phase[i]) return 1.0;
-  if (interfaceNode()) {
-    const double t = interfaceFraction(ctx, i, j);
-    return P.rho[j] / (t * P.rho[i] + (1.0 - t) * P.rho[j]);
-  }
-  return P.rho[j] * (interfaceAware_ ? seriesInverseDensity(P, ctx.phi, i, j) : 2.0 / (P.rho[i] + P.rho[j]));
+  if (P.kind[j] != Kind::Fluid || P.phase[j] == P.phase[i]) return 1.0;  // no link density needed
+  const double beta = interfaceNode()  ? seriesInverseDensity(P.rho[i], P.rho[j], interfaceFraction(ctx, i, j))
+                      : interfaceAware_ ? seriesInverseDensity(P, ctx.phi, i, j)
+                                        : inverseDensity(P, i, j);
+  return adjointPairWeight(P, i, j, beta);
 }
 
 void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i) {

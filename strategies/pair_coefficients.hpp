@@ -28,11 +28,16 @@ inline double inverseDensity(const Particles& P, Index i, Index j) {
 // with theta = phi_i / (phi_i + phi_j) the part of the pair's segment on i's side, which makes
 // the link's flux (1/rho)_ij (p_i - p_j) exact for a fluid at rest whatever the interface's
 // position between them. The midpoint (theta = 1/2) gives the harmonic mean.
+// The series mean at a given theta [m^3/kg].
+inline double seriesInverseDensity(double rhoI, double rhoJ, double theta) {
+  return 1.0 / (theta * rhoI + (1.0 - theta) * rhoJ);
+}
+
 inline double seriesInverseDensity(const Particles& P, std::span<const double> phi, Index i, Index j) {
   if (P.phase[i] == P.phase[j]) return 1.0 / P.rho[i];
   double t = phi.empty() ? 0.5 : phi[i] / (phi[i] + phi[j]);
   if (!std::isfinite(t)) t = 0.5;
-  return 1.0 / (t * P.rho[i] + (1.0 - t) * P.rho[j]);
+  return seriesInverseDensity(P.rho[i], P.rho[j], t);
 }
 
 // The density-free Laplacian weight k_ij = c_K V_j K(r_ij) of pair k [1/m^2]; the PPE link is

@@ -13,21 +13,18 @@
 #include <cmath>
 #include <map>
 
-#include "core/isph_stepper.hpp"
-#include "core/particle_generation.hpp"
-#include "strategies/registry.hpp"
 #include "tests/support/scenes.hpp"
+#include "tests/support/stepper.hpp"
 
 using namespace fipsph;
 
 namespace {
 // u0: a uniform initial stream of the fluid [m/s]
 IsphStepper makeStepper(const Scene& s, double u0 = 0.0) {
-  const Kernel k(s.scheme.kernel, s.scheme.hOverD * s.d);
-  Particles P = generateParticles(s, k.supportRadius());
-  for (Index i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::Fluid) P.u[i] = u0;
-  return IsphStepper(s, std::move(P), makeInterfaceModel(s), makePressureSolver(s.solver));
+  return testing::makeStepper(s, [u0](Particles& P) {
+    for (Index i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::Fluid) P.u[i] = u0;
+  });
 }
 // Water filling a 0.3 m x 0.3 m tank with a lid (walls on all four sides), d = 0.02 m.
 Scene closedTank() {

@@ -7,9 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/isph_stepper.hpp"
-#include "core/particle_generation.hpp"
-#include "strategies/registry.hpp"
+#include "tests/support/stepper.hpp"
 #include "tests/support/two_phase.hpp"
 
 using namespace fipsph;
@@ -25,20 +23,17 @@ Energies projectNoise(const std::string& model, const std::string& source) {
   s.interface.options = testing::params("source", source);
   if (model == "plain_multiphase") s.interface.options.set("interface_coefficient", ParamValue{std::string("interface_aware")});
   s.time.courant = 0.1;
-  const Kernel k(s.scheme.kernel, s.scheme.hOverD * s.d);
-  Particles P = generateParticles(s, k.supportRadius());
-  std::mt19937 gen(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   Energies e;
-  for (Index i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::Fluid && P.phase[i] == 1) {
-      P.u[i] = 0.01 * u(gen);  // [m/s]
-      P.v[i] = 0.01 * u(gen);
-      e.lightBefore += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.v[i] * P.v[i]);
-    }
-  auto m = makeInterfaceModel(s);
-  m->selectParticles(s, P);
-  IsphStepper st(s, std::move(P), std::move(m), makePressureSolver(s.solver));
+  IsphStepper st = testing::makeStepper(s, [&](Particles& P) {
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Index i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::Fluid && P.phase[i] == 1) {
+        P.u[i] = 0.01 * u(gen);  // [m/s]
+        P.v[i] = 0.01 * u(gen);
+        e.lightBefore += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.v[i] * P.v[i]);
+      }
+  });
   REQUIRE(st.step().solve.converged);
   const Particles& Q = st.particles();
   for (Index i = 0; i < Q.size(); ++i)

@@ -11,24 +11,22 @@
 #include "core/particle_generation.hpp"
 #include "strategies/fip_model.hpp"
 #include "strategies/registry.hpp"
+#include "tests/support/stepper.hpp"
 #include "tests/support/two_phase.hpp"
 
 using namespace fipsph;
 
 namespace {
 IsphStepper makeStepper(const Scene& s, double jitter = 0.0) {
-  const Kernel k(s.scheme.kernel, s.scheme.hOverD * s.d);
-  Particles P = generateParticles(s, k.supportRadius());
-  std::mt19937 gen(7);
-  std::uniform_real_distribution<double> u(-jitter * s.d, jitter * s.d);
-  for (Index i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::Fluid) {
-      P.x[i] += u(gen);
-      P.y[i] += u(gen);
-    }
-  auto model = makeInterfaceModel(s);
-  model->selectParticles(s, P);
-  return IsphStepper(s, std::move(P), std::move(model), makePressureSolver(s.solver));
+  return testing::makeStepper(s, [&](Particles& P) {
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(-jitter * s.d, jitter * s.d);
+    for (Index i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::Fluid) {
+        P.x[i] += u(gen);
+        P.y[i] += u(gen);
+      }
+  });
 }
 }  // namespace
 
@@ -207,6 +205,13 @@ TEST_CASE("bad input: multiphase treatments need several phases, FIP different d
   bad.interface.options.entries.clear();
   bad.interface.options.set("rows", ParamValue{std::string("H1a")});
   CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.rows"));
+  for (const char* model : {"fip", "plain_multiphase"}) {
+    bad.interface.model = model;
+    bad.interface.options.entries.clear();
+    bad.interface.options.set("source", ParamValue{std::string("adjiont")});
+    CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.source = 'adjiont'") &&
+                                                  Catch::Contains("number_density or adjoint"));
+  }
   bad.interface.model = "fipp";
   CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("unknown treatment") && Catch::Contains("fip"));
 }

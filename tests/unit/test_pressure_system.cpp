@@ -12,6 +12,7 @@
 #include "core/particle_generation.hpp"
 #include "strategies/registry.hpp"
 #include "tests/support/scenes.hpp"
+#include "tests/support/stepper.hpp"
 
 using namespace fipsph;
 
@@ -33,11 +34,8 @@ double maxSpeed(const Particles& P) {
   return m;
 }
 IsphStepper makeStepper(const Scene& s, double jitter) {
-  const Kernel k(s.scheme.kernel, s.scheme.hOverD * s.d);
-  Particles P = generateParticles(s, k.supportRadius());
   // keep the top two layers flat: a wavy free surface is not an equilibrium
-  jitterInterior(P, s.d, jitter, 0.3 - 2.0 * s.d);
-  return IsphStepper(s, std::move(P), makeInterfaceModel(s), makePressureSolver(s.solver));
+  return testing::makeStepper(s, [&](Particles& P) { jitterInterior(P, s.d, jitter, 0.3 - 2.0 * s.d); });
 }
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/run/growth.hpp"
+#include "tests/support/regression_lock.hpp"
 #include "tests/support/run_case.hpp"
 
 using namespace fipsph;
@@ -19,11 +20,8 @@ GrowthResult growth(const std::string& scene, std::vector<std::string> overrides
   o.iterations = iterations;
   return measureGrowth(s, o);
 }
-// (factor - 1) within +-25 % of the locked value
-void checkLockedGrowth(double factor, double locked) {
-  CHECK(factor - 1.0 > 0.75 * (locked - 1.0));
-  CHECK(factor - 1.0 < 1.25 * (locked - 1.0));
-}
+// the lock is on the growth, factor - 1
+void checkLockedGrowth(double factor, double locked) { testing::checkLocked(factor - 1.0, locked - 1.0); }
 }  // namespace
 
 TEST_CASE("growth: a single-phase tank at rest damps perturbations", "[validation][growth]") {

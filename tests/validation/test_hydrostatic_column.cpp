@@ -13,9 +13,11 @@
 // test are updated together.
 #include <catch2/catch.hpp>
 
+#include "tests/support/regression_lock.hpp"
 #include "tests/support/run_case.hpp"
 
 using namespace fipsph;
+using fipsph::testing::checkLocked;
 
 namespace {
 const char* kClosedSides = "walls.0.sides=[left, right, bottom, top]";
@@ -42,11 +44,13 @@ void checkAtRest(const RunSummary& s) {
   CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-8);
   CHECK(testing::errorOf(s, "interface_spread_max_over_d") < 1e-6);
 }
-// a regression lock: the measured value within +-25 % (these runs are deterministic; the
-// margin covers compiler and library differences, not changes of the scheme)
-void checkLocked(double measured, double locked) {
-  CHECK(measured > 0.75 * locked);
-  CHECK(measured < 1.25 * locked);
+// a deviating treatment: the run completes with its L2 error and speed ratio at the locked values
+void checkDrift(const RunSummary& s, double l2, double speedRatio) {
+  INFO(formatSummary(s));
+  report(s);
+  REQUIRE(s.completed);
+  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), l2);
+  checkLocked(testing::errorOf(s, "speed_ratio_max"), speedRatio);
 }
 }  // namespace
 
@@ -87,32 +91,17 @@ TEST_CASE("three layers, plain interface-aware stays at rest, open and closed", 
 // Known deviations, locked at their measured values (docs/results-multiphase.md).
 TEST_CASE("column 1:1000, plain multiphase with harmonic links drifts (locked)", "[validation][column]") {
   // harmonic links are exact only for pairs straddling the interface symmetrically
-  const RunSummary s = column("plain_h_1000", {kPlain});
-  INFO(formatSummary(s));
-  report(s);
-  REQUIRE(s.completed);
-  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), 0.0868);
-  checkLocked(testing::errorOf(s, "speed_ratio_max"), 0.709);
+  checkDrift(column("plain_h_1000", {kPlain}), 0.0868, 0.709);
 }
 
 TEST_CASE("column 1:1000, FIP row H1a leaves rest at once (locked)", "[validation][column]") {
-  // seed rows read as H1a (docs/method.md section 11): no single aggregated FIP value balances the column
+  // the seed's rows read as H1a: no single aggregated FIP value balances the column
   // (docs/method.md section 11); over 0.2 s
-  const RunSummary s = column("fip_h1a_1000", {"interface.options.row=H1a", "time.end=0.2"});
-  INFO(formatSummary(s));
-  report(s);
-  REQUIRE(s.completed);
-  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), 0.491);
-  checkLocked(testing::errorOf(s, "speed_ratio_max"), 1.88);
+  checkDrift(column("fip_h1a_1000", {"interface.options.row=H1a", "time.end=0.2"}), 0.491, 1.88);
 }
 
 TEST_CASE("column 1:100, FIP row H1a leaves rest (locked)", "[validation][column]") {
-  const RunSummary s = column("fip_h1a_100", {"interface.options.row=H1a", "fluids.1.density=100", "time.end=0.5"});
-  INFO(formatSummary(s));
-  report(s);
-  REQUIRE(s.completed);
-  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), 0.617);
-  checkLocked(testing::errorOf(s, "speed_ratio_max"), 0.330);
+  checkDrift(column("fip_h1a_100", {"interface.options.row=H1a", "fluids.1.density=100", "time.end=0.5"}), 0.617, 0.330);
 }
 
 // FIP row H2 (docs/method.md section 11): the layered rest state solves its PPE up to the
@@ -128,10 +117,5 @@ TEST_CASE("column 1:1000, FIP row H2 solves the layered rest state in the first 
 }
 
 TEST_CASE("column 1:1000, FIP row H2 over 2 s drifts (locked)", "[validation][column]") {
-  const RunSummary s = column("fip_h2_1000", {"interface.options={row: H2, stiffness: 1.0e4}", "solver.method=direct"});
-  INFO(formatSummary(s));
-  report(s);
-  REQUIRE(s.completed);
-  checkLocked(testing::errorOf(s, "pressure_l2_error_max"), 0.0503);
-  checkLocked(testing::errorOf(s, "speed_ratio_max"), 0.181);
+  checkDrift(column("fip_h2_1000", {"interface.options={row: H2, stiffness: 1.0e4}", "solver.method=direct"}), 0.0503, 0.181);
 }

@@ -13,9 +13,11 @@
 #include <cmath>
 #include <map>
 
+#include "tests/support/regression_lock.hpp"
 #include "tests/support/run_case.hpp"
 
 using namespace fipsph;
+using fipsph::testing::checkLocked;
 
 namespace {
 const RunSummary& drop(const std::string& model) {
@@ -35,12 +37,6 @@ void report(const RunSummary& s) {
 }
 }  // namespace
 
-// a regression lock: the measured value within +-25 % (deterministic runs; the margin covers
-// compiler and library differences)
-static void checkLocked(double measured, double locked) {
-  CHECK(measured > locked - 0.25 * std::abs(locked));
-  CHECK(measured < locked + 0.25 * std::abs(locked));
-}
 // What the stability suite asks of a hard case (tests/stability/test_hard_cases.cpp), asserted
 // here on the same run: no particle has lost or gained half its neighbourhood's volume; the
 // clustering (mean volume error, scattered particles) and the energy growth are locked.
