@@ -219,8 +219,9 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       if (a != 0.0) addPressureLink(writer_, ctx, i, k, a, P.rho[i]);
     }
     if (fipRow_[i] >= 0) {
-      writer_.diagonal(aggLap_[i]);
-      writer_.entry(fipRow_[i], -aggLap_[i]);
+      const double a = aggLap_[i] - fipMomentCorrection(ctx, i);
+      writer_.diagonal(a);
+      writer_.entry(fipRow_[i], -a);
     }
     if (P.kind[i] == Kind::Fluid) realDiagonal_[i] = writer_.currentDiagonal();
     if (ctx.role[i] == PpeRole::Surface) {
@@ -284,6 +285,27 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
     writer_.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
   }
   writer_.end();
+}
+
+double FipModel::fipMomentCorrection(const StepContext& ctx, Index i) const {
+  // The consistent Laplacian correction of row i (pressure_poisson_row.hpp) adds m_i . q_i,
+  // m_i = sum_j k_ij (x_j - x_i) over the whole support and q_i = (1/rho_i) grad p_i the
+  // corrector's estimate. In a FIP row that estimate has two parts, the same-phase pairs (which
+  // pressureRowCoefficients corrects) and the FIP term (p_iF - p_i) L_i g_i: its share is
+  // (1/rho_i) (L_i m_i) . g_i on (p_iF - p_i). Left out, the row is exact for a linear pressure
+  // only where m_i = 0 (a regular lattice), and every displaced particle next to the interface
+  // feels an O(displacement) spurious force (docs/method.md section 11).
+  if (ctx.scheme.laplacianCorrection != LaplacianCorrection::Consistent || row_ != Row::FluxBalance) return 0.0;
+  const Particles& P = ctx.particles;
+  const SupportList& pairs = ctx.pairs;
+  double mx = 0.0, my = 0.0;  // x_j - x_i = -(dx, dy)
+  for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+    const double c = kernelCoefficient(ctx, k);
+    mx -= c * pairs.dx[k];
+    my -= c * pairs.dy[k];
+  }
+  const double lmx = L_.xx[i] * mx + L_.xy[i] * my, lmy = L_.xy[i] * mx + L_.yy[i] * my;
+  return (lmx * aggGx_[i] + lmy * aggGy_[i]) / P.rho[i];
 }
 
 double FipModel::adjointWeight(const StepContext& ctx, Index i, Index j) const {

@@ -7,6 +7,7 @@
 
 #include "core/diagnostics.hpp"
 #include "core/particle_generation.hpp"
+#include "core/references/series_extremum.hpp"
 
 namespace fipsph {
 
@@ -159,6 +160,13 @@ std::vector<std::pair<std::string, double>> DropEllipseReference::errors() const
   double tMax = nan, aMax = nan, tMin = nan, aMin = nan;
   if (haveMax) refine(kMax, tMax, aMax);
   if (haveMin) refine(kMin, tMin, aMin);
+  // the times from a least-squares parabola over a tenth of the period on either side
+  // (series_extremum.hpp); the three-point vertex is the fallback of a short series
+  const double halfWidth = 0.1 * exactPeriod_;
+  if (haveMax)
+    if (const auto e = fitExtremum(t_, a_, tMax, halfWidth)) tMax = e->t;
+  if (haveMin)
+    if (const auto e = fitExtremum(t_, a_, tMin, halfWidth)) tMin = e->t;
   const double period = haveMin ? 2.0 * (tMin - tMax) : nan;
   return {{"period", period},
           {"period_exact", exactPeriod_},

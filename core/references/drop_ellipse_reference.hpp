@@ -9,8 +9,9 @@
 //
 // Measured from the particles: a_sim = (R/r) 2 sqrt(<x^2>) over the heavy core (a uniform
 // ellipse has <x^2> = a^2/4), so the light phase, whose particles may scatter, does not bias
-// it; the period 2 (t_min - t_max) from the first maximum and minimum of a_sim; the first
-// maximum a_max; and the heavy particles outside the exact inner ellipse grown by 2 d.
+// it; the period 2 (t_min - t_max) from the first maximum and minimum of a_sim, their times
+// from a least-squares parabola over +-T/10 (series_extremum.hpp); the first maximum a_max (the
+// three-point vertex); and the heavy particles outside the exact inner ellipse grown by 2 d.
 #pragma once
 
 #include "core/references/reference.hpp"

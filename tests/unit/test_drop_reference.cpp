@@ -8,7 +8,12 @@
 // Conservation law: ab = R^2 along the solution (da/dt = A a, db/dt = -A b).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
 #include "core/references/drop_ellipse_reference.hpp"
+#include "core/references/series_extremum.hpp"
 
 using namespace fipsph;
 
@@ -37,4 +42,30 @@ TEST_CASE("drop ODE keeps ab = R^2", "[reference][drop]") {
     const DropEllipseState e = s.at(t);
     CHECK(e.a * e.b == Approx(1.0).margin(1e-10));
   }
+}
+
+// fitExtremum (core/references/series_extremum.hpp) on synthetic series with a known answer.
+// Reference: y = cos(2 pi t / T), extrema at t = 0, T/2, T; sampled irregularly and with noise
+// of 0.2 % of the amplitude, as a particle measurement is.
+TEST_CASE("fitExtremum finds the extremum of a noisy sampled cosine", "[reference][drop]") {
+  const double T = 4.8;
+  std::vector<double> t, y;
+  std::uint32_t state = 12345;
+  const auto uniform = [&] {  // a small LCG: the series must be the same on every machine
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) * (1.0 / 16777216.0);
+  };
+  for (double s = 0.0; s < T; s += 0.003 + 0.004 * uniform()) {
+    t.push_back(s);
+    y.push_back(std::cos(2.0 * M_PI * s / T) + 0.002 * (2.0 * uniform() - 1.0));
+  }
+  // start off-centre, as from the largest sample of a noisy series
+  const auto mn = fitExtremum(t, y, 0.5 * T + 0.05, 0.1 * T);
+  REQUIRE(mn);
+  CHECK(mn->t == Approx(0.5 * T).margin(2e-3 * T));  // 0.2 % of the period
+  CHECK(mn->y == Approx(-1.0).margin(0.01));          // the parabola's bias over +-T/10 is 0.7 %
+  // a window with too few samples, or a straight series, gives no extremum
+  CHECK_FALSE(fitExtremum(t, y, 0.5 * T, 1e-3));
+  const std::vector<double> line{0, 1, 2, 3, 4, 5, 6}, lineY{0, 1, 2, 3, 4, 5, 6};
+  CHECK_FALSE(fitExtremum(line, lineY, 3.0, 3.0));
 }

@@ -2,9 +2,10 @@
 // References: a fluid at rest under gravity is a stable equilibrium (any perturbation's
 // kinetic energy must not grow); the single-phase step map damps it (factor < 1). What the
 // two-phase treatments do is locked at the measured values (docs/results-multiphase.md):
-// FIP's flux-balance row holds the column exactly, but the step map at rest grows
-// perturbations by 1.050 per step at Courant 0.1 (150 iterations; 1.058 with 300; a 10 s
-// run grows 15-16 times per second, 9 with Courant 0.025: mostly a spatial instability).
+// FIP's flux-balance row holds the column exactly; with the FIP term in the consistent
+// Laplacian correction (fipMomentCorrection) the step map at rest grows perturbations by 1.012
+// per step at Courant 0.1 (150 iterations; 1.050 without it), 1.8 per second: round-off stays
+// below 1e-7 over a 10 s column run (test_hydrostatic_column.cpp).
 #include <catch2/catch.hpp>
 
 #include "core/run/growth.hpp"
@@ -30,10 +31,10 @@ TEST_CASE("growth: a single-phase tank at rest damps perturbations", "[validatio
   CHECK(r.factor < 1.0);
 }
 
-TEST_CASE("growth: FIP column 1:1000 at rest grows 1.05 per step at Courant 0.1 (locked)", "[validation][growth]") {
+TEST_CASE("growth: FIP column 1:1000 at rest grows 1.012 per step at Courant 0.1 (locked)", "[validation][growth]") {
   const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {}, 150);
   WARN("FIP column growth factor per step " << r.factor << ", heavy-phase share " << r.phaseShare.at(0));
-  checkLockedGrowth(r.factor, 1.050);
+  checkLockedGrowth(r.factor, 1.0123);
   CHECK(r.phaseShare.at(0) > 0.9);  // the mode's kinetic energy is in the heavy phase
 }
 

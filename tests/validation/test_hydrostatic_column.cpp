@@ -58,6 +58,19 @@ TEST_CASE("column 1:1000, FIP stays at rest to round-off", "[validation][column]
   checkAtRest(column("fip_1000", {}));
 }
 
+// Over 10 s the rest state's residual growth (1.012 per step, test_growth.cpp) lifts round-off
+// from 1e-10 to below 1e-7 (measured: speed ratio 4.8e-8, L2 3.2e-9; before the FIP term of the
+// consistent correction the column moved visibly, speed ratio 0.19).
+TEST_CASE("column 1:1000, FIP stays at rest over 10 s", "[validation][column]") {
+  const RunSummary s = column("fip_1000_10s", {"time.end=10", "output.every=1"});
+  INFO(formatSummary(s));
+  report(s);
+  REQUIRE(s.completed);
+  CHECK(testing::errorOf(s, "pressure_l2_error_max") < 1e-8);
+  CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-6);
+  CHECK(testing::errorOf(s, "interface_spread_max_over_d") < 1e-4);
+}
+
 TEST_CASE("column 1:100, FIP stays at rest to round-off", "[validation][column]") {
   checkAtRest(column("fip_100", {"fluids.1.density=100"}));
 }
