@@ -219,7 +219,7 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       if (a != 0.0) addPressureLink(writer_, ctx, i, k, a, P.rho[i]);
     }
     if (fipRow_[i] >= 0) {
-      const double a = aggLap_[i] - fipMomentCorrection(ctx, i);
+      const double a = boundedMomentTerm(aggLap_[i], fipMomentCorrection(ctx, i));
       writer_.diagonal(a);
       writer_.entry(fipRow_[i], -a);
     }
@@ -298,6 +298,14 @@ double FipModel::fipMomentCorrection(const StepContext& ctx, Index i) const {
   if (ctx.scheme.laplacianCorrection != LaplacianCorrection::Consistent || row_ != Row::FluxBalance) return 0.0;
   const Particles& P = ctx.particles;
   const SupportList& pairs = ctx.pairs;
+  // Only for a particle on its own side of the interface: where the other phase holds more
+  // than half of i's kernel sum (a particle caught among the other phase's particles, by the
+  // table of interface_distance.hpp beyond the interface), the own-phase linear field the
+  // correction makes exact is not what i sees. Measured on the gas-liquid dam break at
+  // d = 0.5 m: without this rule the term breaks the run at 3.12 s (trapped air at the far wall);
+  // in the columns every interface particle has a share below 0.4 (the rule never acts there);
+  // on the drop it acts on a few (its energy after one period moved from -1.64 % to +1.84 %).
+  if (aggW_[i] > 0.5 * ctx.n[i]) return 0.0;
   double mx = 0.0, my = 0.0;  // x_j - x_i = -(dx, dy)
   for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
     const double c = kernelCoefficient(ctx, k);
@@ -306,6 +314,18 @@ double FipModel::fipMomentCorrection(const StepContext& ctx, Index i) const {
   }
   const double lmx = L_.xx[i] * mx + L_.xy[i] * my, lmy = L_.xy[i] * mx + L_.yy[i] * my;
   return (lmx * aggGx_[i] + lmy * aggGy_[i]) / P.rho[i];
+}
+
+double FipModel::boundedMomentTerm(double aggregate, double correction) {
+  // The moment term is a first-order correction: reliable while it is small against the link it
+  // corrects. Where the support is badly lopsided it can double or cancel the FIP coupling;
+  // measured on the gas-liquid dam break at d = 0.5 m, the unbounded term reached 2.3 A' before
+  // the run broke at 3.12 s. The bound alone did not save that run (it went on to 8.5 s with the
+  // energy at 2.9 E0); with it and the own-side rule of fipMomentCorrection the run completes
+  // (docs/method.md section 11). At rest the term stays far below A'/2 (the bound never acts
+  // there). kMomentBound = 2: the coupling stays within [A'/2, 2 A'].
+  constexpr double kMomentBound = 2.0;
+  return std::clamp(aggregate - correction, aggregate / kMomentBound, aggregate * kMomentBound);
 }
 
 double FipModel::adjointWeight(const StepContext& ctx, Index i, Index j) const {

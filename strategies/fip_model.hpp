@@ -17,7 +17,7 @@
 //        on i's side (clamped to [theta_min, 1 - theta_min], theta_min = (d/4) / r_s), so
 //        its two half-links are c_i = k_ik / (theta rho_i) and c_k = k_ik / ((1 - theta) rho_k):
 //          real row  sum_L a~_il (p_i - p_l) + A~_i (p_i - p_iF) = b_i,
-//                    A~_i = sum_K c_i - (1/rho_i) (L_i m_i) . g_i
+//                    A~_i = sum_K c_i - (1/rho_i) (L_i m_i) . g_i  (kept within [A'/2, 2 A'])
 //        (a~ and the last term: the consistent Laplacian correction, m_i = sum_j k_ij (x_j - x_i)
 //        over the whole support, applied to both parts of the gradient, fipMomentCorrection)
 //          FIP row   sum_K [c_i (p_iF - p_i) + c_k (p_kF - p_k)] + sum_K s_ik (p_iF - p_kF) = 0,
@@ -90,6 +90,8 @@ class FipModel final : public InterfaceModel {
   void assignSlots(const StepContext& ctx);
   [[nodiscard]] double fipGuess(const StepContext& ctx, Index i) const;
   [[nodiscard]] double fipMomentCorrection(const StepContext& ctx, Index i) const;
+  // A' - correction, kept within [A'/2, 2 A'] (fip_model.cpp says why)
+  [[nodiscard]] static double boundedMomentTerm(double aggregate, double correction);
   [[nodiscard]] double adjointWeight(const StepContext& ctx, Index i, Index j) const;
 
   // theta_ij: the part of the segment i -> j on i's side of the interface (flux_balance, H2)

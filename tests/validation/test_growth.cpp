@@ -50,3 +50,15 @@ TEST_CASE("growth: FIP column 1:1000 with velocities only is stable", "[validati
   WARN("FIP column growth factor per step, velocities only: " << r.factor);
   CHECK(r.factor < 1.0);
 }
+
+// Near density ratio 1 FIP's rest state is far less stable (docs/results-multiphase.md): its
+// half-links k/(theta rho) depend on theta at any ratio, and the interface distance phi is
+// estimated from the other-phase share, first-order noisy off the lattice. Measured (150
+// iterations): 1.012 at 1:1000, 1.015 at 1:100, 1.052 at 1000:500, 1.138 at 1000:999; a 10 s
+// column run reaches speed ratio 2.2e-3 at 1000:500 and 0.72 at 1000:900, while
+// interface-aware plain multiphase stays at round-off (3e-11 at 1000:500).
+TEST_CASE("growth: FIP column 1000:500 at rest grows 1.052 per step (locked)", "[validation][growth]") {
+  const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {"fluids.1.density=500"}, 150);
+  WARN("FIP column 1000:500 growth factor per step " << r.factor);
+  checkLockedGrowth(r.factor, 1.0523);
+}

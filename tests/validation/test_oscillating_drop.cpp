@@ -2,14 +2,14 @@
 // (docs/cases.md 3.2; issue 3). Reference: the exact ellipse ODE integrated in the code
 // (DropEllipseReference; its values are checked against docs/cases.md in
 // tests/unit/test_drop_reference.cpp). Bounds from the issues: period error < 2 % (issue 3;
-// asserted here at issue 9's 1 %: measured 0.38 % FIP, 0.33 % plain, with the period's extrema
+// asserted here at issue 9's 1 %: measured 0.32 % FIP, 0.33 % plain, with the period's extrema
 // from a least-squares parabola, series_extremum.hpp), a_max error < 3 %, energy drift < 1 %,
 // no heavy particle outside the exact inner ellipse + 2 d.
 //
 // One test case per treatment (one run each). What holds is asserted; what does not is locked
 // at its measured value (docs/results-multiphase.md), so that a change of the scheme, better or worse,
 // turns it red: the energy bound fails for both multiphase treatments (FIP ends one period at
-// -1.64 % after a +2.4 % excursion, plain multiphase at -2.1 %) and FIP lets 8 heavy particles
+// +1.84 %, its largest excursion +2.6 %, plain multiphase at -2.1 %) and FIP lets 4 heavy particles
 // (of about 490) out of the inner ellipse + 2 d.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -57,10 +57,10 @@ TEST_CASE("drop, FIP: period and a_max met, energy and clustering locked", "[val
   REQUIRE(s.completed);
   CHECK(testing::errorOf(s, "period_error") < 0.01);
   CHECK(testing::errorOf(s, "a_max_error") < 0.03);
-  checkLocked(testing::errorOf(s, "energy_drift_final"), -0.0164);
-  checkLocked(testing::errorOf(s, "energy_drift_max_abs"), 0.0237);
-  checkLocked(testing::errorOf(s, "heavy_outside_inner_ellipse_max"), 8.0);
-  checkStability(s, 0.1473, 44.0, 0.0237);
+  checkLocked(testing::errorOf(s, "energy_drift_final"), 0.0184);
+  checkLocked(testing::errorOf(s, "energy_drift_max_abs"), 0.0263);
+  checkLocked(testing::errorOf(s, "heavy_outside_inner_ellipse_max"), 4.0);
+  checkStability(s, 0.1428, 44.0, 0.0263);
 }
 
 TEST_CASE("drop, plain multiphase: bounds met, energy and clustering locked", "[validation][drop]") {
