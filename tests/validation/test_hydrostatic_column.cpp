@@ -35,14 +35,15 @@ void report(const RunSummary& s) {
                << testing::errorOf(s, "speed_ratio_max") << ", interface spread max / d "
                << testing::errorOf(s, "interface_spread_max_over_d"));
 }
-// exact at rest: the bounds of the issue and round-off
-void checkAtRest(const RunSummary& s) {
+// exact at rest: the bounds of the issue and round-off (over 2 s unless a longer run says
+// how far round-off may grow)
+void checkAtRest(const RunSummary& s, double speedRatio = 1e-8, double spreadOverD = 1e-6) {
   INFO(formatSummary(s));
   report(s);
   REQUIRE(s.completed);
   CHECK(testing::errorOf(s, "pressure_l2_error_max") < 1e-8);
-  CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-8);
-  CHECK(testing::errorOf(s, "interface_spread_max_over_d") < 1e-6);
+  CHECK(testing::errorOf(s, "speed_ratio_max") < speedRatio);
+  CHECK(testing::errorOf(s, "interface_spread_max_over_d") < spreadOverD);
 }
 // a deviating treatment: the run completes with its L2 error and speed ratio at the locked values
 void checkDrift(const RunSummary& s, double l2, double speedRatio) {
@@ -62,13 +63,7 @@ TEST_CASE("column 1:1000, FIP stays at rest to round-off", "[validation][column]
 // from 1e-10 to below 1e-7 (measured: speed ratio 4.8e-8, L2 3.2e-9; before the FIP term of the
 // consistent correction the column moved visibly, speed ratio 0.19).
 TEST_CASE("column 1:1000, FIP stays at rest over 10 s", "[validation][column]") {
-  const RunSummary s = column("fip_1000_10s", {"time.end=10", "output.every=1"});
-  INFO(formatSummary(s));
-  report(s);
-  REQUIRE(s.completed);
-  CHECK(testing::errorOf(s, "pressure_l2_error_max") < 1e-8);
-  CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-6);
-  CHECK(testing::errorOf(s, "interface_spread_max_over_d") < 1e-4);
+  checkAtRest(column("fip_1000_10s", {"time.end=10", "output.every=1"}), 1e-6, 1e-4);
 }
 
 TEST_CASE("column 1:100, FIP stays at rest to round-off", "[validation][column]") {
