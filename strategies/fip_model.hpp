@@ -19,7 +19,8 @@
 //          real row  sum_L a~_il (p_i - p_l) + A~_i (p_i - p_iF) = b_i,
 //                    A~_i = sum_K c_i - (1/rho_i) (L_i m_i) . g_i  (kept within [A'/2, 2 A'])
 //        (a~ and the last term: the consistent Laplacian correction, m_i = sum_j k_ij (x_j - x_i)
-//        over the whole support, applied to both parts of the gradient, fipMomentCorrection)
+//        over the whole support, applied to both parts of the gradient, fipMomentCorrection;
+//        left out where the other phase holds more than half of i's kernel sum)
 //          FIP row   sum_K [c_i (p_iF - p_i) + c_k (p_kF - p_k)] + sum_K s_ik (p_iF - p_kF) = 0,
 //                    s_ik = k_ik / min(rho_i, rho_k)
 //        The first sum says what leaves i through the interface arrives at k (the flux balance
