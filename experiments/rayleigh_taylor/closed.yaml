@@ -5,8 +5,9 @@
 # Rudman (1999) and Grenier et al. (2009), at the CI size d = 1/50 m (50 x 100 = 5000 fluid
 # particles). No exact solution: look at the interface (README.md).
 #
-# The closed box gives an all-Neumann pressure equation (p fixed only up to a constant); until
-# the solver handles that this scene validates but may not run.
+# The closed box gives an all-Neumann pressure equation (p fixed only up to a constant): the
+# run makes the right-hand side compatible and fixes the constant with the scene's `gauge`
+# (default: p = 0 at the fluid particle nearest to the top centre; docs/method.md section 14).
 #
 # Density ratio (heavy : light; keep mu = rho nu so that Re stays 420):
 #   1.8 (this file)  fluids.0: 1800 kg/m^3, 4.285714 Pa s   fluids.1: 1000 kg/m^3, 2.380952 Pa s
