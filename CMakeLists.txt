@@ -36,6 +36,7 @@ endif()
 add_subdirectory(solvers)
 add_subdirectory(core)
 add_subdirectory(strategies)
+add_subdirectory(app)
 add_subdirectory(experiments)
 
 enable_testing()

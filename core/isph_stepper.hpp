@@ -20,6 +20,7 @@
 #include "core/body_force.hpp"
 #include "core/effects/effect.hpp"
 #include "core/interface_distance.hpp"
+#include "core/interface_model.hpp"
 #include "core/kernel.hpp"
 #include "core/lattice_calibration.hpp"
 #include "core/neighbour_search.hpp"
@@ -31,7 +32,6 @@
 #include "core/step_context.hpp"
 #include "core/support_list.hpp"
 #include "solvers/pressure_solver.hpp"
-#include "strategies/interface_model.hpp"
 
 namespace fipsph {
 

@@ -1,5 +1,5 @@
 # experiments: the benchmark executable (the scenes and plot scripts need no build)
 add_executable(fipsph_bench benchmark/fipsph_bench.cpp)
-target_link_libraries(fipsph_bench PRIVATE fipsph_run)
+target_link_libraries(fipsph_bench PRIVATE fipsph_app)
 target_compile_options(fipsph_bench PRIVATE ${FIPSPH_WARNINGS})
 target_compile_definitions(fipsph_bench PRIVATE FIPSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/param_tree.hpp"
+#include "solvers/param_tree.hpp"
 #include "solvers/pressure_system.hpp"
 
 namespace fipsph {

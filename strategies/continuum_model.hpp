@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/gradient_correction.hpp"
-#include "strategies/interface_model.hpp"
+#include "core/interface_model.hpp"
 #include "strategies/cross_phase_source.hpp"
 #include "strategies/pair_coefficients.hpp"
 #include "strategies/pressure_poisson_row.hpp"

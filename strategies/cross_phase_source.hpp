@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/param_tree.hpp"
 #include "core/particles.hpp"
+#include "solvers/param_tree.hpp"
 
 namespace fipsph {
 

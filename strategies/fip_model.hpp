@@ -47,9 +47,9 @@
 #include <vector>
 
 #include "core/gradient_correction.hpp"
-#include "core/param_tree.hpp"
+#include "core/interface_model.hpp"
+#include "solvers/param_tree.hpp"
 #include "strategies/cross_phase_source.hpp"
-#include "strategies/interface_model.hpp"
 #include "strategies/pressure_poisson_row.hpp"
 
 namespace fipsph {

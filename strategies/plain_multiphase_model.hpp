@@ -6,7 +6,7 @@
 // the number-density PPE is not consistent with mass conservation there.
 #pragma once
 
-#include "core/param_tree.hpp"
+#include "solvers/param_tree.hpp"
 #include "strategies/continuum_model.hpp"
 
 namespace fipsph {

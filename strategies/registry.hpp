@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "strategies/interface_model.hpp"
+#include "core/interface_model.hpp"
 
 namespace fipsph {
 

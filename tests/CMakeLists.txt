@@ -25,9 +25,9 @@ endfunction()
 fipsph_add_tests(solver_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers/*.cpp fipsph_solvers)
 fipsph_add_tests(scene_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/scene/*.cpp fipsph_scene)
 fipsph_add_tests(io_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/io/*.cpp fipsph_io yaml-cpp)
-fipsph_add_tests(unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp fipsph_run)
-fipsph_add_tests(validation_tests validation ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp fipsph_run)
-fipsph_add_tests(stability_tests stability ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp fipsph_run)
+fipsph_add_tests(unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp fipsph_app)
+fipsph_add_tests(validation_tests validation ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp fipsph_app)
+fipsph_add_tests(stability_tests stability ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp fipsph_app)
 
 # The fipsph command line on good and bad input (exit codes, messages, untouched output).
 add_subdirectory(cli)

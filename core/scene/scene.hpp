@@ -14,8 +14,8 @@
 
 #include "core/kernel.hpp"
 #include "core/laplacian.hpp"
-#include "core/param_tree.hpp"
 #include "core/scene/expression.hpp"
+#include "solvers/param_tree.hpp"
 #include "solvers/pressure_solver.hpp"
 
 namespace fipsph {

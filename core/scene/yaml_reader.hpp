@@ -10,9 +10,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/param_tree.hpp"
 #include "core/scene/scene.hpp"
 #include "core/scene/scene_parser.hpp"
+#include "solvers/param_tree.hpp"
 
 namespace fipsph::scene_detail {
 

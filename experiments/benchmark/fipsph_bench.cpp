@@ -34,7 +34,7 @@
 
 #include <fmt/format.h>
 
-#include "core/io/vtu_writer.hpp"
+#include "app/io/vtu_writer.hpp"
 #include "core/isph_stepper.hpp"
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"

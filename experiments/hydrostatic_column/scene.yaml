@@ -1,7 +1,7 @@
 # Two-phase hydrostatic column (docs/cases.md 3.1): heavy fluid below y = 0.5 m, light fluid
 # above, up to y = 1 m, open top, 1 m wide tank, 2 s at rest. Reference: the layered
 # hydrostatic pressure, p = rho_l g (y_s - y) above the interface and
-# rho_l g (y_s - 0.5) + rho_h g (0.5 - y) below (core/references/hydrostatic_reference.hpp).
+# rho_l g (y_s - 0.5) + rho_h g (0.5 - y) below (app/references/hydrostatic_reference.hpp).
 # docs/cases.md runs it at d = 0.01 m for 10 s; the default here is the CI size, d = 0.02 m.
 #   --set fluids.1.density=100          ratio 1:10 instead of 1:1000
 #   --set interface.model=plain_multiphase | single_phase

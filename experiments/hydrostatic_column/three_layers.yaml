@@ -1,7 +1,7 @@
 # Three-layer hydrostatic column: heavy (1000 kg/m^3) below y = 0.34 m, a middle fluid (100)
 # up to 0.66 m, light (1) up to 1 m, open top, 1 m wide tank, 2 s at rest. Two interfaces
 # with density jumps of 10 and 100. Reference: the layered hydrostatic pressure,
-# p(y) = g * integral_y^{y_s} rho (core/references/hydrostatic_reference.hpp).
+# p(y) = g * integral_y^{y_s} rho (app/references/hydrostatic_reference.hpp).
 #   --set walls.0.sides=[left,right,bottom,top] --set walls.0.box.max=[1.0,1.0]   closed tank
 #   --set interface.model=plain_multiphase --set interface.options.interface_coefficient=interface_aware
 name: hydrostatic_three_layers

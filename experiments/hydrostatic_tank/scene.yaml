@@ -1,6 +1,6 @@
 # Hydrostatic tank, single phase: water at rest in an open tank for 2 s.
 # Reference: p = rho g (y_s - y) with y_s the height of the top particle layer
-# (core/references/hydrostatic_reference.hpp). The domain box is the tank with its wall
+# (app/references/hydrostatic_reference.hpp). The domain box is the tank with its wall
 # layers, so the run guard stops the run if any particle leaves the tank.
 name: hydrostatic_tank
 description: "Water at rest, 0.5 m x 0.5 m, d = 0.0125 m (40 x 40 particles), 2 s"

@@ -3,7 +3,7 @@
 # Liquid 1000 kg/m^3 with two bubbles of 100 kg/m^3 (ratio 10), radius 0.1 m,
 # Re = 35 (mu_l = 8.0041 Pa s, bubbles mu_l / 10), no surface tension (Bo = inf),
 # walls left, right and bottom, open top. No exact solution: the reference tracks the bubble
-# centroids and the time they merge (core/references/bubble_tracker.hpp).
+# centroids and the time they merge (app/references/bubble_tracker.hpp).
 name: rising_bubbles_ci
 description: "Two rising bubbles, 1000 / 100, R_b = 0.1 m, d = 0.02 m"
 resolution: 0.02                  # d [m]

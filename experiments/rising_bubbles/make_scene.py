@@ -65,7 +65,7 @@ def main():
 # Liquid {rho_l:g} kg/m^3 with two bubbles of {rho_b:g} kg/m^3 (ratio {a.density_ratio:g}), radius {R:g} m,
 # Re = {a.reynolds:g} (mu_l = {mu_l:.5g} Pa s, bubbles mu_l / 10), no surface tension (Bo = inf),
 # walls left, right and bottom, open top. No exact solution: the reference tracks the bubble
-# centroids and the time they merge (core/references/bubble_tracker.hpp).
+# centroids and the time they merge (app/references/bubble_tracker.hpp).
 name: {a.name}
 description: "Two rising bubbles, {rho_l:g} / {rho_b:g}, R_b = {R:g} m, d = {d:g} m"
 resolution: {d:g}                  # d [m]

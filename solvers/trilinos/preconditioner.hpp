@@ -6,7 +6,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 
-#include "core/param_tree.hpp"
+#include "solvers/param_tree.hpp"
 #include "solvers/pressure_system.hpp"
 #include "solvers/trilinos/tpetra_types.hpp"
 

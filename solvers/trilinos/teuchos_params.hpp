@@ -5,7 +5,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 
-#include "core/param_tree.hpp"
+#include "solvers/param_tree.hpp"
 
 namespace fipsph::tpetra {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/run.hpp"
+#include "app/run/run.hpp"
 #include "core/scene/scene_parser.hpp"
 
 namespace fipsph::testing {

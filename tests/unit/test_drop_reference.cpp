@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/references/drop_ellipse_reference.hpp"
-#include "core/references/series_extremum.hpp"
+#include "app/references/drop_ellipse_reference.hpp"
+#include "app/references/series_extremum.hpp"
 
 using namespace fipsph;
 
@@ -44,7 +44,7 @@ TEST_CASE("drop ODE keeps ab = R^2", "[reference][drop]") {
   }
 }
 
-// fitExtremum (core/references/series_extremum.hpp) on synthetic series with a known answer.
+// fitExtremum (app/references/series_extremum.hpp) on synthetic series with a known answer.
 // Reference: y = cos(2 pi t / T), extrema at t = 0, T/2, T; sampled irregularly and with noise
 // of 0.2 % of the amplitude, as a particle measurement is.
 TEST_CASE("fitExtremum finds the extremum of a noisy sampled cosine", "[reference][drop]") {

@@ -16,7 +16,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/references/martin_moyce_reference.hpp"
+#include "app/references/martin_moyce_reference.hpp"
 #include "tests/support/run_case.hpp"
 
 using namespace fipsph;

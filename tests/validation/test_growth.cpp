@@ -8,7 +8,7 @@
 // below 1e-7 over a 10 s column run (test_hydrostatic_column.cpp).
 #include <catch2/catch.hpp>
 
-#include "core/run/growth.hpp"
+#include "app/run/growth.hpp"
 #include "tests/support/regression_lock.hpp"
 #include "tests/support/run_case.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/csv_writer.hpp"
+#include "app/io/csv_writer.hpp"
 #include "io_test_dir.hpp"
 
 using fipsph::io::CsvWriter;

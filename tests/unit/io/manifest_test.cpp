@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "core/io/manifest.hpp"
+#include "app/io/manifest.hpp"
 #include "io_test_dir.hpp"
 
 using namespace fipsph::io;

@@ -9,7 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "core/io/output_directory.hpp"
+#include "app/io/output_directory.hpp"
 #include "io_test_dir.hpp"
 
 using fipsph::io::OutputDirectory;

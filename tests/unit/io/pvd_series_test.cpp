@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "core/io/pvd_series.hpp"
+#include "app/io/pvd_series.hpp"
 #include "io_test_dir.hpp"
 
 using fipsph::io::PvdSeries;

@@ -17,8 +17,8 @@
 
 #include <fmt/format.h>
 
-#include "core/io/atomic_file.hpp"
-#include "core/io/vtu_writer.hpp"
+#include "app/io/atomic_file.hpp"
+#include "app/io/vtu_writer.hpp"
 #include "io_test_dir.hpp"
 
 using namespace fipsph::io;

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "core/io/vtu_writer.hpp"
+#include "app/io/vtu_writer.hpp"
 #include "io_test_dir.hpp"
 #include "vtu_reader.hpp"
 

@@ -1,0 +1,230 @@
+// Command-line parsing for `fipsph` (see arguments.hpp).
+#include "app/cli/arguments.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cstdlib>
+
+namespace fipsph::cli {
+
+namespace {
+
+const char* kProgramUsage = R"(fipsph: incompressible SPH (ISPH) multiphase testbed with the Fluid Interphase Particle scheme
+
+Usage:
+  fipsph run [SCENE] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+  fipsph validate SCENE [--set KEY=VALUE ...]
+  fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+  fipsph growth SCENE [--iterations N] [--amplitude A] [--rest-positions] [--set KEY=VALUE ...] [--out DIR]
+  fipsph --help | --version
+  fipsph run --help | fipsph validate --help | fipsph ablate --help | fipsph growth --help
+
+Commands:
+  run        run a scene file (without SCENE: the built-in dam break)
+  validate   check a scene file without running it
+  ablate     run one scene with several interface treatments, side by side
+  growth     growth factor of one step at rest and where its mode sits (power iteration)
+
+Exit codes: 0 success, 1 scene or setup error, 2 usage error, 3 the run broke.
+Scene files: docs/scene-reference.md.
+)";
+
+const char* kRunUsage = R"(Usage: fipsph run [SCENE] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+
+Runs SCENE (a YAML scene file; without it the built-in single-phase dam break after
+Martin & Moyce) and prints a summary: steps, wall time per stage, particle-steps per
+second and the error against the scene's reference.
+
+Options:
+  --set KEY=VALUE   override a scene field before validation, e.g. --set time.end=0.2,
+                    --set fluids.0.density=998, --set solver.preconditioner=riluk
+                    (repeatable; VALUE is YAML: 1.5, true, [0, -9.81], {g: [0, -1]})
+  --out DIR         output directory (default runs/<scene name>); it is replaced only
+                    when the run finishes: a scene error or a failed setup leaves it as it was
+  --quiet, -q       no progress lines on stderr
+  --help, -h        this text
+
+Exit codes: 0 completed, 1 scene or setup error, 2 usage error, 3 the run broke (the
+frames written so far are kept and the reason is printed).
+)";
+
+const char* kValidateUsage = R"(Usage: fipsph validate SCENE [--set KEY=VALUE ...]
+
+Reads and checks SCENE as `fipsph run` would (fields, units, ranges, fluid regions on the
+particle lattice, the interface model and the solver names) without running or writing
+anything. Prints the resolved scene (every field, defaults filled in) and what a run would
+build, or every error found, each as file:line:column: field = value: what is allowed.
+
+Options:
+  --set KEY=VALUE   override a scene field (repeatable), as for `fipsph run`
+  --help, -h        this text
+
+Exit codes: 0 valid, 1 invalid, 2 usage error.
+)";
+
+const char* kAblateUsage = R"(Usage: fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+
+Runs SCENE once per interface treatment from identical initial particles (single_phase
+simulates only the densest fluid) and writes DIR/<treatment>/ (each a full run output),
+DIR/ablation.md and DIR/ablation.csv (error against the reference, energy drift, volume
+error, mixing, scattered particles, PPE iterations, FIP unknowns, wall time per step), and
+the figure DIR/ablation.png when Debian's python3-matplotlib is there. A treatment that cannot
+run the scene gets a row with the reason; the others still run.
+
+Options:
+  --models A,B,...  treatments to compare (default single_phase,plain_multiphase,fip); a
+                    treatment's options follow a colon, joined by '+', e.g.
+                    --models fip:row=H1a,fip:row=H1b,plain_multiphase:interface_coefficient=interface_aware
+  --set KEY=VALUE   override a scene field (repeatable), as for `fipsph run`
+  --out DIR         output directory (default runs/<scene name>-ablation)
+  --quiet, -q       no progress lines on stderr
+  --help, -h        this text
+
+Exit codes: 0 every treatment ran (completed or broke: broken runs are results here),
+1 scene error or a treatment could not be set up, 2 usage error.
+)";
+
+const char* kGrowthUsage = R"(Usage: fipsph growth SCENE [--iterations N] [--amplitude A] [--rest-positions] [--set KEY=VALUE ...] [--out DIR]
+
+Measures whether the scene's rest state is stable under one step of the scheme: power
+iteration on the step map (perturb the rest state, take one step, subtract the step of the
+unperturbed state, rescale, repeat). Prints the growth factor per step and per simulated
+second (above 1: unstable) and where the dominant mode sits (peak particle, its phase and
+neighbours, the centroid); writes DIR/growth.csv (factor per iteration), DIR/mode.vtu (the
+mode's displacement and velocity per particle) and DIR/growth.md. The scene's initial velocity
+is replaced by rest; dt is the rest state's (the body-force cap).
+
+Options:
+  --iterations N    power iterations (default 30)
+  --amplitude A     perturbation of the velocity / sqrt(|f| d) (default 1e-6: linear)
+  --rest-positions  perturb velocities only: each iteration starts from the rest positions,
+                    so the map leaves out how a displaced particle changes the operators
+  --set KEY=VALUE   override a scene field (repeatable), as for `fipsph run`
+  --out DIR         output directory (default runs/<scene name>-growth)
+  --help, -h        this text
+
+Exit codes: 0 measured, 1 scene error, 2 usage error.
+)";
+
+// "--name=value" or "--name value": the value of option `name`, advancing `i`.
+bool optionValue(const std::vector<std::string>& args, std::size_t& i, const std::string& name,
+                 const std::string& topic, std::string& value) {
+  const std::string& a = args[i];
+  if (a == name) {
+    if (i + 1 >= args.size())
+      throw UsageError(fmt::format("option {} needs a value", name), topic);
+    value = args[++i];
+    return true;
+  }
+  if (a.size() > name.size() && a.compare(0, name.size(), name) == 0 && a[name.size()] == '=') {
+    value = a.substr(name.size() + 1);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string usage(const std::string& topic) {
+  if (topic == "run") return kRunUsage;
+  if (topic == "validate") return kValidateUsage;
+  if (topic == "ablate") return kAblateUsage;
+  if (topic == "growth") return kGrowthUsage;
+  return kProgramUsage;
+}
+
+Arguments parseArguments(const std::vector<std::string>& args) {
+  Arguments out;
+  if (args.empty()) throw UsageError("no command given", "");
+  const std::string& first = args[0];
+  if (first == "--help" || first == "-h" || first == "help") {
+    out.command = Command::Help;
+    if (args.size() > 1 && (args[1] == "run" || args[1] == "validate" || args[1] == "ablate" || args[1] == "growth"))
+      out.helpTopic = args[1];
+    return out;
+  }
+  if (first == "--version" || first == "-V") {
+    out.command = Command::Version;
+    return out;
+  }
+  if (first == "run") {
+    out.command = Command::Run;
+  } else if (first == "validate") {
+    out.command = Command::Validate;
+  } else if (first == "ablate") {
+    out.command = Command::Ablate;
+  } else if (first == "growth") {
+    out.command = Command::Growth;
+  } else if (!first.empty() && first[0] == '-') {
+    throw UsageError(fmt::format("unknown option '{}'", first), "");
+  } else {
+    throw UsageError(fmt::format("unknown command '{}' (commands: run, validate, ablate, growth)", first), "");
+  }
+  const std::string topic = first;
+
+  std::vector<std::string> positional;
+  bool optionsEnded = false;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    std::string value;
+    if (optionsEnded || a.empty() || a[0] != '-' || a == "-") {
+      positional.push_back(a);
+    } else if (a == "--") {
+      optionsEnded = true;
+    } else if (a == "--help" || a == "-h") {
+      out.command = Command::Help;
+      out.helpTopic = topic;
+      return out;
+    } else if (optionValue(args, i, "--set", topic, value)) {
+      if (value.find('=') == std::string::npos || value.front() == '=')
+        throw UsageError(fmt::format("--set '{}' is not KEY=VALUE (e.g. --set time.end=0.5)", value),
+                         topic);
+      out.overrides.push_back(value);
+    } else if (out.command != Command::Validate && optionValue(args, i, "--out", topic, value)) {
+      if (value.empty()) throw UsageError("option --out needs a directory", topic);
+      out.outDir = value;
+    } else if (out.command == Command::Growth && a == "--rest-positions") {
+      out.restPositions = true;
+    } else if (out.command != Command::Validate && (a == "--quiet" || a == "-q")) {
+      out.quiet = true;
+    } else if (out.command == Command::Ablate && optionValue(args, i, "--models", topic, value)) {
+      std::size_t start = 0;
+      while (start <= value.size()) {
+        const std::size_t comma = value.find(',', start);
+        const std::string name = value.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (name.empty())
+          throw UsageError(fmt::format("--models '{}': empty treatment name (e.g. --models plain_multiphase,fip)", value), topic);
+        out.models.push_back(name);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    } else if (out.command == Command::Growth && optionValue(args, i, "--iterations", topic, value)) {
+      char* end = nullptr;
+      const long v = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || v < 1 || v > 100000)
+        throw UsageError(fmt::format("--iterations '{}': must be an integer in [1, 100000]", value), topic);
+      out.iterations = static_cast<int>(v);
+    } else if (out.command == Command::Growth && optionValue(args, i, "--amplitude", topic, value)) {
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !(v > 0.0) || !(v <= 1.0))
+        throw UsageError(fmt::format("--amplitude '{}': must be a number in (0, 1] (velocity / sqrt(|f| d))", value), topic);
+      out.amplitude = v;
+    } else {
+      throw UsageError(fmt::format("unknown option '{}' for '{}'", a, topic), topic);
+    }
+  }
+  if (positional.size() > 1)
+    throw UsageError(fmt::format("expected at most one scene file, got {}: {}", positional.size(),
+                                 fmt::join(positional, " ")),
+                     topic);
+  if (!positional.empty()) out.scenePath = positional.front();
+  if (out.command == Command::Validate && out.scenePath.empty())
+    throw UsageError("validate needs a scene file", topic);
+  if (out.command == Command::Growth && out.scenePath.empty())
+    throw UsageError("growth needs a scene file", topic);
+  return out;
+}
+
+}  // namespace fipsph::cli

@@ -1,0 +1,227 @@
+// fipsph: the command-line program. A thin layer over the scene parser and app/run/run.hpp:
+// parse arguments, load and validate the scene, run or describe it, report.
+//
+// Exit codes: 0 success, 1 scene or setup error, 2 usage error, 3 the run broke.
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/cli/arguments.hpp"
+#include "app/run/ablation.hpp"
+#include "app/run/growth.hpp"
+#include "app/run/run.hpp"
+#include "core/scene/builtin_scenes.hpp"
+#include "core/scene/scene_parser.hpp"
+#include "solvers/pressure_solver.hpp"
+
+#ifndef FIPSPH_VERSION
+#define FIPSPH_VERSION "unknown"
+#endif
+#ifndef FIPSPH_GIT_REVISION
+#define FIPSPH_GIT_REVISION "unknown"
+#endif
+
+namespace {
+
+using namespace fipsph;
+
+constexpr int kOk = 0;
+constexpr int kSceneError = 1;
+constexpr int kUsageError = 2;
+constexpr int kRunBroke = 3;
+
+int usageError(const std::string& message, const std::string& topic) {
+  const std::string command = topic.empty() ? "fipsph" : "fipsph " + topic;
+  fmt::print(stderr, "fipsph: {}\nTry '{} --help'.\n", message, command);
+  return kUsageError;
+}
+
+int sceneError(const SceneError& e, const std::string& source) {
+  fmt::print(stderr, "{}\n", e.what());
+  const std::size_t n = e.issues().size();
+  fmt::print(stderr, "fipsph: {} error{} in scene {}\n", n, n == 1 ? "" : "s", source);
+  return kSceneError;
+}
+
+int runtimeError(const std::exception& e) {
+  fmt::print(stderr, "fipsph: error: {}\n", e.what());
+  return kSceneError;
+}
+
+// The scene named on the command line, or the built-in one. A missing file is a usage error
+// (the caller checks first); anything wrong inside it throws SceneError.
+Scene loadRequestedScene(const cli::Arguments& args) {
+  if (args.scenePath.empty())
+    return loadSceneFromText(builtinDefaultSceneText(), "<built-in>", args.overrides);
+  return loadScene(args.scenePath, args.overrides);
+}
+
+int run(const cli::Arguments& args, const std::vector<std::string>& commandLine) {
+  const std::string source = args.scenePath.empty() ? "<built-in>" : args.scenePath;
+  Scene scene;
+  try {
+    scene = loadRequestedScene(args);
+  } catch (const SceneError& e) {
+    return sceneError(e, source);  // nothing was written: runScene never saw this scene
+  }
+  RunOptions options;
+  options.outDir = args.outDir.empty() ? (std::filesystem::path("runs") / scene.name).string()
+                                       : args.outDir;
+  options.progress = !args.quiet;
+  options.commandLine = commandLine;
+  RunSummary summary;
+  try {
+    summary = runScene(scene, options);
+  } catch (const SceneError& e) {
+    return sceneError(e, source);
+  } catch (const std::exception& e) {
+    return runtimeError(e);
+  }
+  fmt::print("{}", formatSummary(summary));
+  std::fflush(stdout);
+  if (!summary.completed) {
+    fmt::print(stderr, "fipsph: the run broke: {}\n", summary.breakReason);
+    return kRunBroke;
+  }
+  return kOk;
+}
+
+int validate(const cli::Arguments& args) {
+  Scene scene;
+  std::string description;
+  try {
+    scene = loadRequestedScene(args);
+    description = checkSceneSetup(scene);
+  } catch (const SceneError& e) {
+    return sceneError(e, args.scenePath);
+  } catch (const std::exception& e) {
+    return runtimeError(e);
+  }
+  // The description as YAML comments, so that stdout stays a scene file.
+  std::string comment = "# ";
+  for (const char c : description) comment += c == '\n' ? std::string("\n# ") : std::string(1, c);
+  fmt::print("{}\n# What a run would build:\n{}\n", toYaml(scene), comment);
+  fmt::print(stderr, "fipsph: scene {} is valid\n", args.scenePath);
+  return kOk;
+}
+
+int ablate(const cli::Arguments& args, const std::vector<std::string>& commandLine) {
+  const std::string source = args.scenePath.empty() ? "<built-in>" : args.scenePath;
+  Scene scene;
+  try {
+    scene = loadRequestedScene(args);
+  } catch (const SceneError& e) {
+    return sceneError(e, source);
+  }
+  AblationOptions options;
+  if (!args.models.empty()) options.models = args.models;
+  options.outDir = args.outDir.empty()
+                       ? (std::filesystem::path("runs") / (scene.name + "-ablation")).string()
+                       : args.outDir;
+  options.progress = !args.quiet;
+  options.commandLine = commandLine;
+  std::vector<AblationRow> rows;
+  try {
+    rows = runAblation(scene, options);
+  } catch (const std::exception& e) {
+    return runtimeError(e);
+  }
+  fmt::print("{}", ablationMarkdown(scene, rows));
+  std::fflush(stdout);
+  // The figure, from the runs' own output, with Debian's matplotlib when it is installed.
+#ifdef FIPSPH_SOURCE_DIR
+  const std::filesystem::path script =
+      std::filesystem::path(FIPSPH_SOURCE_DIR) / "experiments" / "ablation" / "plot_ablation.py";
+  std::error_code ec;
+  if (std::filesystem::exists("/usr/bin/python3", ec) && std::filesystem::exists(script, ec)) {
+    const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' > /dev/null 2>&1", script.string(), options.outDir);
+    if (std::system(cmd.c_str()) == 0)
+      fmt::print("figure: {}/ablation.png\n", options.outDir);
+    else
+      fmt::print(stderr, "fipsph: note: the figure was not made ({} failed)\n", script.string());
+  }
+#endif
+  bool allRan = true;
+  for (const AblationRow& r : rows) allRan = allRan && r.ran;
+  return allRan ? kOk : kSceneError;
+}
+
+int growth(const cli::Arguments& args) {
+  Scene scene;
+  try {
+    scene = loadRequestedScene(args);
+  } catch (const SceneError& e) {
+    return sceneError(e, args.scenePath);
+  }
+  GrowthOptions options;
+  options.iterations = args.iterations;
+  options.amplitude = args.amplitude;
+  options.restPositions = args.restPositions;
+  options.outDir = args.outDir.empty() ? (std::filesystem::path("runs") / (scene.name + "-growth")).string()
+                                       : args.outDir;
+  try {
+    const GrowthResult r = measureGrowth(scene, options);
+    fmt::print("{}output: {}\n", formatGrowth(scene, r), options.outDir);
+  } catch (const std::exception& e) {
+    return runtimeError(e);
+  }
+  return kOk;
+}
+
+int version() {
+  fmt::print("fipsph {} (git {})\n", FIPSPH_VERSION, FIPSPH_GIT_REVISION);
+  try {
+    fmt::print("{}\n", solverLibraryVersions());
+  } catch (const std::exception&) {
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> commandLine(argv, argv + argc);
+  const std::vector<std::string> args(commandLine.begin() + (argc > 0 ? 1 : 0), commandLine.end());
+  try {
+    cli::Arguments parsed;
+    try {
+      parsed = cli::parseArguments(args);
+    } catch (const cli::UsageError& e) {
+      return usageError(e.what(), e.topic());
+    }
+    const std::string topic = parsed.command == cli::Command::Validate ? "validate"
+                              : parsed.command == cli::Command::Ablate ? "ablate"
+                              : parsed.command == cli::Command::Growth ? "growth"
+                                                                       : "run";
+    if ((parsed.command == cli::Command::Run || parsed.command == cli::Command::Validate ||
+         parsed.command == cli::Command::Ablate || parsed.command == cli::Command::Growth) &&
+        !parsed.scenePath.empty()) {
+      std::error_code ec;
+      if (!std::filesystem::exists(parsed.scenePath, ec))
+        return usageError(fmt::format("scene file '{}' not found", parsed.scenePath), topic);
+    }
+    switch (parsed.command) {
+      case cli::Command::Help:
+        fmt::print("{}", cli::usage(parsed.helpTopic));
+        return kOk;
+      case cli::Command::Version:
+        return version();
+      case cli::Command::Run:
+        return run(parsed, commandLine);
+      case cli::Command::Validate:
+        return validate(parsed);
+      case cli::Command::Ablate:
+        return ablate(parsed, commandLine);
+      case cli::Command::Growth:
+        return growth(parsed);
+    }
+  } catch (const std::exception& e) {
+    return runtimeError(e);
+  }
+  return kOk;
+}

@@ -1,0 +1,81 @@
+#include "app/diagnostics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fipsph {
+
+Diagnostics::Diagnostics(const IsphStepper& stepper) {
+  const Particles& P = stepper.particles();
+  yRef_ = std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::Fluid) yRef_ = std::min(yRef_, P.y[i]);
+  e0_ = compute(stepper).total;
+}
+
+StepDiagnostics Diagnostics::compute(const IsphStepper& stepper) const {
+  const Particles& P = stepper.particles();
+  const BodyForce& f = stepper.bodyForce();
+  const double n0 = stepper.lattice().n0;
+  const auto& n = stepper.numberDensity();
+  const auto& surface = stepper.freeSurface();
+  const bool haveGeometry = n.size() == static_cast<std::size_t>(P.size());
+  StepDiagnostics s;
+  double umax2 = 0.0, volSum = 0.0;
+  std::int64_t volCount = 0;
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    const double m = P.m[i];
+    const double u2 = P.u[i] * P.u[i] + P.v[i] * P.v[i];
+    s.kinetic += 0.5 * m * u2;
+    if (P.phase[i] < StepDiagnostics::kPhaseSlots) s.kineticByPhase[P.phase[i]] += 0.5 * m * u2;
+    // Phi with grad Phi = -f: uniform part -g.x (datum y_ref), central part Omega^2 |x-c|^2 / 2
+    const double rx = P.x[i] - f.cx, ry = P.y[i] - f.cy;
+    s.potential += m * (-f.gx * P.x[i] - f.gy * (P.y[i] - yRef_) + 0.5 * f.omega2 * (rx * rx + ry * ry));
+    s.momentumX += m * P.u[i];
+    s.momentumY += m * P.v[i];
+    umax2 = std::max(umax2, u2);
+    if (haveGeometry && !surface[i]) {
+      const double e = std::abs(n[i] / n0 - 1.0);
+      volSum += e;
+      s.volumeErrorMax = std::max(s.volumeErrorMax, e);
+      ++volCount;
+    }
+  }
+  s.total = s.kinetic + s.potential;
+  if (haveGeometry) countScatteredAndMixed(stepper, s);
+  s.energyDrift = e0_ != 0.0 ? (s.total - e0_) / std::abs(e0_) : 0.0;
+  s.volumeErrorMean = volCount > 0 ? volSum / static_cast<double>(volCount) : 0.0;
+  s.maxSpeed = std::sqrt(umax2);
+  return s;
+}
+
+void Diagnostics::countScatteredAndMixed(const IsphStepper& stepper, StepDiagnostics& s) {
+  std::int64_t& scattered = s.scattered;
+  std::int64_t& mixed = s.mixed;
+  s.scatteredByPhase.fill(0);
+  const Particles& P = stepper.particles();
+  const SupportList& pairs = stepper.pairs();
+  const double w0 = stepper.kernel().w(0.0);
+  const double limit = 0.3 * stepper.lattice().n0;
+  scattered = 0;
+  mixed = 0;
+  if (pairs.offsets.size() != static_cast<std::size_t>(P.size()) + 1) return;
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    double same = P.V[i] * w0, other = 0.0;
+    for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+      const Index j = pairs.j[k];
+      const double w = P.V[j] * pairs.w[k];
+      // walls and dummies support a particle like its own phase
+      if (P.kind[j] != Kind::Fluid || P.phase[j] == P.phase[i]) same += w;
+      else other += w;
+    }
+    scattered += same < limit;
+    if (same < limit && P.phase[i] < StepDiagnostics::kPhaseSlots) ++s.scatteredByPhase[P.phase[i]];
+    mixed += other > same;
+  }
+}
+
+}  // namespace fipsph

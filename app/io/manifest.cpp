@@ -1,0 +1,261 @@
+#include "app/io/manifest.hpp"
+
+#include <cmath>
+#include <ctime>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "app/io/atomic_file.hpp"
+
+#ifndef FIPSPH_VERSION
+#define FIPSPH_VERSION "unknown"
+#endif
+#ifndef FIPSPH_BUILD_TYPE  // CMAKE_BUILD_TYPE, if the build passes it
+#define FIPSPH_BUILD_TYPE "unknown"
+#endif
+#ifndef FIPSPH_GIT_REVISION
+#define FIPSPH_GIT_REVISION "unknown"
+#endif
+
+namespace fipsph::io {
+namespace {
+
+using Buffer = fmt::memory_buffer;
+
+// A YAML double-quoted scalar: valid for any text, read back unchanged.
+void appendQuoted(Buffer& out, std::string_view text) {
+  out.push_back('"');
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    switch (ch) {
+      case '"': out.append(std::string_view("\\\"")); break;
+      case '\\': out.append(std::string_view("\\\\")); break;
+      case '\n': out.append(std::string_view("\\n")); break;
+      case '\t': out.append(std::string_view("\\t")); break;
+      case '\r': out.append(std::string_view("\\r")); break;
+      default:
+        if (c < 0x20 || c == 0x7f) {
+          fmt::format_to(std::back_inserter(out), "\\x{:02x}", c);
+        } else {
+          out.push_back(ch);  // printable ASCII and UTF-8 bytes pass through
+        }
+    }
+  }
+  out.push_back('"');
+}
+
+// A double that YAML 1.1 (PyYAML) and 1.2 (yaml-cpp) both read as a float, bit-exactly:
+// the shortest round-trip digits, with a '.' added where fmt leaves it out (100, 1e-05).
+void appendDouble(Buffer& out, double v) {
+  if (std::isnan(v)) {
+    out.append(std::string_view(".nan"));
+    return;
+  }
+  if (std::isinf(v)) {
+    out.append(v > 0 ? std::string_view(".inf") : std::string_view("-.inf"));
+    return;
+  }
+  const auto text = fmt::format("{}", v);
+  if (text.find('.') != std::string::npos) {
+    out.append(text);
+    return;
+  }
+  const auto e = text.find('e');
+  if (e == std::string::npos) {
+    out.append(text);
+    out.append(std::string_view(".0"));
+  } else {
+    out.append(std::string_view(text).substr(0, e));
+    out.append(std::string_view(".0"));
+    out.append(std::string_view(text).substr(e));
+  }
+}
+
+std::string isoUtc(std::chrono::system_clock::time_point t) {
+  return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(std::chrono::system_clock::to_time_t(t)));
+}
+
+// A command line that a POSIX shell reads back as the same argv.
+std::string shellJoin(const std::vector<std::string>& argv) {
+  std::string s;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    if (i > 0) s += ' ';
+    const std::string& a = argv[i];
+    const bool plain = !a.empty() && a.find_first_not_of(
+                                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789_-+=./:,@%") == std::string::npos;
+    if (plain) {
+      s += a;
+    } else {
+      s += '\'';
+      for (const char c : a) {
+        if (c == '\'') {
+          s += "'\\''";
+        } else {
+          s += c;
+        }
+      }
+      s += '\'';
+    }
+  }
+  return s;
+}
+
+std::string hostName() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+constexpr std::string_view kCompilerId =
+#if defined(__clang__)
+    "clang";
+#elif defined(__GNUC__)
+    "gcc";
+#else
+    "unknown";
+#endif
+
+}  // namespace
+
+std::string_view toString(RunStatus status) {
+  switch (status) {
+    case RunStatus::Running: return "running";
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Broke: return "broke";
+    case RunStatus::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+void RunManifest::finish(RunStatus finalStatus, std::string finalReason) {
+  status = finalStatus;
+  reason = std::move(finalReason);
+  endTime = std::chrono::system_clock::now();
+}
+
+std::string formatManifest(const RunManifest& m) {
+  for (std::size_t i = 0; i < m.summary.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (m.summary[i].key == m.summary[j].key) {
+        throw std::invalid_argument(
+            fmt::format("run manifest: summary key '{}' is given twice", m.summary[i].key));
+      }
+    }
+  }
+
+  Buffer out;
+  auto it = std::back_inserter(out);
+  auto line = [&](std::string_view key, std::string_view value) {
+    fmt::format_to(it, "{}: ", key);
+    appendQuoted(out, value);
+    out.push_back('\n');
+  };
+
+  out.append(std::string_view("# fipsph run manifest: written when the run starts, rewritten when it ends\n"));
+  line("status", toString(m.status));
+  line("reason", m.reason);
+  out.append(std::string_view("fipsph:\n"));
+  line("  version", FIPSPH_VERSION);
+  line("  git_revision", FIPSPH_GIT_REVISION);
+  out.append(std::string_view("build:\n"));
+  line("  type", m.buildType.empty() ? std::string_view(FIPSPH_BUILD_TYPE) : std::string_view(m.buildType));
+  line("  compiler", kCompilerId);
+  line("  compiler_version", __VERSION__);
+  fmt::format_to(it, "  cxx_standard: {}\n", __cplusplus);
+#if defined(__OPTIMIZE__)
+  out.append(std::string_view("  optimized: true\n"));
+#else
+  out.append(std::string_view("  optimized: false\n"));
+#endif
+#if defined(NDEBUG)
+  out.append(std::string_view("  assertions: false\n"));
+#else
+  out.append(std::string_view("  assertions: true\n"));
+#endif
+  const std::string fmtVersion =
+      fmt::format("fmt {}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100);
+  line("libraries", m.libraryVersions.empty() ? fmtVersion : m.libraryVersions + ", " + fmtVersion);
+
+  line("host", hostName());
+  fmt::format_to(it, "pid: {}\n", ::getpid());
+  std::error_code ec;
+  line("working_directory", std::filesystem::current_path(ec).string());
+  line("command_line", shellJoin(m.commandLine));
+  if (m.commandLine.empty()) {
+    out.append(std::string_view("argv: []\n"));
+  } else {
+    out.append(std::string_view("argv:\n"));
+    for (const std::string& a : m.commandLine) {
+      out.append(std::string_view("  - "));
+      appendQuoted(out, a);
+      out.push_back('\n');
+    }
+  }
+  line("start_time", isoUtc(m.startTime));
+  if (m.endTime) {
+    line("end_time", isoUtc(*m.endTime));
+    out.append(std::string_view("wall_seconds: "));
+    appendDouble(out, std::chrono::duration<double>(*m.endTime - m.startTime).count());
+    out.push_back('\n');
+  } else {
+    out.append(std::string_view("end_time: null\n"));
+  }
+
+  if (m.summary.empty()) {
+    out.append(std::string_view("summary: {}\n"));
+  } else {
+    out.append(std::string_view("summary:\n"));
+    for (const SummaryEntry& e : m.summary) {
+      out.append(std::string_view("  "));
+      appendQuoted(out, e.key);
+      out.append(std::string_view(": "));
+      if (const auto* s = std::get_if<std::string>(&e.value)) {
+        appendQuoted(out, *s);
+      } else if (const auto* d = std::get_if<double>(&e.value)) {
+        appendDouble(out, *d);
+      } else {
+        fmt::format_to(it, "{}", std::get<std::int64_t>(e.value));
+      }
+      out.push_back('\n');
+    }
+  }
+
+  // The scene last (it is the long part), verbatim as a literal block indented by 2. The
+  // chomping indicator makes the trailing line breaks read back exactly as given.
+  const std::string_view scene = m.sceneYaml;
+  if (scene.find_first_not_of('\n') == std::string_view::npos) {  // also "" and "\n\n"
+    out.append(std::string_view("scene: "));
+    appendQuoted(out, scene);
+    out.push_back('\n');
+  } else {
+    std::size_t trailing = 0;
+    while (trailing < scene.size() && scene[scene.size() - 1 - trailing] == '\n') ++trailing;
+    out.append(trailing == 0   ? std::string_view("scene: |2-\n")
+               : trailing == 1 ? std::string_view("scene: |2\n")
+                               : std::string_view("scene: |2+\n"));
+    std::size_t start = 0;
+    const std::size_t end = scene.size() - trailing;
+    while (start <= end) {
+      std::size_t nl = scene.find('\n', start);
+      if (nl == std::string_view::npos || nl > end) nl = end;
+      const std::string_view l = scene.substr(start, nl - start);
+      if (!l.empty()) out.append(std::string_view("  "));
+      out.append(l);
+      out.push_back('\n');
+      start = nl + 1;
+    }
+    for (std::size_t i = 1; i < trailing; ++i) out.push_back('\n');
+  }
+  return fmt::to_string(out);
+}
+
+void writeManifest(const std::filesystem::path& file, const RunManifest& manifest) {
+  writeFileAtomically(file, formatManifest(manifest));
+}
+
+}  // namespace fipsph::io

@@ -1,0 +1,25 @@
+#include "app/pressure_probe.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace fipsph {
+
+double PressureProbe::sample(const IsphStepper& stepper) const {
+  const Particles& P = stepper.particles();
+  const Kernel& kernel = stepper.kernel();
+  const double rs2 = kernel.supportRadius() * kernel.supportRadius();
+  double sw = 0.0, swp = 0.0;
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == Kind::Dummy) continue;
+    const double dx = P.x[i] - x_, dy = P.y[i] - y_;
+    const double r2 = dx * dx + dy * dy;
+    if (r2 >= rs2) continue;
+    const double w = P.V[i] * kernel.w(std::sqrt(r2));
+    sw += w;
+    swp += w * P.p[i];
+  }
+  return sw > 0.0 ? swp / sw : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace fipsph

@@ -1,0 +1,47 @@
+// reference.type = bubbles: tracks rising bubbles (docs/cases.md 3.3). Without surface tension
+// there is neither an exact solution nor recoverable published data (Grenier et al. 2013's
+// level-set curves are in a figure only), so this reference measures what a comparison needs:
+//   - each bubble's centroid and mean vertical velocity, the bubble being the light particles
+//     that formed one connected group at t = 0 (membership follows the global id);
+//   - light_clusters: connected groups of light particles now (pairs closer than 1.5 d) with
+//     at least kMinClusterParticles members; the bubbles have merged when it first drops
+//     below the initial count.
+#pragma once
+
+#include <cstdint>
+
+#include "app/references/reference.hpp"
+
+namespace fipsph {
+
+class BubbleTracker final : public Reference {
+ public:
+  static constexpr int kMaxBubbles = 4;
+  static constexpr int kMinClusterParticles = 5;
+
+  BubbleTracker(const Scene& scene, const IsphStepper& stepper);
+  [[nodiscard]] std::string_view name() const override { return "bubbles"; }
+  [[nodiscard]] std::vector<std::string> columns() const override;
+  void sample(const IsphStepper& stepper, std::vector<double>& values) override;
+  [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
+
+  [[nodiscard]] int bubbles() const { return bubbles_; }
+
+ private:
+  // connected groups of light particles (pairs closer than the link length) with at least
+  // kMinClusterParticles members; parent_ and sizes_ hold the groups
+  int clusters(const IsphStepper& stepper);
+  Index find(Index a);
+
+  std::uint8_t heavy_ = 0;
+  double link2_ = 0.0;                 // (1.5 d)^2 [m^2]
+  int bubbles_ = 0;
+  std::vector<std::int8_t> groupOfGid_;  // initial bubble of each global id, -1: not light
+  std::vector<Index> parent_;
+  std::vector<int> sizes_;
+  double mergeTime_ = -1.0;
+  double lastY_[kMaxBubbles] = {}, lastV_[kMaxBubbles] = {}, y0_[kMaxBubbles] = {};
+  double lastTime_ = 0.0;
+};
+
+}  // namespace fipsph

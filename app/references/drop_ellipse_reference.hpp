@@ -1,0 +1,58 @@
+// The two-fluid oscillating drop under a central force (Monaghan & Rafiee 2013; docs/cases.md
+// 3.2). Exact solution for any density ratio: u = A x, v = -A y, the outer boundary an ellipse
+// with semi-axes (a, b), the inner one (a, b) r/R, with
+//   dA/dt = (A^2 + Omega^2)(b^2 - a^2)/(a^2 + b^2),  da/dt = A a,  db/dt = -A b,
+//   a(0) = b(0) = R, A(0) = A0, ab = R^2,
+// integrated here with classical RK4 (step 1e-4 s: the solution is smooth; the table in
+// docs/cases.md, period 4.8272 s and a_max/R = 1.93185 at A0 = Omega = 1, is reproduced to 1e-5,
+// tests/unit/test_drop_reference.cpp).
+//
+// Measured from the particles: a_sim = (R/r) 2 sqrt(<x^2>) over the heavy core (a uniform
+// ellipse has <x^2> = a^2/4), so the light phase, whose particles may scatter, does not bias
+// it; the period 2 (t_min - t_max) from the first maximum and minimum of a_sim, their times
+// from a least-squares parabola over +-T/10 (series_extremum.hpp); the first maximum a_max (the
+// three-point vertex); and the heavy particles outside the exact inner ellipse grown by 2 d.
+#pragma once
+
+#include "app/references/reference.hpp"
+
+namespace fipsph {
+
+struct DropEllipseState {
+  double A = 0.0, a = 0.0, b = 0.0;  // [1/s], [m], [m]
+};
+
+class DropEllipseSolution {
+ public:
+  DropEllipseSolution(double A0, double omega, double R);
+  // The exact state at time t [s] (integrated on demand from the last query).
+  [[nodiscard]] DropEllipseState at(double t);
+  // Period and first maximum of a, found by integrating one period [s], [m], [s].
+  void characteristics(double& period, double& aMax, double& tMax);
+
+ private:
+  void rk4(DropEllipseState& s, double h) const;
+  double omega2_, R_;
+  DropEllipseState s0_, s_;
+  double t_ = 0.0;
+};
+
+class DropEllipseReference final : public Reference {
+ public:
+  DropEllipseReference(const Scene& scene, const IsphStepper& stepper);
+  [[nodiscard]] std::string_view name() const override { return "drop_ellipse"; }
+  [[nodiscard]] std::vector<std::string> columns() const override;
+  void sample(const IsphStepper& stepper, std::vector<double>& values) override;
+  [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
+
+ private:
+  DropEllipseSolution exact_;
+  double R_ = 1.0, r_ = 0.5, d_ = 0.0;
+  double exactPeriod_ = 0.0, exactAMax_ = 0.0, exactTMax_ = 0.0;
+  std::uint8_t heavy_ = 0;
+  std::vector<double> t_, a_;       // sampled time and a_sim
+  std::int64_t maxOutside_ = 0;
+  double e0_ = 0.0, lastDrift_ = 0.0, maxAbsDrift_ = 0.0;
+};
+
+}  // namespace fipsph

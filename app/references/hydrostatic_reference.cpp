@@ -1,0 +1,150 @@
+#include "app/references/hydrostatic_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <stdexcept>
+
+namespace fipsph {
+
+HydrostaticReference::HydrostaticReference(const Scene& scene, const IsphStepper& stepper) {
+  if (!scene.effects.gravity || scene.effects.gravity->g.x != 0.0 || !(scene.effects.gravity->g.y < 0.0))
+    throw std::invalid_argument(
+        "reference.type = hydrostatic: needs effects.gravity with g = [0, -g], g > 0");
+  g_ = -scene.effects.gravity->g.y;
+  const Particles& P = stepper.particles();
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+  ySurface_ = -std::numeric_limits<double>::infinity();
+  yBottom_ = std::numeric_limits<double>::infinity();
+  x0_.assign(static_cast<std::size_t>(P.size()), 0.0);
+  y0_.assign(static_cast<std::size_t>(P.size()), 0.0);
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    ySurface_ = std::max(ySurface_, P.y[i]);
+    yBottom_ = std::min(yBottom_, P.y[i]);
+    xmin = std::min(xmin, P.x[i]);
+    xmax = std::max(xmax, P.x[i]);
+    x0_[static_cast<std::size_t>(P.gid[i])] = P.x[i];
+    y0_[static_cast<std::size_t>(P.gid[i])] = P.y[i];
+  }
+  yBottom_ -= 0.5 * scene.d;  // the wall face
+  layered_ = scene.fluids.size() > 1;
+  for (const WallSpec& w : scene.walls)
+    closed_ = closed_ || (w.top && w.bottom && w.left && w.right);
+  for (std::size_t f = 1; f < scene.fluids.size(); ++f)
+    if (scene.fluids[f].density > scene.fluids[heavy_].density) heavy_ = static_cast<std::uint8_t>(f);
+  xmin_ = xmin - 0.5 * scene.d;
+  d_ = scene.d;
+  columnTop_.assign(static_cast<std::size_t>(std::ceil((xmax - xmin) / scene.d)) + 1, 0.0);
+  // where the discrete problem puts p = 0 (scheme.free_surface.zero_level)
+  if (scene.scheme.freeSurfaceZeroLevel == SchemeSpec::ZeroLevel::HalfSpacing) ySurface_ += 0.5 * scene.d;
+  depth_ = ySurface_ - yBottom_;
+  // Integrate rho(y) g downwards from y_s on a fine table (midpoint rule, d/200 steps: exact
+  // for piecewise-constant layering up to d/200 in the interface position).
+  const double xc = 0.5 * (xmin + xmax);
+  dy_ = scene.d / 200.0;
+  const auto steps = static_cast<std::size_t>(std::ceil((ySurface_ - yBottom_) / dy_)) + 1;
+  table_.assign(steps + 1, 0.0);
+  auto rhoAt = [&](double y) {
+    for (const FluidSpec& f : scene.fluids)
+      if (f.region.contains(xc, y)) return f.density;
+    // above the top region (between the last lattice row and y_s) use the top fluid
+    double best = scene.fluids.front().density, bestDist = std::numeric_limits<double>::infinity();
+    for (const FluidSpec& f : scene.fluids) {
+      Point lo, hi;
+      f.region.bounds(lo, hi);
+      const double dist = std::min(std::abs(y - lo.y), std::abs(y - hi.y));
+      if (dist < bestDist) {
+        bestDist = dist;
+        best = f.density;
+      }
+    }
+    return best;
+  };
+  // table_[k] = p(yBottom + k dy): sum the part of each slab [y_k, y_k + dy] below y_s
+  double p = 0.0;
+  for (std::size_t k = steps; k > 0; --k) {
+    const double yLo = yBottom_ + static_cast<double>(k - 1) * dy_;
+    const double h = std::min(dy_, ySurface_ - yLo);
+    if (h > 0.0) p += g_ * rhoAt(yLo + 0.5 * h) * h;
+    table_[k - 1] = p;
+  }
+}
+
+double HydrostaticReference::pressure(double y) const {
+  if (y >= ySurface_) return 0.0;
+  const double s = (y - yBottom_) / dy_;
+  if (s <= 0.0) return table_.front() + (table_.front() - table_[1]) * (-s);
+  const auto k = static_cast<std::size_t>(s);
+  if (k + 1 >= table_.size()) return table_.back();
+  const double t = s - static_cast<double>(k);
+  return (1.0 - t) * table_[k] + t * table_[k + 1];
+}
+
+std::vector<std::string> HydrostaticReference::columns() const {
+  if (layered_) return {"pressure_l2_error", "speed_ratio", "max_displacement_over_d", "interface_spread_over_d"};
+  return {"pressure_l2_error", "speed_ratio", "max_displacement_over_d"};
+}
+
+void HydrostaticReference::sample(const IsphStepper& stepper, std::vector<double>& values) {
+  const Particles& P = stepper.particles();
+  double num = 0.0, den = 0.0, umax2 = 0.0, disp2 = 0.0;
+  double offset = 0.0;  // closed: the best constant, mean(p - p_exact)
+  if (closed_) {
+    std::int64_t count = 0;
+    for (Index i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::Fluid) {
+        offset += P.p[i] - pressure(P.y[i]);
+        ++count;
+      }
+    offset /= static_cast<double>(std::max<std::int64_t>(count, 1));
+  }
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    const double pe = pressure(P.y[i]);
+    num += (P.p[i] - offset - pe) * (P.p[i] - offset - pe);
+    den += pe * pe;
+    umax2 = std::max(umax2, P.u[i] * P.u[i] + P.v[i] * P.v[i]);
+    const auto g = static_cast<std::size_t>(P.gid[i]);
+    const double dx = P.x[i] - x0_[g], dy = P.y[i] - y0_[g];
+    disp2 = std::max(disp2, dx * dx + dy * dy);
+  }
+  lastL2_ = den > 0.0 ? std::sqrt(num / den) : 0.0;
+  maxL2_ = std::max(maxL2_, lastL2_);
+  const double ratio = std::sqrt(umax2) / std::sqrt(g_ * depth_);
+  maxSpeedRatio_ = std::max(maxSpeedRatio_, ratio);
+  const double disp = std::sqrt(disp2) / stepper.lattice().d;
+  maxDisplacement_ = std::max(maxDisplacement_, disp);
+  values.push_back(lastL2_);
+  values.push_back(ratio);
+  values.push_back(disp);
+  if (layered_) {
+    std::fill(columnTop_.begin(), columnTop_.end(), -std::numeric_limits<double>::infinity());
+    for (Index i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != Kind::Fluid || P.phase[i] != heavy_) continue;
+      const auto c = static_cast<std::size_t>(std::clamp((P.x[i] - xmin_) / d_, 0.0, static_cast<double>(columnTop_.size() - 1)));
+      columnTop_[c] = std::max(columnTop_[c], P.y[i]);
+    }
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (double y : columnTop_)
+      if (std::isfinite(y)) {
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+      }
+    const double spread = hi >= lo ? (hi - lo) / d_ : 0.0;
+    maxSpread_ = std::max(maxSpread_, spread);
+    values.push_back(spread);
+  }
+}
+
+std::vector<std::pair<std::string, double>> HydrostaticReference::errors() const {
+  std::vector<std::pair<std::string, double>> e{{"pressure_l2_error_final", lastL2_},
+                                                 {"pressure_l2_error_max", maxL2_},
+                                                 {"speed_ratio_max", maxSpeedRatio_},
+                                                 {"max_displacement_over_d", maxDisplacement_}};
+  if (layered_) e.push_back({"interface_spread_max_over_d", maxSpread_});
+  return e;
+}
+
+}  // namespace fipsph

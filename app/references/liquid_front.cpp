@@ -1,0 +1,41 @@
+#include "app/references/liquid_front.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace fipsph {
+
+double liquidFront(const IsphStepper& stepper, std::uint8_t phase) {
+  const Particles& P = stepper.particles();
+  const SupportList& pairs = stepper.pairs();
+  const double limit = 0.3 * stepper.lattice().n0;
+  const double w0 = stepper.kernel().w(0.0);
+  const bool havePairs = pairs.offsets.size() == static_cast<std::size_t>(P.size()) + 1;
+  double front = -std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::Fluid || P.phase[i] != phase || P.x[i] <= front) continue;
+    if (havePairs) {
+      double same = P.V[i] * w0;
+      for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+        const Index j = pairs.j[k];
+        if (P.kind[j] != Kind::Fluid || P.phase[j] == phase) same += P.V[j] * pairs.w[k];
+      }
+      if (same < limit) continue;
+    }
+    front = P.x[i];
+  }
+  return front;
+}
+
+std::uint8_t densestPhase(const Particles& P) {
+  std::uint8_t phase = 0;
+  double rho = -1.0;
+  for (Index i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::Fluid && P.rho[i] > rho) {
+      rho = P.rho[i];
+      phase = P.phase[i];
+    }
+  return phase;
+}
+
+}  // namespace fipsph

@@ -1,0 +1,43 @@
+#include "app/references/liquid_front_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "app/references/liquid_front.hpp"
+
+namespace fipsph {
+
+LiquidFrontReference::LiquidFrontReference(const Scene& scene, const IsphStepper& stepper) {
+  a_ = scene.reference.columnWidth;
+  d_ = scene.d;
+  const Particles& P = stepper.particles();
+  phase_ = densestPhase(P);
+  xWall_ = std::numeric_limits<double>::infinity();
+  xFar_ = -std::numeric_limits<double>::infinity();
+  double xWallFar = -std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) xWall_ = std::min(xWall_, P.x[i]);
+    if (P.kind[i] == Kind::Fluid) xFar_ = std::max(xFar_, P.x[i]);
+    if (P.kind[i] == Kind::Wall) xWallFar = std::max(xWallFar, P.x[i]);
+  }
+  // the far wall's first layer sits d/2 beyond its face, the last fluid column d/2 before it
+  if (std::isfinite(xWallFar)) xFar_ = xWallFar - d_;
+  xWall_ -= 0.5 * d_;
+}
+
+void LiquidFrontReference::sample(const IsphStepper& stepper, std::vector<double>& values) {
+  const double front = liquidFront(stepper, phase_);
+  frontFinal_ = front;
+  // the front has reached the far wall when it is within a spacing of the last fluid column
+  if (impactTime_ < 0.0 && front >= xFar_ - d_) impactTime_ = stepper.time();
+  values.push_back(front);
+  values.push_back(a_ > 0.0 ? (front + 0.5 * d_ - xWall_) / a_ : std::numeric_limits<double>::quiet_NaN());
+}
+
+std::vector<std::pair<std::string, double>> LiquidFrontReference::errors() const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {{"front_x_final", frontFinal_}, {"far_wall_reached_at", impactTime_ >= 0.0 ? impactTime_ : nan}};
+}
+
+}  // namespace fipsph

@@ -1,0 +1,26 @@
+// reference.type = liquid_front: tracks the dam-break front of the densest fluid
+// (liquid_front.hpp) where no published data exist (the gas-liquid dam break, docs/cases.md 3.4:
+// the seed shows snapshots only). Columns: front_x [m] and, with reference.column_width a,
+// front_Z = (x_front + d/2 - x_wall) / a. It compares with nothing, so its "errors" are the
+// measures a later comparison needs: the front at the end and the time it reached the far wall.
+#pragma once
+
+#include "app/references/reference.hpp"
+
+namespace fipsph {
+
+class LiquidFrontReference final : public Reference {
+ public:
+  LiquidFrontReference(const Scene& scene, const IsphStepper& stepper);
+  [[nodiscard]] std::string_view name() const override { return "liquid_front"; }
+  [[nodiscard]] std::vector<std::string> columns() const override { return {"front_x", "front_Z"}; }
+  void sample(const IsphStepper& stepper, std::vector<double>& values) override;
+  [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
+
+ private:
+  double a_ = 0.0, xWall_ = 0.0, d_ = 0.0, xFar_ = 0.0;
+  std::uint8_t phase_ = 0;
+  double frontFinal_ = 0.0, impactTime_ = -1.0;
+};
+
+}  // namespace fipsph

@@ -1,0 +1,31 @@
+// Dam-break front against Martin & Moyce (1952), docs/cases.md 3.5: Z = x_front / a against
+// T = t sqrt(2 g / a), for a column a wide and 2a high. x_front is measured from the wall the
+// column stands against to the leading edge of the densest fluid (liquid_front.hpp) plus d/2,
+// so Z(0) = 1. The
+// error is max |Z_sim - Z_MM| over the data points with T <= 2.5 that the run has reached.
+#pragma once
+
+#include "app/references/reference.hpp"
+
+namespace fipsph {
+
+class MartinMoyceReference final : public Reference {
+ public:
+  MartinMoyceReference(const Scene& scene, const IsphStepper& stepper);
+  [[nodiscard]] std::string_view name() const override { return "martin_moyce"; }
+  [[nodiscard]] std::vector<std::string> columns() const override { return {"front_T", "front_Z"}; }
+  void sample(const IsphStepper& stepper, std::vector<double>& values) override;
+  [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
+
+  // The published data points (T, Z), a = 2.25 in.
+  static const std::vector<std::pair<double, double>>& data();
+  [[nodiscard]] const std::vector<double>& sampledT() const { return T_; }
+  [[nodiscard]] const std::vector<double>& sampledZ() const { return Z_; }
+
+ private:
+  double a_ = 0.0, g_ = 9.81, xWall_ = 0.0, d_ = 0.0;
+  std::uint8_t phase_ = 0;
+  std::vector<double> T_, Z_;
+};
+
+}  // namespace fipsph

@@ -1,0 +1,131 @@
+#include "app/run/ablation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <filesystem>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "app/io/atomic_file.hpp"
+
+namespace fipsph {
+
+namespace {
+
+std::string number(double v) {
+  if (std::isnan(v)) return "-";
+  return fmt::format("{:.4g}", v);
+}
+
+// Every key that appears in any row, in first-seen order.
+std::vector<std::string> keysOf(const std::vector<AblationRow>& rows, bool errors) {
+  std::vector<std::string> keys;
+  for (const AblationRow& r : rows)
+    for (const auto& [k, v] : errors ? r.summary.errors : r.summary.statistics) {
+      (void)v;
+      if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+    }
+  return keys;
+}
+
+double valueOf(const std::vector<std::pair<std::string, double>>& list, const std::string& key) {
+  for (const auto& [k, v] : list)
+    if (k == key) return v;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+std::vector<AblationRow> runAblation(const Scene& scene, const AblationOptions& options) {
+  if (options.models.empty()) throw std::invalid_argument("ablate: --models names no treatment");
+  std::vector<AblationRow> rows;
+  for (const std::string& spec : options.models) {
+    AblationRow row;
+    row.model = spec;
+    // "model" or "model:key=value+key=value" (options of that treatment)
+    const std::size_t colon = spec.find(':');
+    const std::string model = spec.substr(0, colon);
+    Scene s = scene;
+    if (s.interface.model != model || colon != std::string::npos)
+      s.interface.options = {};  // the scene's options belong to the scene's model
+    s.interface.model = model;
+    if (colon != std::string::npos) {
+      std::size_t start = colon + 1;
+      while (start < spec.size()) {
+        const std::size_t plus = spec.find('+', start);
+        const std::string kv = spec.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
+        const std::size_t eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw std::invalid_argument(fmt::format(
+              "ablate --models '{}': '{}' is not key=value (e.g. fip:row=H1b)", spec, kv));
+        s.interface.options.set(kv.substr(0, eq), ParamValue{kv.substr(eq + 1)});
+        if (plus == std::string::npos) break;
+        start = plus + 1;
+      }
+    }
+    RunOptions ro;
+    std::string dirName = spec;
+    for (char& c : dirName)
+      if (c == ':' || c == '+' || c == '=') c = '_';
+    ro.outDir = (std::filesystem::path(options.outDir) / dirName).string();
+    ro.progress = options.progress;
+    ro.commandLine = options.commandLine;
+    try {
+      row.summary = runScene(s, ro);
+      row.ran = true;
+    } catch (const std::exception& e) {
+      row.error = e.what();
+    }
+    rows.push_back(std::move(row));
+  }
+  const std::filesystem::path dir(options.outDir);
+  std::filesystem::create_directories(dir);
+  io::writeFileAtomically(dir / "ablation.md", ablationMarkdown(scene, rows));
+  io::writeFileAtomically(dir / "ablation.csv", ablationCsv(rows));
+  return rows;
+}
+
+std::string ablationMarkdown(const Scene& scene, const std::vector<AblationRow>& rows) {
+  const auto errorKeys = keysOf(rows, true), statKeys = keysOf(rows, false);
+  std::string t = fmt::format("# Ablation: {}\n\nScene `{}` ({}), reference `{}`, identical initial particles.\n\n",
+                              scene.name, scene.sourceFile, scene.description, scene.reference.type);
+  t += "| treatment | status | steps | simulated [s] |";
+  for (const auto& k : errorKeys) t += fmt::format(" {} |", k);
+  for (const auto& k : statKeys) t += fmt::format(" {} |", k);
+  t += "\n|---|---|---|---|";
+  for (std::size_t k = 0; k < errorKeys.size() + statKeys.size(); ++k) t += "---|";
+  t += "\n";
+  for (const AblationRow& r : rows) {
+    if (!r.ran) {
+      t += fmt::format("| {} | not run: {} |\n", r.model, r.error);
+      continue;
+    }
+    t += fmt::format("| {} | {} | {} | {} |", r.model, r.summary.completed ? "completed" : "broke",
+                     r.summary.steps, number(r.summary.simulatedTime));
+    for (const auto& k : errorKeys) t += fmt::format(" {} |", number(valueOf(r.summary.errors, k)));
+    for (const auto& k : statKeys) t += fmt::format(" {} |", number(valueOf(r.summary.statistics, k)));
+    t += "\n";
+  }
+  for (const AblationRow& r : rows)
+    if (r.ran && !r.summary.completed) t += fmt::format("\n{}: {}\n", r.model, r.summary.breakReason);
+  return t;
+}
+
+std::string ablationCsv(const std::vector<AblationRow>& rows) {
+  const auto errorKeys = keysOf(rows, true), statKeys = keysOf(rows, false);
+  std::string t = "model,ran,completed,steps,simulated_time";
+  for (const auto& k : errorKeys) t += ",error." + k;
+  for (const auto& k : statKeys) t += "," + k;
+  t += "\n";
+  for (const AblationRow& r : rows) {
+    t += fmt::format("{},{},{},{},{}", r.model, r.ran ? 1 : 0, r.ran && r.summary.completed ? 1 : 0,
+                     r.summary.steps, r.summary.simulatedTime);
+    for (const auto& k : errorKeys) t += fmt::format(",{}", valueOf(r.summary.errors, k));
+    for (const auto& k : statKeys) t += fmt::format(",{}", valueOf(r.summary.statistics, k));
+    t += "\n";
+  }
+  return t;
+}
+
+}  // namespace fipsph

@@ -1,0 +1,418 @@
+// runScene: the scene -> particles + effects + InterfaceModel + PressureSolver -> the ISPH
+// loop -> diagnostics and output. Part of the program (fipsph_app): the one place that picks a
+// concrete treatment (strategies/registry.hpp).
+#include "app/run/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "app/diagnostics.hpp"
+#include "app/io/csv_writer.hpp"
+#include "app/io/manifest.hpp"
+#include "app/io/output_directory.hpp"
+#include "app/io/pvd_series.hpp"
+#include "app/io/vtu_writer.hpp"
+#include "app/pressure_probe.hpp"
+#include "app/references/reference.hpp"
+#include "app/run/run_guard.hpp"
+#include "core/isph_stepper.hpp"
+#include "core/particle_generation.hpp"
+#include "core/scene/scene_parser.hpp"
+#include "strategies/registry.hpp"
+
+namespace fipsph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+std::string formatDuration(double s) {
+  if (!std::isfinite(s)) return "?";
+  if (s < 60.0) return fmt::format("{:.0f} s", s);
+  if (s < 3600.0) return fmt::format("{:.0f} min {:02.0f} s", std::floor(s / 60.0), std::fmod(s, 60.0));
+  return fmt::format("{:.0f} h {:02.0f} min", std::floor(s / 3600.0), std::fmod(s / 60.0, 60.0));
+}
+
+// The particle arrays every written state carries: positions, velocity, pressure, density,
+// phase, kind and the global id.
+void addParticleFields(io::VtuWriter& vtu, const Particles& P) {
+  vtu.setPoints(P.x, P.y);
+  vtu.addVector("velocity", P.u, P.v);
+  vtu.addScalar("pressure", std::span<const double>(P.p));
+  vtu.addScalar("density", std::span<const double>(P.rho));
+  vtu.addScalar("phase", std::span<const std::uint8_t>(P.phase));
+  vtu.addScalar("kind", P.kind);
+  vtu.addScalar("gid", std::span<const std::int64_t>(P.gid));
+}
+
+// Writes one VTU frame of the stepper's state and records it in the series.
+class FrameWriter {
+ public:
+  FrameWriter(const io::OutputDirectory& out, const std::string& name)
+      : out_(out), name_(name), pvd_(out.path(name + ".pvd")) {}
+
+  void write(const IsphStepper& s) {
+    const Particles& P = s.particles();
+    nOverN0_.resize(static_cast<std::size_t>(P.size()));
+    const auto& n = s.numberDensity();
+    for (Index i = 0; i < P.size(); ++i)
+      nOverN0_[i] = n.size() == nOverN0_.size() ? n[i] / s.lattice().n0 : 0.0;
+    addParticleFields(vtu_, P);
+    vtu_.addScalar("n_over_n0", std::span<const double>(nOverN0_));
+    if (s.freeSurface().size() == nOverN0_.size())
+      vtu_.addScalar("free_surface", std::span<const std::uint8_t>(s.freeSurface()));
+    if (s.roles().size() == nOverN0_.size()) vtu_.addScalar("ppe_role", s.roles());
+    vtu_.setTime(s.time());
+    const auto file = out_.path(fmt::format("frames/{}_{:06d}.vtu", name_, frame_++));
+    vtu_.write(file);
+    pvd_.add(s.time(), file);
+  }
+  [[nodiscard]] int frames() const { return frame_; }
+
+ private:
+  const io::OutputDirectory& out_;
+  std::string name_;
+  io::PvdSeries pvd_;
+  io::VtuWriter vtu_;
+  std::vector<double> nOverN0_;
+  int frame_ = 0;
+};
+
+// A PressureSystem as a Matrix Market coordinate file, and its right-hand side, initial guess
+// and row coordinates as text columns (for solver studies on the exact failing system).
+void writeMatrixMarket(const std::string& matrixFile, const std::string& rhsFile, const PressureSystem& A) {
+  std::FILE* f = std::fopen(matrixFile.c_str(), "w");
+  if (!f) return;
+  std::fprintf(f, "%%%%MatrixMarket matrix coordinate real general\n%% fipsph PPE, %d rows (%d extra)\n%d %d %lld\n",
+               A.numRows, A.numExtraRows, A.numRows, A.numRows, static_cast<long long>(A.nonZeros()));
+  for (std::int32_t r = 0; r < A.numRows; ++r)
+    for (std::int64_t q = A.rowPtr[r]; q < A.rowPtr[r + 1]; ++q)
+      std::fprintf(f, "%d %d %.17g\n", r + 1, A.col[q] + 1, A.val[q]);
+  std::fclose(f);
+  f = std::fopen(rhsFile.c_str(), "w");
+  if (!f) return;
+  std::fprintf(f, "# rhs guess x y\n");
+  for (std::int32_t r = 0; r < A.numRows; ++r)
+    std::fprintf(f, "%.17g %.17g %.17g %.17g\n", A.rhs[r], A.guess[r], A.coordX[r], A.coordY[r]);
+  std::fclose(f);
+}
+
+// One state as a VTU file outside the series (the last good and the failing state of a run
+// that broke): the fields a post-mortem needs.
+void writeState(const std::string& file, const Particles& P, double time) {
+  io::VtuWriter vtu;
+  addParticleFields(vtu, P);
+  vtu.setTime(time);
+  vtu.write(file);
+}
+
+// The state of a run that broke, with what a post-mortem needs: the acceleration of every
+// particle in the failing step by cause, and the PPE of that step (Matrix Market) when the
+// solve is what failed.
+void writeFailingState(const io::OutputDirectory& out, const IsphStepper& s, bool ppeFailed) {
+  io::VtuWriter vtu;
+  addParticleFields(vtu, s.particles());
+  const auto parts = s.accelerationSplit();
+  for (const auto& a : parts) vtu.addVector(a.name, a.ax, a.ay);
+  vtu.setTime(s.time());
+  vtu.write(out.path("failing.vtu"));
+  if (ppeFailed) writeMatrixMarket(out.path("failing_ppe.mtx"), out.path("failing_ppe_rhs.txt"), s.lastSystem());
+}
+
+// Everything a run builds before its first step; checkSceneSetup builds the same and stops.
+struct Setup {
+  std::unique_ptr<IsphStepper> stepper;
+  std::string description;
+};
+
+Setup buildSetup(const Scene& scene) {
+  Setup s;
+  const Kernel kernel(scene.scheme.kernel, scene.scheme.hOverD * scene.d);
+  Particles particles = generateParticles(scene, kernel.supportRadius());
+  auto model = makeInterfaceModel(scene);
+  model->selectParticles(scene, particles);
+  auto solver = makePressureSolver(scene.solver);
+  const std::string modelName(model->name());
+  const std::string solverName = solver->describe();
+  s.stepper = std::make_unique<IsphStepper>(scene, std::move(particles), std::move(model),
+                                            std::move(solver));
+  const Particles& P = s.stepper->particles();
+  std::int64_t fluid = 0, wall = 0, dummy = 0;
+  for (Index i = 0; i < P.size(); ++i) {
+    fluid += P.kind[i] == Kind::Fluid;
+    wall += P.kind[i] == Kind::Wall;
+    dummy += P.kind[i] == Kind::Dummy;
+  }
+  std::string effects;
+  for (const auto& e : s.stepper->effects()) effects += fmt::format("{}{}", effects.empty() ? "" : ", ", e->name());
+  const LatticeConstants& L = s.stepper->lattice();
+  s.description = fmt::format(
+      "scene '{}': {} particles ({} fluid, {} wall, {} dummy), d = {} m, h = {} m\n"
+      "lattice: n0 = {:.6f}, c_S = {:.6f}, c_K = {:.6f}\n"
+      "effects: {}\ninterface model: {}\nsolver: {}\nreference: {}",
+      scene.name, P.size(), fluid, wall, dummy, scene.d, s.stepper->kernel().h(), L.n0, L.cS, L.cK,
+      effects.empty() ? "none" : effects, modelName, solverName, scene.reference.type);
+  return s;
+}
+
+}  // namespace
+
+std::string checkSceneSetup(const Scene& scene) {
+  Setup s = buildSetup(scene);
+  // the reference is checked against the initial state as a run would
+  s.stepper->refreshGeometry();
+  (void)makeReference(scene, *s.stepper);
+  return s.description;
+}
+
+RunSummary runScene(const Scene& scene, const RunOptions& options) {
+  const auto wallStart = Clock::now();
+  Setup setup = buildSetup(scene);
+  IsphStepper& stepper = *setup.stepper;
+  stepper.refreshGeometry();
+  auto reference = makeReference(scene, stepper);
+  Diagnostics diagnostics(stepper);
+  RunGuard guard(scene);
+
+  // Nothing has been written before this point: a scene that fails to set up leaves any
+  // earlier output untouched.
+  io::OutputDirectory out(options.outDir.empty() ? "runs/" + scene.name : options.outDir);
+  io::RunManifest manifest;
+  manifest.sceneYaml = toYaml(scene);
+  manifest.libraryVersions = solverLibraryVersions();
+  manifest.commandLine = options.commandLine;
+#ifdef FIPSPH_BUILD_TYPE
+  manifest.buildType = FIPSPH_BUILD_TYPE;
+#endif
+  io::writeManifest(out.path("manifest.yaml"), manifest);
+
+  std::vector<std::string> columns{"step", "time", "dt", "kinetic_energy", "potential_energy",
+                                   "total_energy", "energy_drift", "volume_error_mean",
+                                   "volume_error_max", "momentum_x", "momentum_y", "max_speed",
+                                   "surface_particles", "ppe_iterations", "ppe_residual",
+                                   "ppe_setup_seconds", "ppe_solve_seconds", "ppe_converged",
+                                   "stabilisation_activations", "min_pair_distance_over_d",
+                                   "extra_unknowns", "scattered_particles", "mixed_particles",
+                                   "density_mismatch_max",
+                                   // where a break starts: the particle the stabilisation (and
+                                   // the shifting) moved furthest, its phase and neighbours
+                                   "stabilisation_max_over_d", "stabilisation_max_gid",
+                                   "stabilisation_max_phase", "stabilisation_max_same_phase_neighbours",
+                                   "stabilisation_max_other_phase_neighbours",
+                                   "shifting_max_over_d", "shifting_max_gid", "shifting_max_phase",
+                                   "shifting_max_same_phase_neighbours",
+                                   "max_pressure_acceleration", "step_rejections"};
+  // scattered particles of each fluid, when there are several
+  const int phaseColumns = scene.fluids.size() > 1
+                               ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
+                               : 0;
+  for (int f = 0; f < phaseColumns; ++f) columns.push_back("scattered_" + scene.fluids[f].name);
+  for (int f = 0; f < phaseColumns; ++f) columns.push_back("kinetic_energy_" + scene.fluids[f].name);
+  std::optional<PressureProbe> probe;
+  if (scene.reference.hasProbe) {
+    probe.emplace(scene.reference.probe.x, scene.reference.probe.y);
+    columns.push_back("probe_pressure");
+  }
+  for (const auto& c : reference->columns()) columns.push_back(c);
+  io::CsvWriter csv(out.path("diagnostics.csv"), columns);
+  FrameWriter frames(out, scene.name);
+  std::vector<double> refValues, rhoAvg;
+
+  RunSummary summary;
+  summary.outDir = out.finalPath().string();
+  summary.referenceName = std::string(reference->name());
+  {
+    const Particles& P = stepper.particles();
+    summary.particles = P.size();
+    for (Index i = 0; i < P.size(); ++i) summary.fluidParticles += P.kind[i] == Kind::Fluid;
+  }
+
+  {
+    auto t = stepper.timer().scope(Stage::Output);
+    frames.write(stepper);
+  }
+  double nextFrame = scene.output.every > 0.0 ? scene.output.every : scene.time.end;
+  const double eps = 1e-12 * std::max(1.0, scene.time.end);
+  auto lastProgress = Clock::now();
+  double lastProgressTime = 0.0;
+  std::int64_t lastProgressStep = 0;
+
+  std::string breakReason;
+  bool lastSolveConverged = true;
+  // the state after the last step that passed the guard, written if the next one breaks
+  // (copy assignment reuses the buffers: no allocation after the first step)
+  Particles lastGood = stepper.particles();
+  double lastGoodTime = stepper.time();
+  // running statistics for the summary and the ablation table
+  double volumeErrorMax = 0.0, energyDrift = 0.0, ppeIterations = 0.0, extraUnknowns = 0.0;
+  double energyGrowthMax = 0.0, volumeErrorMeanMax = 0.0;
+  std::int64_t scatteredMax = 0, mixedMax = 0, mixedFinal = 0;
+  while (stepper.time() < scene.time.end - eps && stepper.steps() < scene.time.maxSteps) {
+    const StepReport rep = stepper.step();
+    StepDiagnostics diag;
+    {
+      auto t = stepper.timer().scope(Stage::Diagnostics);
+      diag = diagnostics.compute(stepper);
+      refValues.clear();
+      reference->sample(stepper, refValues);
+      csv.add(rep.step).add(rep.time).add(rep.dt).add(diag.kinetic).add(diag.potential);
+      csv.add(diag.total).add(diag.energyDrift).add(diag.volumeErrorMean).add(diag.volumeErrorMax);
+      csv.add(diag.momentumX).add(diag.momentumY).add(diag.maxSpeed).add(rep.surfaceParticles);
+      csv.add(rep.solve.iterations).add(rep.solve.relativeResidual).add(rep.solve.setupSeconds);
+      csv.add(rep.solve.solveSeconds).add(rep.solve.converged ? 1 : 0);
+      csv.add(rep.stabilisation.activations).add(rep.stabilisation.minPairDistance / scene.d);
+      csv.add(stepper.model().report().extraUnknowns).add(diag.scattered).add(diag.mixed);
+      // max |<rho_i> / (rho_i n_i) - 1| over fluid particles (seed eqs. 3 and 5): zero with FIP,
+      // not without; computed only when there are several fluids
+      double mismatch = 0.0;
+      if (scene.fluids.size() > 1) {
+        const Particles& P = stepper.particles();
+        rhoAvg.resize(static_cast<std::size_t>(P.size()));
+        stepper.model().smoothedDensity(stepper.context(), rhoAvg);
+        for (Index i = 0; i < P.size(); ++i)
+          if (P.kind[i] == Kind::Fluid)
+            mismatch = std::max(mismatch, std::abs(rhoAvg[i] / (P.rho[i] * stepper.numberDensity()[i]) - 1.0));
+      }
+      csv.add(mismatch);
+      for (const StepReport::Mover* m : {&rep.stabilisationMax, &rep.shiftingMax}) {
+        csv.add(m->displacementOverD).add(m->gid).add(m->phase).add(m->samePhaseNeighbours);
+        if (m == &rep.stabilisationMax) csv.add(m->otherPhaseNeighbours);
+      }
+      csv.add(rep.maxPressureAcceleration).add(rep.rejections);
+      for (int f = 0; f < phaseColumns; ++f) csv.add(diag.scatteredByPhase[f]);
+      for (int f = 0; f < phaseColumns; ++f) csv.add(diag.kineticByPhase[f]);
+      if (probe) csv.add(probe->sample(stepper));
+      for (double v : refValues) csv.add(v);
+      csv.endRow();
+    }
+    volumeErrorMax = std::max(volumeErrorMax, diag.volumeErrorMax);
+    energyDrift = diag.energyDrift;
+    energyGrowthMax = std::max(energyGrowthMax, diag.energyDrift);
+    volumeErrorMeanMax = std::max(volumeErrorMeanMax, diag.volumeErrorMean);
+    ppeIterations += rep.solve.iterations;
+    extraUnknowns += static_cast<double>(stepper.model().report().extraUnknowns);
+    scatteredMax = std::max(scatteredMax, diag.scattered);
+    mixedMax = std::max(mixedMax, diag.mixed);
+    mixedFinal = diag.mixed;
+    lastSolveConverged = rep.solve.converged;
+    breakReason = guard.check(stepper, rep, diag);
+    if (!breakReason.empty()) break;
+    {
+      auto t = stepper.timer().scope(Stage::Diagnostics);
+      lastGood = stepper.particles();
+      lastGoodTime = stepper.time();
+    }
+    if (stepper.time() >= nextFrame - eps || stepper.time() >= scene.time.end - eps) {
+      auto t = stepper.timer().scope(Stage::Output);
+      frames.write(stepper);
+      while (nextFrame <= stepper.time() + eps) nextFrame += scene.output.every > 0.0 ? scene.output.every : scene.time.end;
+    }
+    if (options.progress && scene.output.progressSeconds > 0.0) {
+      const auto now = Clock::now();
+      const double since = seconds(lastProgress, now);
+      if (since >= scene.output.progressSeconds) {
+        const double rate = (stepper.time() - lastProgressTime) / since;  // simulated s per wall s
+        const double stepsPerSecond = static_cast<double>(stepper.steps() - lastProgressStep) / since;
+        std::fprintf(stderr, "%s\n",
+                     fmt::format("t = {:.4f} / {:.4f} s  step {}  dt = {:.3e} s  {:.1f} steps/s  "
+                                 "PPE {} it  ETA {}",
+                                 stepper.time(), scene.time.end, stepper.steps(), rep.dt,
+                                 stepsPerSecond, rep.solve.iterations,
+                                 formatDuration((scene.time.end - stepper.time()) / rate))
+                         .c_str());
+        lastProgress = now;
+        lastProgressTime = stepper.time();
+        lastProgressStep = stepper.steps();
+      }
+    }
+  }
+  if (!breakReason.empty()) {
+    // keep the failing state as the last frame: it shows where and how the run broke
+    auto t = stepper.timer().scope(Stage::Output);
+    frames.write(stepper);
+    writeState(out.path("last_good.vtu"), lastGood, lastGoodTime);
+    writeFailingState(out, stepper, !lastSolveConverged);
+  }
+  csv.close();
+
+  summary.completed = breakReason.empty();
+  summary.breakReason = breakReason;
+  summary.steps = stepper.steps();
+  summary.simulatedTime = stepper.time();
+  summary.wallSeconds = seconds(wallStart, Clock::now());
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+    summary.stages.push_back({std::string(kStageNames[s]), stepper.timer().seconds(static_cast<Stage>(s))});
+  const double loopSeconds = stepper.timer().total();
+  summary.particleStepsPerSecond =
+      loopSeconds > 0.0 ? static_cast<double>(summary.fluidParticles) * static_cast<double>(summary.steps) / loopSeconds : 0.0;
+  summary.errors = reference->errors();
+  summary.model = std::string(stepper.model().name());
+  const double steps = std::max<double>(1.0, static_cast<double>(summary.steps));
+  summary.statistics = {{"diagnostics_energy_drift_final", energyDrift},
+                        {"energy_growth_max", energyGrowthMax},
+                        {"volume_error_max", volumeErrorMax},
+                        {"volume_error_mean_max", volumeErrorMeanMax},
+                        {"scattered_max", static_cast<double>(scatteredMax)},
+                        {"mixed_final", static_cast<double>(mixedFinal)},
+                        {"mixed_max", static_cast<double>(mixedMax)},
+                        {"ppe_iterations_mean", ppeIterations / steps},
+                        {"extra_unknowns_mean", extraUnknowns / steps},
+                        {"seconds_per_step", loopSeconds / steps},
+                        {"broke_at", summary.completed ? std::numeric_limits<double>::quiet_NaN() : summary.simulatedTime}};
+
+  manifest.finish(summary.completed ? io::RunStatus::Completed : io::RunStatus::Broke, breakReason);
+  manifest.summary.push_back({"steps", summary.steps});
+  manifest.summary.push_back({"simulated_time", summary.simulatedTime});
+  manifest.summary.push_back({"wall_seconds", summary.wallSeconds});
+  manifest.summary.push_back({"particle_steps_per_second", summary.particleStepsPerSecond});
+  for (const auto& st : summary.stages) {
+    std::string key = st.stage;
+    for (char& c : key)
+      if (c == ' ') c = '_';
+    manifest.summary.push_back({"stage_seconds." + key, st.seconds});
+  }
+  manifest.summary.push_back({"reference", summary.referenceName});
+  for (const auto& [k, v] : summary.errors) manifest.summary.push_back({"error." + k, v});
+  for (const auto& [k, v] : summary.statistics) manifest.summary.push_back({"statistics." + k, v});
+  io::writeManifest(out.path("manifest.yaml"), manifest);
+  out.publish();
+  return summary;
+}
+
+std::string formatSummary(const RunSummary& s) {
+  std::string text;
+  text += fmt::format("{}: {} steps, simulated {:.4f} s in {:.2f} s wall\n",
+                      s.completed ? "completed" : "BROKE", s.steps, s.simulatedTime, s.wallSeconds);
+  if (!s.completed) text += fmt::format("  {}\n", s.breakReason);
+  text += fmt::format("  {} particles ({} fluid), {:.3g} particle-steps/s (fluid particles x steps / loop time)\n",
+                      s.particles, s.fluidParticles, s.particleStepsPerSecond);
+  double total = 0.0;
+  for (const auto& st : s.stages) total += st.seconds;
+  text += "  wall time per stage:\n";
+  for (const auto& st : s.stages) {
+    if (st.seconds <= 0.0) continue;
+    const double perParticleStep =
+        s.fluidParticles > 0 && s.steps > 0
+            ? 1e6 * st.seconds / (static_cast<double>(s.fluidParticles) * static_cast<double>(s.steps))
+            : 0.0;
+    text += fmt::format("    {:<18} {:9.3f} s  {:5.1f} %  {:8.3f} us/particle-step\n", st.stage,
+                        st.seconds, total > 0 ? 100.0 * st.seconds / total : 0.0, perParticleStep);
+  }
+  text += "  run statistics:\n";
+  for (const auto& [k, v] : s.statistics) text += fmt::format("    {:<28} {:.6g}\n", k, v);
+  text += fmt::format("  reference: {}\n", s.referenceName);
+  for (const auto& [k, v] : s.errors) text += fmt::format("    {:<28} {:.6g}\n", k, v);
+  text += fmt::format("  output: {}\n", s.outDir);
+  return text;
+}
+
+}  // namespace fipsph
