@@ -21,7 +21,8 @@ std::string optionString(const ParamList& options, const std::string& key, const
   if (!e) return fallback;
   const auto* s = std::get_if<std::string>(&e->value.value);
   if (!s || std::find(allowed.begin(), allowed.end(), *s) == allowed.end())
-    throw std::invalid_argument(fmt::format("interface.options.{}: must be one of {}", key,
+    throw std::invalid_argument(fmt::format("interface.options.{} = {}: must be one of {}", key,
+                                            s ? "'" + *s + "'" : std::string("a non-string value"),
                                             fmt::join(allowed, ", ")));
   return *s;
 }
@@ -47,10 +48,10 @@ double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
 FipModel::FipModel(const ParamList& options) {
   for (const ParamEntry& e : options.entries)
     if (e.key != "row" && e.key != "correction" && e.key != "interface_coefficient" &&
-        e.key != "stiffness" && e.key != "source")
+        e.key != "stiffness" && e.key != "source" && e.key != "moment_term")
       throw std::invalid_argument(fmt::format(
           "interface.options.{}: unknown option of interface.model = fip; allowed: row, "
-          "correction, interface_coefficient, stiffness, source",
+          "correction, interface_coefficient, stiffness, source, moment_term",
           e.key));
   if (const ParamEntry* e = options.find("source")) crossPhaseSource_ = parseCrossPhaseSource(*e, "fip");
   const std::string row = optionString(options, "row", "flux_balance", {"flux_balance", "H1a", "H1b", "H2"});
@@ -63,6 +64,8 @@ FipModel::FipModel(const ParamList& options) {
                              {"same_phase", "all"}) == "all"
                     ? Correction::All
                     : Correction::SamePhase;
+  // the FIP term of the consistent correction (fipMomentCorrection), off only for ablations
+  momentTerm_ = optionString(options, "moment_term", "on", {"on", "off"}) == "on";
   if (const ParamEntry* e = options.find("stiffness")) {
     const auto* d = std::get_if<double>(&e->value.value);
     const auto* l = std::get_if<long long>(&e->value.value);
@@ -295,7 +298,9 @@ double FipModel::fipMomentCorrection(const StepContext& ctx, Index i) const {
   // (1/rho_i) (L_i m_i) . g_i on (p_iF - p_i). Left out, the row is exact for a linear pressure
   // only where m_i = 0 (a regular lattice), and every displaced particle next to the interface
   // feels an O(displacement) spurious force (docs/method.md section 11).
-  if (ctx.scheme.laplacianCorrection != LaplacianCorrection::Consistent || row_ != Row::FluxBalance) return 0.0;
+  if (!momentTerm_ || ctx.scheme.laplacianCorrection != LaplacianCorrection::Consistent ||
+      row_ != Row::FluxBalance)
+    return 0.0;
   const Particles& P = ctx.particles;
   const SupportList& pairs = ctx.pairs;
   // Only for a particle on its own side of the interface: where the other phase holds more

@@ -101,6 +101,7 @@ class FipModel final : public InterfaceModel {
   Row row_ = Row::FluxBalance;
   double stiffness_ = 1.0e3;  // row H2: B_ik = stiffness k_ik / min(rho_i, rho_k)
   Correction correction_ = Correction::SamePhase;
+  bool momentTerm_ = true;  // option moment_term (fipMomentCorrection)
   CorrectionMatrices L_;
   PressureRowWriter writer_;
   std::vector<double> a_;

@@ -71,18 +71,20 @@ class BelosPressureSolver final : public PressureSolver {
   SolveStats solve(const PressureSystem& system, std::span<double> solution) override {
     guess_.assign(solution.begin(), solution.end());  // capacity kept: no allocation once warm
     SolveStats stats = solveOnce(system, solution);
-    if (stats.converged || rebuiltLast_) return stats;
+    if (stats.converged) return stats;
+    if (rebuiltLast_) return refineIfDrifted(system, solution, stats);
     // A kept (stale) preconditioner that no longer fits the matrix: rebuild it and solve again
     // from the same initial guess before calling the solve a failure. Measured: CG + MueLu
     // with a kept hierarchy on the Martin & Moyce dam break stalled at step 9 (residual 0.16
     // after 2000 iterations); a fresh hierarchy solves that system in 11.
+    havePrec_ = false;
     std::copy(guess_.begin(), guess_.end(), solution.begin());
     SolveStats again = solveOnce(system, solution);
     again.iterations += stats.iterations;
     again.setupSeconds += stats.setupSeconds;
     again.solveSeconds += stats.solveSeconds;
     if (!again.converged) again.message += " (also with a freshly rebuilt preconditioner)";
-    return again;
+    return refineIfDrifted(system, solution, again);
   }
 
   [[nodiscard]] std::string describe() const override {
@@ -94,10 +96,37 @@ class BelosPressureSolver final : public PressureSolver {
   }
 
  private:
-  // One solve with the preconditioner the reuse policy gives (kept or rebuilt).
-  SolveStats solveOnce(const PressureSystem& system, std::span<double> solution) {
+  // Belos met its tolerance on the residual its recurrence carries while the true residual
+  // b - A p is above it: the recurrence drifted in floating point (BiCGStab's updated
+  // residual is not recomputed from A p). Restarting from the solution reached recomputes the
+  // residual and continues from it (iterative refinement), with the same preconditioner.
+  // Measured: the closed 1000:1 Rayleigh-Taylor box with FIP stopped at 1.16 s on a
+  // uniform-source solve that Belos called converged at a true residual of 1.3e-7 (tolerance
+  // 1e-8). Only a solve that would otherwise fail takes this path.
+  SolveStats refineIfDrifted(const PressureSystem& system, std::span<double> solution,
+                             SolveStats stats) {
+    for (int restart = 1; restart <= kMaxRefinements && drifted_; ++restart) {
+      SolveStats more = solveOnce(system, solution, /*fromSolution=*/true);
+      more.iterations += stats.iterations;
+      more.setupSeconds += stats.setupSeconds;
+      more.solveSeconds += stats.solveSeconds;
+      if (!more.converged)
+        more.message += fmt::format(" (also after {} restart(s) from the solution reached)", restart);
+      stats = std::move(more);
+      if (stats.converged) break;
+    }
+    if (!stats.converged) havePrec_ = false;  // do not carry it into the next step
+    return stats;
+  }
+  static constexpr int kMaxRefinements = 2;
+
+  // One solve with the preconditioner the reuse policy gives (kept or rebuilt). The initial
+  // guess is `solution` with a warm start or a refinement restart, else zero.
+  SolveStats solveOnce(const PressureSystem& system, std::span<double> solution,
+                       bool fromSolution = false) {
     SolveStats stats;
     rebuiltLast_ = true;  // the trivial cases below need no retry
+    drifted_ = false;
     const std::int32_t n = system.numRows;
     if (solution.size() != static_cast<std::size_t>(n) ||
         system.rhs.size() != static_cast<std::size_t>(n))
@@ -165,7 +194,7 @@ class BelosPressureSolver final : public PressureSolver {
       auto x = x_->getDataNonConst(0);
       auto b = b_->getDataNonConst(0);
       for (std::int32_t i = 0; i < n; ++i) {
-        x[i] = spec_.warmStart ? solution[i] : 0.0;
+        x[i] = spec_.warmStart || fromSolution ? solution[i] : 0.0;
         b[i] = system.rhs[i];
       }
     }
@@ -236,7 +265,10 @@ class BelosPressureSolver final : public PressureSolver {
           failure.empty() ? (result == Belos::Converged ? "; Belos reported convergence" : "")
                           : "; Belos threw: ",
           failure);
-      havePrec_ = false;  // do not carry a preconditioner that just failed into the next step
+      // Converged by Belos' own measure: the preconditioner did its job; a refinement restart
+      // keeps it. Otherwise do not carry a preconditioner that just failed into the next step.
+      drifted_ = failure.empty() && result == Belos::Converged;
+      if (!drifted_) havePrec_ = false;
     }
     return stats;
   }
@@ -265,6 +297,7 @@ class BelosPressureSolver final : public PressureSolver {
   int maxIterations_ = 0;       // the solve's iteration limit (solver.max_iterations or solver.belos)
   int iterationCap_ = 0;        // the Maximum Iterations Belos was last given
   bool rebuiltLast_ = true;     // the last solveOnce built its preconditioner afresh
+  bool drifted_ = false;        // the last solveOnce: Belos converged, the true residual did not
   std::vector<double> guess_;   // the caller's initial guess, for a retry
 };
 

@@ -215,3 +215,35 @@ TEST_CASE("bad input: multiphase treatments need several phases, FIP different d
   bad.interface.model = "fipp";
   CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("unknown treatment") && Catch::Contains("fip"));
 }
+
+// The FIP term of the consistent Laplacian correction (docs/method.md section 11): without it
+// the flux-balance row is exact for a linear pressure only where the support's first moment
+// vanishes, so a layered fluid at rest with displaced particles feels a spurious force of the
+// order of the displacement. Reference: the hydrostatic state, a = 0. One step from rest,
+// particles displaced by up to 0.01 d: the heavy phase's rms |a| / g with the term must be at
+// least 3 times smaller than without it (measured on a 1000:999 column, docs/results-multiphase.md:
+// 6.4e-4 without, 9.5e-5 with).
+TEST_CASE("FIP moment term: removes the first-order rest-state error on a displaced lattice", "[fip]") {
+  auto heavyResponse = [](const std::string& momentTerm) {
+    Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 999.0, "fip");
+    s.interface.options = testing::params("moment_term", momentTerm);
+    IsphStepper st = makeStepper(s, 0.01);
+    const StepReport rep = st.step();
+    const Particles& P = st.particles();
+    const double g = std::abs(s.effects.gravity->g.y);  // [m/s^2]
+    double sum = 0.0;
+    std::int64_t n = 0;
+    for (Index i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::Fluid && P.phase[i] == 0) {
+        sum += (P.u[i] * P.u[i] + P.v[i] * P.v[i]) / (rep.dt * rep.dt * g * g);
+        ++n;
+      }
+    return std::sqrt(sum / static_cast<double>(n));
+  };
+  const double with = heavyResponse("on"), without = heavyResponse("off");
+  WARN("heavy rms |a|/g after one step from rest: moment term on " << with << ", off " << without);
+  CHECK(without > 3.0 * with);
+  Scene bad = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
+  bad.interface.options = testing::params("moment_term", "maybe");
+  CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.moment_term = 'maybe'") && Catch::Contains("on, off"));
+}
