@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/body_force.hpp"
@@ -62,10 +63,19 @@ struct StepReport {
   bool finite = true;            // every fluid position and velocity finite
 };
 
+// What a stepper is built from (strategies/run_parts.hpp builds them from a scene).
+struct RunParts {
+  Particles particles;
+  std::unique_ptr<InterfaceModel> model;
+  std::unique_ptr<PressureSolver> solver;
+};
+
 class IsphStepper {
  public:
   IsphStepper(const Scene& scene, Particles particles, std::unique_ptr<InterfaceModel> model,
               std::unique_ptr<PressureSolver> solver);
+  IsphStepper(const Scene& scene, RunParts parts)
+      : IsphStepper(scene, std::move(parts.particles), std::move(parts.model), std::move(parts.solver)) {}
 
   // Advances one step of length nextDt(). Never throws for physics failures: the report says
   // what happened (non-finite values, solver failure) and the caller decides.

@@ -16,6 +16,7 @@
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_names.hpp"
 #include "strategies/registry.hpp"
+#include "strategies/run_parts.hpp"
 
 namespace fipsph {
 
@@ -23,7 +24,7 @@ namespace {
 
 // One step from `start`; returns the particles after it and the step length.
 Particles stepFrom(const Scene& scene, const Particles& start, double& dt) {
-  IsphStepper stepper(scene, start, makeInterfaceModel(scene), makePressureSolver(scene.solver));
+  IsphStepper stepper(scene, buildRunParts(scene, start));
   dt = stepper.nextDt();
   const StepReport rep = stepper.step();
   if (!rep.finite || !rep.solve.converged)

@@ -24,6 +24,7 @@
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "strategies/registry.hpp"
+#include "strategies/run_parts.hpp"
 
 namespace fipsph {
 
@@ -136,15 +137,10 @@ struct Setup {
 
 Setup buildSetup(const Scene& scene) {
   Setup s;
-  const Kernel kernel(scene.scheme.kernel, scene.scheme.hOverD * scene.d);
-  Particles particles = generateParticles(scene, kernel.supportRadius());
-  auto model = makeInterfaceModel(scene);
-  model->selectParticles(scene, particles);
-  auto solver = makePressureSolver(scene.solver);
-  const std::string modelName(model->name());
-  const std::string solverName = solver->describe();
-  s.stepper = std::make_unique<IsphStepper>(scene, std::move(particles), std::move(model),
-                                            std::move(solver));
+  RunParts parts = buildRunParts(scene);
+  const std::string modelName(parts.model->name());
+  const std::string solverName = parts.solver->describe();
+  s.stepper = std::make_unique<IsphStepper>(scene, std::move(parts));
   const Particles& P = s.stepper->particles();
   std::int64_t fluid = 0, wall = 0, dummy = 0;
   for (Index i = 0; i < P.size(); ++i) {

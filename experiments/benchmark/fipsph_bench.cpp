@@ -40,6 +40,7 @@
 #include "core/scene/scene_parser.hpp"
 #include "solvers/pressure_solver.hpp"
 #include "strategies/registry.hpp"
+#include "strategies/run_parts.hpp"
 
 #ifndef FIPSPH_SOURCE_DIR
 #define FIPSPH_SOURCE_DIR "."
@@ -172,11 +173,7 @@ Scene caseScene(const Options& o, long n) {
 }
 
 std::unique_ptr<IsphStepper> makeStepper(const Scene& scene) {
-  const Kernel kernel(scene.scheme.kernel, scene.scheme.hOverD * scene.d);
-  Particles particles = generateParticles(scene, kernel.supportRadius());
-  auto model = makeInterfaceModel(scene);
-  model->selectParticles(scene, particles);
-  return std::make_unique<IsphStepper>(scene, std::move(particles), std::move(model), makePressureSolver(scene.solver));
+  return std::make_unique<IsphStepper>(scene, buildRunParts(scene));
 }
 
 long fluidCount(const IsphStepper& s) {

@@ -1,24 +1,17 @@
-// Test helper: the sequence particles -> interface model -> particle selection -> pressure
-// solver -> stepper, with a hook to edit the generated particles (jitter, an initial stream)
-// before the stepper takes them.
+// Test helper: a stepper built as every run builds it (strategies/run_parts.hpp), with a hook
+// to edit the generated particles (jitter, an initial stream) before the model sees them.
 #pragma once
 
 #include <utility>
 
 #include "core/isph_stepper.hpp"
-#include "core/particle_generation.hpp"
-#include "strategies/registry.hpp"
+#include "strategies/run_parts.hpp"
 
 namespace fipsph::testing {
 
 template <class EditParticles>
 IsphStepper makeStepper(const Scene& s, EditParticles edit) {
-  const Kernel k(s.scheme.kernel, s.scheme.hOverD * s.d);
-  Particles P = generateParticles(s, k.supportRadius());
-  edit(P);
-  auto model = makeInterfaceModel(s);
-  model->selectParticles(s, P);
-  return IsphStepper(s, std::move(P), std::move(model), makePressureSolver(s.solver));
+  return IsphStepper(s, buildRunParts(s, edit));
 }
 
 inline IsphStepper makeStepper(const Scene& s) {

@@ -10,6 +10,7 @@
 #include "core/isph_stepper.hpp"
 #include "core/particle_generation.hpp"
 #include "strategies/registry.hpp"
+#include "strategies/run_parts.hpp"
 #include "tests/support/scenes.hpp"
 
 using namespace fipsph;
@@ -22,9 +23,7 @@ PressureSystem damBreakSystem(LaplacianCorrection correction) {
   s.domainMax = {1.3, 1.0};
   s.scheme.stabilisation = StabilisationType::DS;
   s.scheme.laplacianCorrection = correction;
-  const Kernel k(s.scheme.kernel, s.scheme.hOverD * s.d);
-  IsphStepper st(s, generateParticles(s, k.supportRadius()), makeInterfaceModel(s),
-                 makePressureSolver(s.solver));
+  IsphStepper st(s, buildRunParts(s));
   for (int n = 0; n < 20; ++n) REQUIRE(st.step().solve.converged);
   return st.lastSystem();
 }
