@@ -6,8 +6,8 @@ usage: plot_runs.py OUT.png TITLE COLUMN LABEL=RUN_DIR [LABEL=RUN_DIR ...]
 Top panel: E(t) / E0 = 1 + energy_drift (the dashed line is E0: no case plotted here has an
 energy source, so a curve above it is energy the scheme created). Bottom panel: COLUMN of
 diagnostics.csv (e.g. front_x, volume_error_mean, ppe_iterations;
-max_* columns on a log scale). A run that broke ends with an
-x and its label says when. Used for the issue-9 figures of docs/results-hard-cases.md.
+max_* columns on a log scale). A run that broke (or was stopped before its end) ends with
+an x and its label says when. Used for the issue-9 figures of docs/results-hard-cases.md.
 """
 import os
 import sys
@@ -41,7 +41,9 @@ def main():
         status, _, _ = read_manifest(run)
         t = d["time"]
         broke = status != "completed"
-        name = f"{label} (broke at {t[-1]:.2f} s)" if broke else label
+        # a manifest still saying "running" is a run that was stopped from outside
+        ended = "stopped" if status == "running" else "broke"
+        name = f"{label} ({ended} at {t[-1]:.2f} s)" if broke else label
         line, = top.plot(t, 1.0 + d["energy_drift"], lw=1.0, label=name)
         if column not in d:
             sys.exit(f"plot_runs.py: {run}/diagnostics.csv has no column '{column}'")
