@@ -436,12 +436,13 @@ void IsphStepper::stabilise(double dt, StepReport& rep) {
   auto t = timer_.scope(Stage::Stabilisation);
   const StabilisationParams sp{scene_.scheme.stabilisation,
                                scene_.scheme.stabilisationDistance * scene_.d,
-                               scene_.scheme.stabilisationCap, scene_.scheme.stabilisationIsolated};
+                               scene_.scheme.stabilisationCap, scene_.scheme.stabilisationIsolated,
+                               scene_.scheme.correctionMinDet};
   rep.stabilisation = stabilisation_.apply(sp, dt, P_, pairs_, xs_, ys_, surface_);
   rep.stabilisationMax = describeMover(rep.stabilisation.maxDisplacement, rep.stabilisation.maxParticle);
   if (scene_.scheme.shifting) {
     const ShiftingParams shp{scene_.scheme.shiftingCoefficient, kernel_.h(), scene_.d,
-                             scene_.scheme.shiftingMax};
+                             scene_.scheme.shiftingMax, scene_.scheme.correctionMinDet};
     const ParticleShifting::Result r = shifting_.apply(shp, dt, P_, pairs_, surface_);
     rep.shiftingMax = describeMover(r.maxShift, r.maxParticle);
   }

@@ -66,7 +66,7 @@ ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, doub
     }
     sx_[i] = sx;
     sy_[i] = sy;
-    grad.forShift(sx, sy, cu_[i], cv_[i]);
+    grad.forShift(sx, sy, prm.minDet, cu_[i], cv_[i]);
   }
   for (Index i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;

@@ -23,6 +23,7 @@ struct ShiftingParams {
   double h = 0.0;            // smoothing length [m]
   double d = 0.0;            // particle spacing [m]
   double maxShift = 0.1;     // cap on |dr| / d per step [-]
+  double minDet = 0.1;       // the velocity Taylor correction's degenerate-support threshold [-]
 };
 
 class ParticleShifting {

@@ -115,7 +115,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
   }
   res.maxDisplacement = dt * std::sqrt(max2);
   if (type == StabilisationType::Shift) {
-    shift(dt, P, pairs, surface);
+    shift(dt, params.minDet, P, pairs, surface);
     // the shift may have dropped an outward part: report what was applied
     double maxShift2 = 0.0;
     res.maxParticle = -1;
@@ -143,7 +143,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
   return res;
 }
 
-void Stabilisation::shift(double dt, Particles& P, const SupportList& pairs,
+void Stabilisation::shift(double dt, double minDet, Particles& P, const SupportList& pairs,
                           std::span<const std::uint8_t> surface) {
   // The DS displacement dx_i = dt du_i, applied to the position only. The velocity is the
   // flow's velocity at the new position: u_i + (grad u)_i . dx_i, with the corrected gradient
@@ -183,7 +183,7 @@ void Stabilisation::shift(double dt, Particles& P, const SupportList& pairs,
       grad.add(P.V[j] * pairs.f[k], pairs.dx[k], pairs.dy[k], P.u[j] - P.u[i], P.v[j] - P.v[i]);
     }
     double cu = 0.0, cv = 0.0;
-    grad.forShift(sx, sy, cu, cv);
+    grad.forShift(sx, sy, minDet, cu, cv);
     // stored, applied after the loop so every gradient sees the unshifted field
     du_[i] = cu;
     dv_[i] = cv;

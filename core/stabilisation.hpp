@@ -35,6 +35,7 @@ struct StabilisationParams {
   // and, pinned against a wall or its neighbours, cannot move, while the heavy particle closes
   // in unopposed (docs/method.md section 9). 0 = off (always by mass).
   int isolatedNeighbours = 0;
+  double minDet = 0.1;   // the velocity Taylor correction's degenerate-support threshold [-]
 };
 
 struct StabilisationResult {
@@ -59,7 +60,7 @@ class Stabilisation {
   [[nodiscard]] double velocityChangeY(Index i) const { return i < static_cast<Index>(dv_.size()) ? dv_[i] : 0.0; }
 
  private:
-  void shift(double dt, Particles& P, const SupportList& pairs, std::span<const std::uint8_t> surface);
+  void shift(double dt, double minDet, Particles& P, const SupportList& pairs, std::span<const std::uint8_t> surface);
   std::vector<double> du_, dv_, pendingX_, pendingY_;
   std::vector<std::int32_t> samePhase_;  // fluid neighbours of the own phase (isolated rule)
 };

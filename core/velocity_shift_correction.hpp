@@ -23,11 +23,12 @@ struct VelocityShiftCorrection {
   }
 
   // (grad u) s and (grad v) s for the shift (sx, sy) [m/s]; zero in a degenerate support
-  // (det <= 0.1, the threshold of the correction matrix): no Taylor correction there.
-  void forShift(double sx, double sy, double& cu, double& cv) const {
+  // (det <= minDet, the scene's scheme.correction_min_det, as for the gradient correction
+  // matrix): no Taylor correction there.
+  void forShift(double sx, double sy, double minDet, double& cu, double& cv) const {
     cu = cv = 0.0;
     const double det = mxx * myy - mxy * mxy;
-    if (det <= 0.1) return;
+    if (det <= minDet) return;
     const double lxx = myy / det, lxy = -mxy / det, lyy = mxx / det;
     cu = (lxx * gux + lxy * guy) * sx + (lxy * gux + lyy * guy) * sy;
     cv = (lxx * gvx + lxy * gvy) * sx + (lxy * gvx + lyy * gvy) * sy;
