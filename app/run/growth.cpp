@@ -44,9 +44,8 @@ GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
     throw std::invalid_argument("growth: the scene has no body force (effects.gravity or central_force): no rest state to perturb");
   // The map is taken with the step the rest state takes (the body-force cap); fixing dt keeps
   // the perturbed and the unperturbed step the same length.
-  const Kernel kernel(scene.scheme.kernel, scene.scheme.hOverD * scene.d);
-  Particles rest = generateParticles(scene, kernel.supportRadius());
-  makeInterfaceModel(scene)->selectParticles(scene, rest);
+  const Kernel kernel(scene.scheme.kernel, scene.scheme.hOverD * scene.d);  // for the mode's support
+  Particles rest = buildRunParts(scene).particles;  // as a run starts: generated, then selected
   for (Index i = 0; i < rest.size(); ++i) rest.u[i] = rest.v[i] = 0.0;
   scene.initialVelocity = {};
   GrowthResult res;

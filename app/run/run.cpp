@@ -1,6 +1,6 @@
 // runScene: the scene -> particles + effects + InterfaceModel + PressureSolver -> the ISPH
-// loop -> diagnostics and output. Part of the program (fipsph_app): the one place that picks a
-// concrete treatment (strategies/registry.hpp).
+// loop -> diagnostics and output. Part of the program (fipsph_app); the run is put together by
+// strategies/run_parts.hpp, the same way as for growth, the benchmark and the tests.
 #include "app/run/run.hpp"
 
 #include <chrono>
