@@ -3,11 +3,11 @@
 // The shared ISPH loop (core/isph_stepper) calls these once per step, never per pair, in this
 // order: prepare -> assemblePressureSystem -> (solve) -> pressureGradient. A treatment answers:
 //   - which scenes it can run (phases, densities);
-//   - how neighbours of other phases enter the operators (seed eqs. 3-7);
+//   - how neighbours of other phases enter the operators (FIP eqs. 3-7);
 //   - the PPE rows, including extra unknowns it adds (FIP pressures);
 //   - the pressure gradient from the solved pressures;
-//   - the smoothed density <rho_i> (seed eq. 3 / 5) for the diagnostics;
-//   - whether viscosity couples phases directly.
+//   - the smoothed density <rho_i> (FIP eq. 3 / 5) for the diagnostics.
+// (Whether viscosity couples phases directly is the viscosity effect's option, phases.)
 // It lives in core/ next to its one consumer; the implementations are in strategies/, and
 // nothing but their registry (strategies/registry.hpp, used by app/) knows which one runs.
 #pragma once
@@ -27,6 +27,9 @@ struct ModelReport {
   std::int64_t extraUnknowns = 0;       // e.g. FIP pressures in the last PPE
   std::int64_t interfaceParticles = 0;  // particles with other-phase neighbours
   std::int64_t correctionFallbacks = 0; // particles whose correction matrix fell back to I
+  // the last system numbered its extra unknowns differently from the one before (the model
+  // then bumped PressureSystem::layout, so that a kept preconditioner is rebuilt)
+  bool renumberedExtraUnknowns = false;
 };
 
 class InterfaceModel {
@@ -46,11 +49,30 @@ class InterfaceModel {
     (void)particles;
   }
 
+  // The phase and density of the wall and dummy particles this step, from what wets them:
+  // wetting[i] is a wall's nearest fluid neighbour, a dummy's nearest wall particle (-1:
+  // none; dummies only in scenes with several fluids), walls first. The treatments here all
+  // make a wall belong to the phase that wets it now (a wall is no phase of its own: every
+  // fluid sees it as a wall of the fluid next to it) and a dummy to its wall's.
+  virtual void wetWalls(std::span<const Index> wetting, Particles& particles) const {
+    for (Index i = 0; i < particles.size(); ++i)
+      if (particles.kind[i] == Kind::Wall && wetting[i] >= 0) {
+        particles.rho[i] = particles.rho[wetting[i]];
+        particles.phase[i] = particles.phase[wetting[i]];
+      }
+    for (Index i = 0; i < particles.size(); ++i)
+      if (particles.kind[i] == Kind::Dummy && wetting[i] >= 0) {
+        particles.rho[i] = particles.rho[wetting[i]];
+        particles.phase[i] = particles.phase[wetting[i]];
+      }
+  }
+
   // Per-step data the treatment needs before assembly (correction matrices, FIP links).
   virtual void prepare(const StepContext& ctx) = 0;
 
   // Rows for every particle row (ctx.row) followed by the treatment's extra unknowns; the
-  // right-hand side, an initial guess and the row coordinates.
+  // right-hand side, an initial guess and the row coordinates. A treatment that renumbers its
+  // extra unknowns bumps system.layout (a kept preconditioner no longer fits).
   virtual void assemblePressureSystem(const StepContext& ctx, PressureSystem& system) = 0;
 
   // Pressure gradient (grad p)_i [Pa/m] for every fluid particle from the solved system.
@@ -59,13 +81,6 @@ class InterfaceModel {
 
   // Smoothed density <rho_i> = sum_j rho_j V_j W_ij as the treatment sees it [kg/m^3].
   virtual void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const = 0;
-
-  // Did the last assemblePressureSystem number its extra unknowns differently from the one
-  // before (so that a kept preconditioner no longer fits)?
-  [[nodiscard]] virtual bool renumberedExtraUnknowns() const { return false; }
-
-  // May the viscosity effect sum over neighbours of another phase?
-  [[nodiscard]] virtual bool viscousCouplingAcrossPhases() const { return true; }
 
   [[nodiscard]] virtual ModelReport report() const = 0;
 };

@@ -40,7 +40,7 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
   for (auto* a : {&n_, &ax_, &ay_, &us_, &vs_, &xs_, &ys_, &gradX_, &gradY_, &wallShiftX_, &wallShiftY_})
     a->assign(n, 0.0);
   surface_.assign(n, 0);
-  role_.assign(n, PpeRole::Unknown);
+  role_.assign(n, PpeRole::Solved);
   row_.assign(n, -1);
   if (scene.scheme.ecs) {
     nStart_.assign(n, 0.0);
@@ -114,7 +114,7 @@ void IsphStepper::updateGeometry() {
                        scene_.scheme.freeSurfaceOffset, scene_.scheme.freeSurfaceBetaLow,
                        scene_.scheme.freeSurfaceLambda, lattice_.rawGradient};
   detectFreeSurface(P_, pairs_, n_, fs, surface_);
-  assignWetting();
+  findWetting();
   if (distance_) {
     distance_->compute(P_, pairs_, n_, phi_);
     // walls take the interface distance of the fluid that wets them, dummies their wall's
@@ -130,7 +130,7 @@ void IsphStepper::updateGeometry() {
   for (Index i = 0; i < n; ++i) {
     switch (P_.kind[i]) {
       case Kind::Fluid:
-        role_[i] = !surface_[i] ? PpeRole::Unknown : halfSpacing ? PpeRole::Surface : PpeRole::Dirichlet;
+        role_[i] = !surface_[i] ? PpeRole::Solved : halfSpacing ? PpeRole::Surface : PpeRole::Dirichlet;
         row_[i] = r++;
         break;
       case Kind::Wall:
@@ -139,7 +139,7 @@ void IsphStepper::updateGeometry() {
         // are dry, or level with or above the free surface, act like dummies (Neumann): a
         // fluid particle then sees them with its own hydrostatic continuation, which keeps the
         // corner where the free surface meets a wall exact for a fluid at rest.
-        role_[i] = wetting_[i] >= 0 && !surface_[wetting_[i]] ? PpeRole::Unknown : PpeRole::Neumann;
+        role_[i] = wetting_[i] >= 0 && !surface_[wetting_[i]] ? PpeRole::Solved : PpeRole::Neumann;
         row_[i] = r++;
         break;
       case Kind::Dummy:
@@ -151,10 +151,9 @@ void IsphStepper::updateGeometry() {
   particleRows_ = r;
 }
 
-void IsphStepper::assignWetting() {
-  // A wall particle belongs to the phase of its nearest fluid neighbour (the phase that wets
-  // it now) and takes its density; a dummy takes its nearest wall particle's. The wall is no
-  // phase of its own: every fluid sees it as a wall of the fluid next to it.
+void IsphStepper::findWetting() {
+  // What wets each wall particle (its nearest fluid neighbour) and each dummy (its nearest
+  // wall particle); the treatment then says what that means for their phase and density.
   const Index n = P_.size();
   wetting_.assign(n, -1);
   nearest2_.assign(n, std::numeric_limits<double>::infinity());
@@ -169,25 +168,21 @@ void IsphStepper::assignWetting() {
         wetting_[i] = j;
       }
     }
-    if (wetting_[i] >= 0) {
-      P_.rho[i] = P_.rho[wetting_[i]];
-      P_.phase[i] = P_.phase[wetting_[i]];
+  }
+  if (scene_.fluids.size() > 1) {  // one fluid: every wall and dummy already has it
+    for (Index i = 0; i < n; ++i) {
+      if (P_.kind[i] != Kind::Wall) continue;
+      for (std::int64_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
+        const Index j = pairs_.j[k];
+        if (P_.kind[j] != Kind::Dummy) continue;
+        const double r2 = pairs_.dx[k] * pairs_.dx[k] + pairs_.dy[k] * pairs_.dy[k];
+        if (r2 >= nearest2_[j]) continue;
+        nearest2_[j] = r2;
+        wetting_[j] = i;
+      }
     }
   }
-  if (scene_.fluids.size() < 2) return;  // one fluid: every wall and dummy already has it
-  for (Index i = 0; i < n; ++i) {
-    if (P_.kind[i] != Kind::Wall) continue;
-    for (std::int64_t k = pairs_.begin(i); k < pairs_.end(i); ++k) {
-      const Index j = pairs_.j[k];
-      if (P_.kind[j] != Kind::Dummy) continue;
-      const double r2 = pairs_.dx[k] * pairs_.dx[k] + pairs_.dy[k] * pairs_.dy[k];
-      if (r2 >= nearest2_[j]) continue;
-      nearest2_[j] = r2;
-      wetting_[j] = i;
-      P_.rho[j] = P_.rho[i];
-      P_.phase[j] = P_.phase[i];
-    }
-  }
+  model_->wetWalls(wetting_, P_);
 }
 
 std::vector<IsphStepper::AccelerationPart> IsphStepper::accelerationSplit() const {
@@ -343,8 +338,7 @@ void IsphStepper::predictor(double dt) {
   const Index n = P_.size();
   std::fill(ax_.begin(), ax_.end(), 0.0);
   std::fill(ay_.begin(), ay_.end(), 0.0);
-  const EffectContext ectx{P_, effectsNeedPairs_ ? &pairsStart_ : nullptr, kernel_, lattice_,
-                           model_->viscousCouplingAcrossPhases()};
+  const EffectContext ectx{P_, effectsNeedPairs_ ? &pairsStart_ : nullptr, kernel_, lattice_};
   // each effect into its own buffer, kept for the acceleration split of a failing state
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     std::fill(effectAx_[e].begin(), effectAx_[e].end(), 0.0);
@@ -393,10 +387,10 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
     std::copy(system_.guess.begin(), system_.guess.end(), solution_.begin());
   else
     std::fill(solution_.begin(), solution_.end(), 0.0);
-  // Row r means the same unknown as last step unless the particles were reordered or the
-  // model renumbered its extra unknowns: a reused preconditioner is only valid while the
-  // layout stays the same.
-  if (reordered_ || model_->renumberedExtraUnknowns()) ++system_.layout;
+  // Row r means the same unknown as last step unless the particles were reordered (or the
+  // model renumbered its extra unknowns, which it marks itself): a reused preconditioner is
+  // only valid while the layout stays the same.
+  if (reordered_) ++system_.layout;
   reordered_ = false;
   rep.solve = solver_->solve(system_, solution_);
   timer_.add(Stage::SolverSetup, rep.solve.setupSeconds);
@@ -485,7 +479,7 @@ std::int32_t IsphStepper::applyGauge() {
   Index pin = -1;
   double best = std::numeric_limits<double>::infinity();
   for (Index i = 0; i < n; ++i) {
-    if (P_.kind[i] != Kind::Fluid || role_[i] != PpeRole::Unknown) continue;
+    if (P_.kind[i] != Kind::Fluid || role_[i] != PpeRole::Solved) continue;
     const double dx = P_.x[i] - gaugePoint_.x, dy = P_.y[i] - gaugePoint_.y;
     if (dx * dx + dy * dy < best) {
       best = dx * dx + dy * dy;
@@ -513,7 +507,7 @@ std::int32_t IsphStepper::applyGauge() {
   // and extra unknowns)
   uniformSource_.assign(static_cast<std::size_t>(system_.numRows), 0.0);
   for (Index i = 0; i < n; ++i)
-    if (row_[i] >= 0 && role_[i] == PpeRole::Unknown && i != pin) uniformSource_[row_[i]] = 1.0;
+    if (row_[i] >= 0 && role_[i] == PpeRole::Solved && i != pin) uniformSource_[row_[i]] = 1.0;
   return r;
 }
 

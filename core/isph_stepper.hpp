@@ -127,7 +127,7 @@ class IsphStepper {
   void corrector(const StepContext& ctx, double dt, StepReport& rep);
   void stabilise(double dt, StepReport& rep);
   void reorderParticles();
-  void assignWetting();  // phase and density of walls and dummies
+  void findWetting();  // what wets walls and dummies; the model sets their phase and density
   std::int32_t applyGauge();
   void compatibleSolve(StepReport& rep);
   void shiftToGauge();

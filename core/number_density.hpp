@@ -1,4 +1,4 @@
-// Particle number density n_i = sum_j V_j W_ij, self term included (seed eq. 1), over every
+// Particle number density n_i = sum_j V_j W_ij, self term included (FIP eq. 1), over every
 // neighbour: fluid of any phase, wall and dummy. In multiphase runs this all-phase n is what
 // detects the free surface, so a gas-liquid interface is not a free surface (docs/method.md section 4).
 #pragma once

@@ -17,7 +17,7 @@ namespace fipsph {
 
 // How a particle enters the PPE this step.
 enum class PpeRole : std::uint8_t {
-  Unknown = 0,    // interior fluid, or a wall particle next to fluid: a row with its pressure
+  Solved = 0,     // interior fluid, or a wall particle next to fluid: its pressure is solved for
   Dirichlet = 1,  // free-surface fluid: p = 0 (kept as a scaled identity row)
   Neumann = 2,    // dummy, or wall with no fluid neighbour: no unknown; its pressure difference
                   // to a neighbour is given by the wall-pressure treatment
@@ -25,8 +25,8 @@ enum class PpeRole : std::uint8_t {
                   // row is p_i + (d/2) n . grad p_i = 0 (scheme.free_surface.zero_level)
 };
 
-// Does particle j's pressure enter the system as an unknown?
-inline bool isUnknown(PpeRole r) { return r == PpeRole::Unknown || r == PpeRole::Surface; }
+// Is particle j's pressure an unknown of the system (a row of its own)?
+inline bool isSolved(PpeRole r) { return r == PpeRole::Solved || r == PpeRole::Surface; }
 
 struct StepContext {
   const Particles& particles;      // positions x*, velocities u* (fluid); walls at rest

@@ -27,42 +27,34 @@ void ContinuumModel::prepare(const StepContext& ctx) {
 }
 
 void ContinuumModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& system) {
-  const Particles& P = ctx.particles;
-  const SupportList& pairs = ctx.pairs;
-  writer_.begin(system, ctx.particleRows, 0, laplacianKeepsSymmetry(ctx.scheme));
-  for (Index i = 0; i < P.size(); ++i) {
-    if (ctx.row[i] < 0) continue;
-    writer_.startRow(ctx.row[i]);
-    const auto weight = [&](std::int64_t k) { return kernelCoefficient(ctx, k); };
-    const auto beta = [&](std::int64_t k) { return linkInverseDensity(ctx, i, pairs.j[k]); };
-    const double extraDiagonal =
-        pressureRowCoefficients(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], weight, beta, allPairs, a_);
-    for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k)
-      addPressureLink(writer_, ctx, i, k, a_[k - pairs.begin(i)], P.rho[i]);
-    if (ctx.role[i] == PpeRole::Surface) {
-      const double scale = writer_.currentDiagonal();
-      writer_.resetRow();
-      writeSurfaceRow(writer_, ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], scale, allPairs);
-      continue;
+  // every neighbour enters every row directly; no extra unknowns
+  struct Recipe {
+    const ContinuumModel& model;
+    const StepContext& ctx;
+    [[nodiscard]] bool sees(Index, std::int64_t) const { return true; }
+    [[nodiscard]] double hiddenKernelCoefficient(std::int64_t) const { return 0.0; }
+    [[nodiscard]] double beta(Index i, std::int64_t k) const {
+      return model.linkInverseDensity(ctx, i, ctx.pairs.j[k]);
     }
-    if (ctx.role[i] != PpeRole::Unknown) {  // free surface, or a dry wall
-      writer_.finishDirichletRow(writer_.currentDiagonal(), P.x[i], P.y[i]);
-      continue;
-    }
-    writer_.diagonal(extraDiagonal);
-    if (crossPhaseSource_ == CrossPhaseSource::Adjoint) {
+    void addOwnLinks(Index, const RowCoefficients&, PressureRowWriter&) const {}
+    [[nodiscard]] double source(Index i) const {
+      const CorrectionMatrices& L = model.L_;
+      if (model.crossPhaseSource_ != CrossPhaseSource::Adjoint)
+        return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], allPairs);
       // w_ij = rho_j beta_ij across an interface (strategies/cross_phase_source.hpp)
       const auto adjoint = [&](std::int64_t k) {
-        const Index j = pairs.j[k];
-        return adjointPairWeight(P, i, j, linkInverseDensity(ctx, i, j));
+        const Index j = ctx.pairs.j[k];
+        return adjointPairWeight(ctx.particles, i, j, model.linkInverseDensity(ctx, i, j));
       };
-      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], allPairs, adjoint));
-    } else {
-      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], allPairs));
+      return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], allPairs, adjoint);
     }
-    writer_.finishRow(P.p[i], P.x[i], P.y[i]);
-  }
-  writer_.end();
+    [[nodiscard]] std::int32_t extraRows() const { return 0; }
+    [[nodiscard]] bool keepsSymmetry() const { return true; }
+    [[nodiscard]] bool oneSidedCouplings() const { return false; }
+    [[nodiscard]] bool renumbered() const { return false; }
+    void writeExtraRows(PressureRowWriter&) const {}
+  } recipe{*this, ctx};
+  assembler_.assemble(ctx, L_, recipe, system);
 }
 
 void ContinuumModel::pressureGradient(const StepContext& ctx, std::span<const double> solution,
@@ -81,7 +73,7 @@ void ContinuumModel::pressureGradient(const StepContext& ctx, std::span<const do
 }
 
 void ContinuumModel::smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const {
-  // seed eq. 3: <rho_i> = sum_j rho_j V_j W_ij over every fluid neighbour, self included
+  // FIP eq. 3: <rho_i> = sum_j rho_j V_j W_ij over every fluid neighbour, self included
   const Particles& P = ctx.particles;
   const double w0 = ctx.kernel.w(0.0);
   for (Index i = 0; i < P.size(); ++i) {

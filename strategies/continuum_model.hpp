@@ -12,7 +12,7 @@
 #include "core/interface_model.hpp"
 #include "strategies/cross_phase_source.hpp"
 #include "strategies/pair_coefficients.hpp"
-#include "strategies/pressure_poisson_row.hpp"
+#include "strategies/pressure_system_assembly.hpp"
 
 namespace fipsph {
 
@@ -40,8 +40,7 @@ class ContinuumModel : public InterfaceModel {
   bool interfaceAware_ = false;
   CrossPhaseSource crossPhaseSource_ = CrossPhaseSource::NumberDensity;
   CorrectionMatrices L_;
-  PressureRowWriter writer_;
-  std::vector<double> a_;  // coefficients of the row being written
+  PressureSystemAssembler assembler_;
   std::int64_t interfaceParticles_ = 0;
 };
 

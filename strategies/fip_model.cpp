@@ -1,10 +1,13 @@
 #include "strategies/fip_model.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "core/hs_source.hpp"
 #include "strategies/pair_coefficients.hpp"
@@ -25,6 +28,24 @@ std::string optionString(const ParamList& options, const std::string& key, const
                                             s ? "'" + *s + "'" : std::string("a non-string value"),
                                             fmt::join(allowed, ", ")));
   return *s;
+}
+
+// The first names of the rows (lab labels) are still read, with a note on stderr once per
+// process: scenes and scripts written with them keep working.
+std::optional<std::string> renamedRow(const ParamList& options) {
+  const ParamEntry* e = options.find("row");
+  const auto* row = e ? std::get_if<std::string>(&e->value.value) : nullptr;
+  if (!row) return std::nullopt;
+  static const std::vector<std::pair<std::string, std::string>> renamed = {
+      {"H1a", "flux_continuity"}, {"H1b", "split_source"}, {"H2", "stiff_interface"}};
+  for (const auto& [old, now] : renamed) {
+    if (*row != old) continue;
+    static std::atomic<bool> told{false};
+    if (!told.exchange(true))
+      fmt::print(stderr, "note: interface.options.row = {} is deprecated; it is now called {}\n", old, now);
+    return now;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -54,11 +75,18 @@ FipModel::FipModel(const ParamList& options) {
           "correction, interface_coefficient, stiffness, source, moment_term",
           e.key));
   if (const ParamEntry* e = options.find("source")) crossPhaseSource_ = parseCrossPhaseSource(*e, "fip");
-  const std::string row = optionString(options, "row", "flux_balance", {"flux_balance", "H1a", "H1b", "H2"});
-  row_ = row == "H1a" ? Row::H1a : row == "H1b" ? Row::H1b : row == "H2" ? Row::H2 : Row::FluxBalance;
+  const std::optional<std::string> renamed = renamedRow(options);
+  const std::string row =
+      renamed ? *renamed
+              : optionString(options, "row", "flux_balance",
+                             {"flux_balance", "flux_continuity", "split_source", "stiff_interface"});
+  row_ = row == "flux_continuity" ? Row::FluxContinuity
+         : row == "split_source"  ? Row::SplitSource
+         : row == "stiff_interface" ? Row::StiffInterface
+                                   : Row::FluxBalance;
   interfaceAware_ = optionString(options, "interface_coefficient", "harmonic",
                                  {"harmonic", "interface_aware"}) == "interface_aware";
-  // H2's gradient continues i's own-phase field through the FIP, so it needs the moment of
+  // stiff_interface's gradient continues i's own-phase field through the FIP, so it needs the moment of
   // the whole support
   correction_ = optionString(options, "correction", interfaceNode() ? "all" : "same_phase",
                              {"same_phase", "all"}) == "all"
@@ -73,7 +101,7 @@ FipModel::FipModel(const ParamList& options) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw std::invalid_argument(fmt::format(
           "interface.options.stiffness: must be a finite number > 0 (the FIP-FIP link of row "
-          "H2 relative to the light phase's own links)"));
+          "stiff_interface relative to the light phase's own links)"));
     stiffness_ = v;
   }
 }
@@ -85,7 +113,7 @@ void FipModel::checkScene(const Scene& scene) const {
       if (scene.fluids[a].density == scene.fluids[b].density)
         throw std::invalid_argument(fmt::format(
             "interface.model = fip: fluids '{}' and '{}' have the same density {} kg/m^3; FIP "
-            "couples phases of different density (seed eq. 4: K = {{rho_i != rho_k}}); use "
+            "couples phases of different density (FIP eq. 4: K = {{rho_i != rho_k}}); use "
             "single_phase or plain_multiphase, or give them different densities",
             scene.fluids[a].name, scene.fluids[b].name, scene.fluids[a].density));
 }
@@ -115,7 +143,7 @@ void FipModel::prepare(const StepContext& ctx) {
       if (samePhase(P, i, j)) continue;
       any = true;
       const double r2 = pairs.dx[k] * pairs.dx[k] + pairs.dy[k] * pairs.dy[k];
-      // H2: i_F holds the interface pressure, which lies the fraction theta of the way to k,
+      // stiff_interface, flux_balance: i_F holds the interface pressure, which lies the fraction theta of the way to k,
       // so the pair's link and gradient weight are 1/theta times the full-pair ones
       const double s = interfaceNode() ? 1.0 / interfaceFraction(ctx, i, j) : 1.0;
       lap += s * ctx.lattice.cK * P.V[j] * laplacianWeight(ctx.scheme.laplacian, ctx.kernel, r2, pairs.f[k]);
@@ -190,107 +218,89 @@ void FipModel::assignSlots(const StepContext& ctx) {
 }
 
 void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& system) {
+  // Real rows see the same-phase neighbours and the particle's own FIP (a wall row couples to
+  // every fluid directly: a wall is no phase, pair_coefficients.hpp); the other-phase pairs
+  // are represented by the FIP and count in the moment. Then one row per FIP slot.
+  struct Recipe {
+    FipModel& model;
+    const StepContext& ctx;
+    const Particles& P = ctx.particles;
+    [[nodiscard]] bool sees(Index i, std::int64_t k) const { return samePhase(P, i, ctx.pairs.j[k]); }
+    [[nodiscard]] double hiddenKernelCoefficient(std::int64_t k) const { return kernelCoefficient(ctx, k); }
+    // stiff_interface and flux_balance: a wall wetted by the other phase carries that phase's pressure, so
+    // its link is the series mean across the interface like plain multiphase's interface-aware one
+    [[nodiscard]] double beta(Index i, std::int64_t k) const {
+      const Index j = ctx.pairs.j[k];
+      return model.interfaceNode() ? seriesInverseDensity(P, ctx.phi, i, j) : inverseDensity(P, i, j);
+    }
+    void addOwnLinks(Index i, const RowCoefficients& row, PressureRowWriter& w) const {
+      if (model.fipRow_[i] >= 0) {
+        const double a = boundedMomentTerm(model.aggLap_[i], model.fipMomentCorrection(ctx, i, row.mx, row.my));
+        w.diagonal(a);
+        w.entry(model.fipRow_[i], -a);
+      }
+      if (P.kind[i] == Kind::Fluid) model.realDiagonal_[i] = w.currentDiagonal();
+    }
+    [[nodiscard]] double source(Index i) const {
+      const CorrectionMatrices& L = model.L_;
+      const auto all = [](Index, std::int64_t) { return true; };
+      if (P.kind[i] != Kind::Fluid) return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], all);
+      if (model.row_ == Row::SplitSource) {  // the same-phase part; the FIP row carries the rest
+        const auto same = [&](Index a, std::int64_t k) { return sees(a, k); };
+        return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], same);
+      }
+      if (model.crossPhaseSource_ == CrossPhaseSource::Adjoint)
+        return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], all,
+                              [&](std::int64_t k) { return model.adjointWeight(ctx, i, ctx.pairs.j[k]); });
+      return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], all);
+    }
+    [[nodiscard]] std::int32_t extraRows() const { return model.slots_; }
+    [[nodiscard]] bool keepsSymmetry() const { return model.row_ != Row::FluxBalance; }
+    [[nodiscard]] bool oneSidedCouplings() const { return model.row_ == Row::FluxBalance && model.fips_ > 0; }
+    [[nodiscard]] bool renumbered() const { return model.renumbered_; }
+    void writeExtraRows(PressureRowWriter& w) const { model.writeFipRows(ctx, w); }
+  } recipe{*this, ctx};
+  realDiagonal_.assign(static_cast<std::size_t>(ctx.particles.size()), 1.0);
+  assembler_.assemble(ctx, L_, recipe, system);
+}
+
+// FIP rows, in slot order; a slot without a FIP this step is an identity row
+void FipModel::writeFipRows(const StepContext& ctx, PressureRowWriter& w) const {
   const Particles& P = ctx.particles;
   const SupportList& pairs = ctx.pairs;
-  const PairVelocity vel{P, ctx.bodyForce, ctx.dt};
-  const auto same = [&](Index i, std::int64_t k) { return samePhase(P, i, pairs.j[k]); };
   const auto cross = [&](Index i, std::int64_t k) { return !samePhase(P, i, pairs.j[k]); };
-  const auto all = [](Index, std::int64_t) { return true; };
-  const std::int32_t rows = ctx.particleRows + slots_;
-  writer_.begin(system, rows, slots_, laplacianKeepsSymmetry(ctx.scheme) && row_ != Row::FluxBalance);
-  system.oneSidedCouplings = row_ == Row::FluxBalance && fips_ > 0;
-
-  // real rows: same-phase neighbours and the particle's own FIP
-  realDiagonal_.assign(static_cast<std::size_t>(P.size()), 1.0);
-  for (Index i = 0; i < P.size(); ++i) {
-    if (ctx.row[i] < 0) continue;
-    writer_.startRow(ctx.row[i]);
-    const auto weight = [&](std::int64_t k) { return kernelCoefficient(ctx, k); };
-    // H2: a wall wetted by the other phase carries that phase's pressure, so its link is the
-    // series mean across the interface like plain multiphase's interface-aware one
-    const auto beta = [&](std::int64_t k) {
-      return interfaceNode() ? seriesInverseDensity(P, ctx.phi, i, pairs.j[k]) : inverseDensity(P, i, pairs.j[k]);
-    };
-    // a wall row couples to every fluid directly (a wall is no phase, pair_coefficients.hpp);
-    // in a fluid row the other-phase pairs are represented by the FIP and count in the moment
-    const double extraDiagonal =
-        P.kind[i] != Kind::Fluid
-            ? pressureRowCoefficients(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], weight, beta, all, a_)
-            : pressureRowCoefficients(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], weight, beta, same, weight, a_);
-    for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
-      const double a = a_[k - pairs.begin(i)];
-      if (a != 0.0) addPressureLink(writer_, ctx, i, k, a, P.rho[i]);
-    }
-    if (fipRow_[i] >= 0) {
-      const double a = boundedMomentTerm(aggLap_[i], fipMomentCorrection(ctx, i));
-      writer_.diagonal(a);
-      writer_.entry(fipRow_[i], -a);
-    }
-    if (P.kind[i] == Kind::Fluid) realDiagonal_[i] = writer_.currentDiagonal();
-    if (ctx.role[i] == PpeRole::Surface) {
-      // the FIP term of the gradient is left out of the surface closure (docs/method.md)
-      const double scale = writer_.currentDiagonal();
-      writer_.resetRow();
-      if (P.kind[i] == Kind::Fluid)
-        writeSurfaceRow(writer_, ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], scale, same);
-      else
-        writeSurfaceRow(writer_, ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], scale, all);
-      continue;
-    }
-    if (ctx.role[i] != PpeRole::Unknown) {
-      writer_.finishDirichletRow(writer_.currentDiagonal(), P.x[i], P.y[i]);
-      continue;
-    }
-    writer_.diagonal(extraDiagonal);
-    if (row_ == Row::H1b && P.kind[i] == Kind::Fluid)
-      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], same));
-    else if (crossPhaseSource_ == CrossPhaseSource::Adjoint && P.kind[i] == Kind::Fluid)
-      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], all,
-                                    [&](std::int64_t k) { return adjointWeight(ctx, i, pairs.j[k]); }));
-    else
-      writer_.addRhs(pressureSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], all));
-    writer_.finishRow(P.p[i], P.x[i], P.y[i]);
-  }
-
-  // FIP rows, in slot order; a slot without a FIP this step is an identity row
   for (std::int32_t slot = 0; slot < slots_; ++slot) {
     const Index i = slotParticle_[slot];
-    writer_.startRow(ctx.particleRows + slot);
+    w.startRow(ctx.particleRows + slot);
     if (i < 0 || fipRow_[i] < 0) {
       const double scale = i >= 0 && realDiagonal_[i] > 0.0 ? realDiagonal_[i] : 1.0;
-      writer_.finishDirichletRow(scale, i >= 0 ? P.x[i] : 0.0, i >= 0 ? P.y[i] : 0.0);
+      w.finishDirichletRow(scale, i >= 0 ? P.x[i] : 0.0, i >= 0 ? P.y[i] : 0.0);
       continue;
     }
     if (row_ == Row::FluxBalance) {
-      writeFluxBalanceRow(ctx, i);
+      writeFluxBalanceRow(ctx, i, w);
       continue;
     }
-    if (isUnknown(ctx.role[i]))
-      writer_.link(ctx.row[i], aggLap_[i]);
+    if (isSolved(ctx.role[i]))
+      w.link(ctx.row[i], aggLap_[i]);
     else
-      writer_.diagonal(aggLap_[i]);  // p_i = 0 on the free surface
+      w.diagonal(aggLap_[i]);  // p_i = 0 on the free surface
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
       const Index j = pairs.j[k];
       if (samePhase(P, i, j)) continue;
       const double kik = kernelCoefficient(ctx, k);
-      const double beta = row_ == Row::H2 ? stiffness_ / std::min(P.rho[i], P.rho[j])
+      const double beta = row_ == Row::StiffInterface ? stiffness_ / std::min(P.rho[i], P.rho[j])
                           : interfaceAware_ ? seriesInverseDensity(P, ctx.phi, i, j)
                                             : 2.0 / (P.rho[i] + P.rho[j]);
-      writer_.link(fipRow_[j], kik * beta);
+      w.link(fipRow_[j], kik * beta);
     }
-    if (row_ == Row::H1b) {
-      // the cross-phase part of the source (without ECS, which acts on the real rows)
-      if (ctx.scheme.source == SourceType::CorrectedDivergence)
-        writer_.addRhs(-correctedDivergence(i, pairs, P, vel, L_.xx[i], L_.xy[i], L_.yy[i], cross) / ctx.dt);
-      else
-        writer_.addRhs(ctx.lattice.cS / (ctx.lattice.n0 * ctx.dt) * numberDensityRate(i, pairs, P, vel, cross));
-    }
-    writer_.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
+    // split_source: the cross-phase pair part of the source (the particle part is on the real row)
+    if (row_ == Row::SplitSource) w.addRhs(pairSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], cross));
+    w.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
   }
-  writer_.end();
 }
 
-double FipModel::fipMomentCorrection(const StepContext& ctx, Index i) const {
+double FipModel::fipMomentCorrection(const StepContext& ctx, Index i, double mx, double my) const {
   // The consistent Laplacian correction of row i (pressure_poisson_row.hpp) adds m_i . q_i,
   // m_i = sum_j k_ij (x_j - x_i) over the whole support and q_i = (1/rho_i) grad p_i the
   // corrector's estimate. In a FIP row that estimate has two parts, the same-phase pairs (which
@@ -301,8 +311,6 @@ double FipModel::fipMomentCorrection(const StepContext& ctx, Index i) const {
   if (!momentTerm_ || ctx.scheme.laplacianCorrection != LaplacianCorrection::Consistent ||
       row_ != Row::FluxBalance)
     return 0.0;
-  const Particles& P = ctx.particles;
-  const SupportList& pairs = ctx.pairs;
   // Only for a particle on its own side of the interface: where the other phase holds more
   // than half of i's kernel sum (a particle caught among the other phase's particles, by the
   // table of interface_distance.hpp beyond the interface), the own-phase linear field the
@@ -311,14 +319,8 @@ double FipModel::fipMomentCorrection(const StepContext& ctx, Index i) const {
   // in the columns every interface particle has a share below 0.4 (the rule never acts there);
   // on the drop it acts on a few (its energy after one period moved from -1.64 % to +1.84 %).
   if (aggW_[i] > 0.5 * ctx.n[i]) return 0.0;
-  double mx = 0.0, my = 0.0;  // x_j - x_i = -(dx, dy)
-  for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
-    const double c = kernelCoefficient(ctx, k);
-    mx -= c * pairs.dx[k];
-    my -= c * pairs.dy[k];
-  }
   const double lmx = L_.xx[i] * mx + L_.xy[i] * my, lmy = L_.xy[i] * mx + L_.yy[i] * my;
-  return (lmx * aggGx_[i] + lmy * aggGy_[i]) / P.rho[i];
+  return (lmx * aggGx_[i] + lmy * aggGy_[i]) / ctx.particles.rho[i];
 }
 
 double FipModel::boundedMomentTerm(double aggregate, double correction) {
@@ -344,7 +346,7 @@ double FipModel::adjointWeight(const StepContext& ctx, Index i, Index j) const {
   return adjointPairWeight(P, i, j, beta);
 }
 
-void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i) {
+void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i, PressureRowWriter& w) const {
   // sum_K k_ik [ (p_iF - p_i)/(theta rho_i) + (p_kF - p_k)/((1 - theta) rho_k) ]
   //   + sum_K s_ik (p_iF - p_kF) = 0,   s_ik = k_ik / min(rho_i, rho_k)
   const Particles& P = ctx.particles;
@@ -359,12 +361,12 @@ void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i) {
     const double ck = kik / ((1.0 - t) * P.rho[j]);
     const double s = kik / std::min(P.rho[i], P.rho[j]);
     diag += ci + s;
-    if (isUnknown(ctx.role[i])) writer_.entry(ctx.row[i], -ci);  // p_i = 0 on the free surface
-    if (isUnknown(ctx.role[j])) writer_.entry(ctx.row[j], -ck);
-    writer_.entry(fipRow_[j], ck - s);
+    if (isSolved(ctx.role[i])) w.entry(ctx.row[i], -ci);  // p_i = 0 on the free surface
+    if (isSolved(ctx.role[j])) w.entry(ctx.row[j], -ck);
+    w.entry(fipRow_[j], ck - s);
   }
-  writer_.diagonal(diag);
-  writer_.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
+  w.diagonal(diag);
+  w.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
 }
 
 double FipModel::fipGuess(const StepContext& ctx, Index i) const {
@@ -400,7 +402,7 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
     }
     if (fipRow_[i] < 0) continue;
     if (!symmetric) {
-      // (p_iF - p_i) L_i g_i (seed eq. 6)
+      // (p_iF - p_i) L_i g_i (FIP eq. 6)
       const double c = solution[fipRow_[i]] - pressure(i);
       gradX[i] += c * (L_.xx[i] * aggGx_[i] + L_.xy[i] * aggGy_[i]);
       gradY[i] += c * (L_.xy[i] * aggGx_[i] + L_.yy[i] * aggGy_[i]);
@@ -423,7 +425,7 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
 }
 
 void FipModel::smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const {
-  // seed eq. 5: <rho_i> = rho_iF V_iF w_iF + sum_L rho_l V_l W_il, with rho_iF = rho_i
+  // FIP eq. 5: <rho_i> = rho_iF V_iF w_iF + sum_L rho_l V_l W_il, with rho_iF = rho_i
   const Particles& P = ctx.particles;
   const double w0 = ctx.kernel.w(0.0);
   for (Index i = 0; i < P.size(); ++i) {
@@ -444,6 +446,8 @@ ModelReport FipModel::report() const {
   r.extraUnknowns = fips_;
   r.interfaceParticles = fips_;
   r.correctionFallbacks = L_.fallbacks;
+  // the FIP rows moved (a particle needed a slot it did not have, or one changed state)
+  r.renumberedExtraUnknowns = renumbered_;
   return r;
 }
 

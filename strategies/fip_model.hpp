@@ -1,19 +1,19 @@
-// FIP: the Fluid Interphase Particle scheme (Tsuruta, Gotoh, Khayyer & Gotoh; seed eqs. 4-7,
+// FIP: the Fluid Interphase Particle scheme (Tsuruta, Gotoh, Khayyer & Gotoh; FIP eqs. 4-7,
 // docs/method.md section 11), the method under test.
 //
 // For particle i, L_i are its same-phase neighbours (walls and dummies count as the
 // particle's own phase) and K_i its other-phase fluid neighbours. Where K_i is not empty, i
 // gets a virtual interphase particle i_F at x_i with u_i, m_i, rho_i, rebuilt every step. i_F
 // aggregates the links of i to K_i:
-//   density     V_iF w_iF = sum_K V_k W_ik                 (seed eq. 4), so <rho_i> = rho_i n_i (eq. 5)
+//   density     V_iF w_iF = sum_K V_k W_ik                 (FIP eq. 4), so <rho_i> = rho_i n_i (eq. 5)
 //   Laplacian   A_i = (1/rho_i) sum_K c_K V_k K(r_ik)      (eq. 7)
 //   gradient    g_i = sum_K V_k grad_i W_ik                (eq. 6)
 // The FIP pressures p_iF are extra PPE unknowns, solved with the real pressures in one system:
 //   real row  sum_L a_il (p_i - p_l) + A_i (p_i - p_iF) = b_i
 //   FIP row   A_i (p_iF - p_i) + sum_K B_ik (p_iF - p_kF) = b_iF,  B_ik = 2 c_K V_k K_ik / (rho_i + rho_k)
 // `interface.options.row` chooses the FIP row (docs/method.md section 11):
-//   flux_balance  (default; derived here, issue 9) i_F holds the interface pressure between i
-//        and K_i. The pair (i, k) is cut at the interface, theta_ik = phi_i / (phi_i + phi_k)
+//   flux_balance  (default; derived in docs/method.md section 11) i_F holds the interface
+//        pressure between i and K_i. The pair (i, k) is cut at the interface, theta_ik = phi_i / (phi_i + phi_k)
 //        on i's side (clamped to [theta_min, 1 - theta_min], theta_min = (d/4) / r_s), so
 //        its two half-links are c_i = k_ik / (theta rho_i) and c_k = k_ik / ((1 - theta) rho_k):
 //          real row  sum_L a~_il (p_i - p_l) + A~_i (p_i - p_iF) = b_i,
@@ -26,22 +26,25 @@
 //        The first sum says what leaves i through the interface arrives at k (the flux balance
 //        of the pair, summed over K_i); the second ties the FIPs of one interface together.
 //        A hydrostatic field solves every row exactly, at any density ratio. Not symmetric.
-//   H1a  the literal seed chain, flux continuity: b_i from Dn_i/Dt over all neighbours, b_iF = 0;
-//   H1b  the FIP carries the cross-phase volume error: b_i from the same-phase part of Dn_i/Dt,
-//        b_iF from the cross-phase part;
-//   H2   i_F holds the interface pressure through stiff FIP-FIP links only: A_i and g_i weight
-//        each pair by 1/theta_ik, B_ik = stiffness k_ik / min(rho_i, rho_k), b_iF = 0; exact at
-//        rest as the stiffness grows, unstable in time.
-// H1a/H1b: B_ik uses the harmonic mean of 1/rho, or with interface_coefficient:
-// interface_aware the series mean at the estimated interface position
+//   flux_continuity  (was H1a) the literal chain of the FIP paper: b_i from Dn_i/Dt over all
+//        neighbours, b_iF = 0;
+//   split_source  (was H1b) the FIP carries the cross-phase volume error: b_i from the
+//        same-phase part of Dn_i/Dt, b_iF from the cross-phase part;
+//   stiff_interface  (was H2) i_F holds the interface pressure through stiff FIP-FIP links
+//        only: A_i and g_i weight each pair by 1/theta_ik, B_ik = stiffness k_ik /
+//        min(rho_i, rho_k), b_iF = 0; exact at rest as the stiffness grows, unstable in time.
+// The old names H1a, H1b, H2 are still read, with a deprecation note.
+// flux_continuity, split_source: B_ik uses the harmonic mean of 1/rho, or with
+// interface_coefficient: interface_aware the series mean at the estimated interface position
 // (pair_coefficients.hpp); the i <-> i_F link has the same coefficient in both rows and
 // B_ik = B_ki for equal volumes, so the FIP block is symmetric. Momentum (eq. 6):
 //   grad p_i = L_i [ sum_L V_l (p_l - p_i) grad W_il + (p_iF - p_i) g_i ]
-// with g_i weighted by 1/theta for flux_balance and H2, and L_i from the same-phase
-// neighbours (`correction: same_phase`, H1a/H1b default) or from all of them (`correction:
-// all`, flux_balance/H2 default). `source: adjoint` weights cross-phase pairs of the PPE
-// source by rho_j beta_ij (cross_phase_source.hpp). FIP unknowns keep stable slots across
-// steps (assignSlots), so warm starts and kept preconditioners stay valid.
+// with g_i weighted by 1/theta for flux_balance and stiff_interface, and L_i from the
+// same-phase neighbours (`correction: same_phase`, the default of flux_continuity and
+// split_source) or from all of them (`correction: all`, the default of flux_balance and
+// stiff_interface). `source: adjoint` weights cross-phase pairs of the PPE source by
+// rho_j beta_ij (cross_phase_source.hpp). FIP unknowns keep stable slots across steps
+// (assignSlots), so warm starts and kept preconditioners stay valid.
 #pragma once
 
 #include <vector>
@@ -50,13 +53,13 @@
 #include "core/interface_model.hpp"
 #include "solvers/param_tree.hpp"
 #include "strategies/cross_phase_source.hpp"
-#include "strategies/pressure_poisson_row.hpp"
+#include "strategies/pressure_system_assembly.hpp"
 
 namespace fipsph {
 
 class FipModel final : public InterfaceModel {
  public:
-  enum class Row { H1a, H1b, H2, FluxBalance };
+  enum class Row { FluxContinuity, SplitSource, StiffInterface, FluxBalance };
   enum class Correction { SamePhase, All };
 
   // Reads interface.options (row, correction, interface_coefficient, stiffness, source); throws
@@ -70,11 +73,7 @@ class FipModel final : public InterfaceModel {
   void pressureGradient(const StepContext& ctx, std::span<const double> solution,
                         std::span<double> gradX, std::span<double> gradY) override;
   void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const override;
-  // Viscosity acts within a phase; the phases meet through the pressure only.
-  [[nodiscard]] bool viscousCouplingAcrossPhases() const override { return false; }
   [[nodiscard]] ModelReport report() const override;
-  // the FIP rows moved (a particle needed a slot it did not have, or one changed state)
-  [[nodiscard]] bool renumberedExtraUnknowns() const override { return renumbered_; }
 
   [[nodiscard]] Row row() const { return row_; }
   // FIP row of particle i in the last system (-1: no FIP).
@@ -85,26 +84,27 @@ class FipModel final : public InterfaceModel {
     return P.kind[j] != Kind::Fluid || P.kind[i] != Kind::Fluid || P.phase[i] == P.phase[j];
   }
 
-  // Rows H2 and flux_balance: i_F holds the interface pressure between i and K_i.
-  [[nodiscard]] bool interfaceNode() const { return row_ == Row::H2 || row_ == Row::FluxBalance; }
-  void writeFluxBalanceRow(const StepContext& ctx, Index i);
+  // Rows stiff_interface and flux_balance: i_F holds the interface pressure between i and K_i.
+  [[nodiscard]] bool interfaceNode() const { return row_ == Row::StiffInterface || row_ == Row::FluxBalance; }
+  void writeFipRows(const StepContext& ctx, PressureRowWriter& w) const;
+  void writeFluxBalanceRow(const StepContext& ctx, Index i, PressureRowWriter& w) const;
   void assignSlots(const StepContext& ctx);
   [[nodiscard]] double fipGuess(const StepContext& ctx, Index i) const;
-  [[nodiscard]] double fipMomentCorrection(const StepContext& ctx, Index i) const;
+  // (m_i: the row's moment, from pressureRowCoefficients)
+  [[nodiscard]] double fipMomentCorrection(const StepContext& ctx, Index i, double mx, double my) const;
   // A' - correction, kept within [A'/2, 2 A'] (fip_model.cpp says why)
   [[nodiscard]] static double boundedMomentTerm(double aggregate, double correction);
   [[nodiscard]] double adjointWeight(const StepContext& ctx, Index i, Index j) const;
 
-  // theta_ij: the part of the segment i -> j on i's side of the interface (flux_balance, H2)
+  // theta_ij: the part of the segment i -> j on i's side of the interface (flux_balance, stiff_interface)
   [[nodiscard]] static double interfaceFraction(const StepContext& ctx, Index i, Index j);
 
   Row row_ = Row::FluxBalance;
-  double stiffness_ = 1.0e3;  // row H2: B_ik = stiffness k_ik / min(rho_i, rho_k)
+  double stiffness_ = 1.0e3;  // row stiff_interface: B_ik = stiffness k_ik / min(rho_i, rho_k)
   Correction correction_ = Correction::SamePhase;
   bool momentTerm_ = true;  // option moment_term (fipMomentCorrection)
   CorrectionMatrices L_;
-  PressureRowWriter writer_;
-  std::vector<double> a_;
+  PressureSystemAssembler assembler_;
   // per particle, rebuilt every step
   std::vector<std::int32_t> fipRow_;        // -1 where i has no FIP
   std::vector<double> aggLap_;              // A_i [1/(m^2) / (kg/m^3)]

@@ -1,7 +1,7 @@
 // Plain multiphase (docs/method.md section 11): the conventional number-density ISPH for several fluids,
 // the control of every FIP ablation. All particles form one continuum: n_i over all
 // neighbours, the PPE over all neighbours with the harmonic-mean link 2/(rho_i + rho_j), the
-// source from n, and the pressure gradient with the same harmonic link. Its known flaw (seed
+// source from n, and the pressure gradient with the same harmonic link. Its known flaw (FIP paper
 // eqs. 1-3): <rho_i> = sum_j rho_j V_j W_ij differs from rho_i n_i next to an interface, so
 // the number-density PPE is not consistent with mass conservation there.
 #pragma once

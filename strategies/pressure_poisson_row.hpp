@@ -5,7 +5,7 @@
 //
 // i.e. A = -div((1/rho) grad) with the calibrated Laplacian. What a neighbour j contributes
 // depends on its role this step:
-//   Unknown   : a_ij on the diagonal, -a_ij in column row(j)
+//   Solved    : a_ij on the diagonal, -a_ij in column row(j)
 //   Dirichlet : p_j = 0, so a_ij on the diagonal only
 //   Neumann   : p_j = p_i + Delta_ij is known relative to p_i (wall-pressure treatment), so the
 //               term -a_ij Delta_ij moves to the right-hand side; no matrix entry, which keeps
@@ -164,8 +164,9 @@ struct SurfaceMoment {
 // `kernelCoefficient(k)` = k_ij = c_K V_j K(r_ij) and the link's inverse density
 // `beta(k)` = (1/rho)_ij (pair_coefficients.hpp), over the pairs `include(i, k)` accepts; L is
 // the particle's correction matrix. On return `a[k - begin]` holds the (corrected) coefficient
-// of pair k, 0 for excluded pairs, and the function returns the extra diagonal of the
-// surface-diagonal variant (0 otherwise).
+// of pair k, 0 for excluded pairs; the result holds the extra diagonal of the surface-diagonal
+// variant (0 otherwise) and the row's moment m_i (for a treatment that corrects its own links
+// with it, FipModel).
 //
 // The consistent correction works on the flux q = (1/rho) grad p, which is continuous across
 // an interface (and uniform, = f, in a fluid at rest): the moment is that of the density-free
@@ -176,8 +177,13 @@ struct SurfaceMoment {
 // `excludedKernelCoefficient(k)` is the density-free weight with which an excluded pair still
 // counts in the moment (FIP: the other-phase neighbours are represented by the FIP, so the
 // support is not lopsided there and no correction must absorb the flux through the interface).
+struct RowCoefficients {
+  double extraDiagonal = 0.0;  // surface-diagonal variant [same unit as a_ij]
+  double mx = 0.0, my = 0.0;   // m_i = sum_j k_ij (x_j - x_i), every pair of the support
+};
+
 template <class Coefficient, class Beta, class PairFilter, class ExcludedMoment>
-double pressureRowCoefficients(const StepContext& ctx, Index i, double lxx, double lxy, double lyy,
+RowCoefficients pressureRowCoefficients(const StepContext& ctx, Index i, double lxx, double lxy, double lyy,
                                Coefficient kernelCoefficient, Beta beta, PairFilter include,
                                ExcludedMoment excludedKernelCoefficient, std::vector<double>& a) {
   const SupportList& pairs = ctx.pairs;
@@ -211,8 +217,8 @@ double pressureRowCoefficients(const StepContext& ctx, Index i, double lxx, doub
     }
   }
   switch (ctx.scheme.laplacianCorrection) {
-    case LaplacianCorrection::None: return 0.0;
-    case LaplacianCorrection::SurfaceDiagonal: return surface.diagonal(bmx, bmy, 0.5 * ctx.lattice.d);
+    case LaplacianCorrection::None: return {0.0, mx, my};
+    case LaplacianCorrection::SurfaceDiagonal: return {surface.diagonal(bmx, bmy, 0.5 * ctx.lattice.d), mx, my};
     case LaplacianCorrection::Consistent: break;
   }
   // a_ij -= beta_ij V_j (L_i m_i) . grad_i W_ij, grad_i W_ij = f (dx, dy)
@@ -221,15 +227,7 @@ double pressureRowCoefficients(const StepContext& ctx, Index i, double lxx, doub
   for (std::int64_t k = b; k < e; ++k)
     if (a[k - b] != 0.0)
       a[k - b] -= beta(k) * P.V[pairs.j[k]] * pairs.f[k] * (lmx * pairs.dx[k] + lmy * pairs.dy[k]);
-  return 0.0;
-}
-
-template <class Coefficient, class Beta, class PairFilter>
-double pressureRowCoefficients(const StepContext& ctx, Index i, double lxx, double lxy, double lyy,
-                               Coefficient kernelCoefficient, Beta beta, PairFilter include,
-                               std::vector<double>& a) {
-  return pressureRowCoefficients(ctx, i, lxx, lxy, lyy, kernelCoefficient, beta, include,
-                                 [](std::int64_t) { return 0.0; }, a);
+  return {0.0, mx, my};
 }
 
 // Adds pair k of particle i (coefficient a_ij) to the row being written, by j's role.
@@ -237,7 +235,7 @@ inline void addPressureLink(PressureRowWriter& w, const StepContext& ctx, Index 
                             double a, double rhoI) {
   const Index j = ctx.pairs.j[k];
   switch (ctx.role[j]) {
-    case PpeRole::Unknown:
+    case PpeRole::Solved:
     case PpeRole::Surface: w.link(ctx.row[j], a); break;
     case PpeRole::Dirichlet: w.diagonal(a); break;
     case PpeRole::Neumann: w.addRhs(a * wallPressureDifference(ctx, i, j, rhoI)); break;
@@ -275,7 +273,7 @@ void writeSurfaceRow(PressureRowWriter& w, const StepContext& ctx, Index i, doub
     const double cj = P.V[j] * pairs.f[k] * (gx * pairs.dx[k] + gy * pairs.dy[k]);
     // + cj (p_j - p_i) on the left
     switch (ctx.role[j]) {
-      case PpeRole::Unknown:
+      case PpeRole::Solved:
       case PpeRole::Surface: w.link(ctx.row[j], -cj); break;  // link(a) adds a (p_i - p_j)
       case PpeRole::Dirichlet: w.diagonal(-cj); break;
       case PpeRole::Neumann: w.addRhs(-cj * wallPressureDifference(ctx, i, j, P.rho[i])); break;
@@ -289,34 +287,46 @@ inline bool laplacianKeepsSymmetry(const SchemeSpec& scheme) {
   return scheme.laplacianCorrection != LaplacianCorrection::Consistent;
 }
 
-// (Dn/Dt)* -> right-hand side b_i = c_S/(n0 dt) Dn/Dt, plus ECS when the scene enables it:
-// (c_S / (n0 dt)) [ |e| Dn/Dt + |Dn/Dt| e ] with e = (n - n0)/n0 at the start of the step.
-inline double sourceTerm(const StepContext& ctx, Index i, double dndt) {
+// The right-hand side of a real row is
+//   b_i = [pair part] + [particle part],
+//   pair part      c_S/(n0 dt) (Dn_i/Dt)*  (source: hs)  or  -div u*_i / dt  (corrected_divergence),
+//                  summed over the pairs a row's treatment lets in;
+//   particle part  the relaxed density invariance and ECS, which act on the particle's own
+//                  number density and so enter once, on its real row.
+// A treatment that splits the pairs of one particle over several rows (FIP row split_source) calls
+// pairSource for each part and pressureSource for the real row only.
+
+// The pair part over the pairs `include` accepts, each pair weighted by `weight(k)` (the
+// adjoint cross-phase source; 1 otherwise).
+template <class PairFilter, class PairWeight = UnitPairWeight>
+double pairSource(const StepContext& ctx, Index i, double lxx, double lxy, double lyy,
+                  PairFilter include, PairWeight weight = {}) {
+  const PairVelocity vel{ctx.particles, ctx.bodyForce, ctx.dt};
+  if (ctx.scheme.source == SourceType::CorrectedDivergence)
+    return -correctedDivergence(i, ctx.pairs, ctx.particles, vel, lxx, lxy, lyy, include, weight) / ctx.dt;
   const double scale = ctx.lattice.cS / (ctx.lattice.n0 * ctx.dt);
-  double b = scale * dndt;
-  if (ctx.scheme.ecs && !ctx.nStart.empty()) {
-    const double e = (ctx.nStart[i] - ctx.lattice.n0) / ctx.lattice.n0;
-    const double r = ctx.dndtStart[i];
-    b += scale * (std::abs(e) * r + std::abs(r) * e);
-  }
-  return b;
+  return scale * numberDensityRate(i, ctx.pairs, ctx.particles, vel, include, weight);
 }
 
-// The right-hand side b_i of a real row from the pairs `include` accepts, by scheme.source,
-// each pair weighted by `weight(k)` (the adjoint cross-phase source; 1 otherwise).
+// The right-hand side b_i of a real row: the pair part plus the particle part.
 template <class PairFilter, class PairWeight = UnitPairWeight>
 double pressureSource(const StepContext& ctx, Index i, double lxx, double lxy, double lyy,
                       PairFilter include, PairWeight weight = {}) {
-  const PairVelocity vel{ctx.particles, ctx.bodyForce, ctx.dt};
   // relaxed density invariance (Asai et al. 2012): a compressed cluster (n* > n0) raises its
   // pressure in proportion to the error, the linear restoring that HS alone does not have
   const double invariance =
       ctx.scheme.densityInvariance > 0.0
           ? ctx.scheme.densityInvariance * (ctx.n[i] - ctx.lattice.n0) / (ctx.lattice.n0 * ctx.dt * ctx.dt)
           : 0.0;
-  if (ctx.scheme.source == SourceType::CorrectedDivergence)
-    return invariance - correctedDivergence(i, ctx.pairs, ctx.particles, vel, lxx, lxy, lyy, include, weight) / ctx.dt;
-  return invariance + sourceTerm(ctx, i, numberDensityRate(i, ctx.pairs, ctx.particles, vel, include, weight));
+  const double pairs = pairSource(ctx, i, lxx, lxy, lyy, include, weight);
+  if (ctx.scheme.source == SourceType::CorrectedDivergence || !ctx.scheme.ecs || ctx.nStart.empty())
+    return invariance + pairs;
+  // ECS: (c_S / (n0 dt)) [ |e| Dn/Dt + |Dn/Dt| e ] with e = (n - n0)/n0 and Dn/Dt at the start
+  // of the step
+  const double scale = ctx.lattice.cS / (ctx.lattice.n0 * ctx.dt);
+  const double e = (ctx.nStart[i] - ctx.lattice.n0) / ctx.lattice.n0;
+  const double r = ctx.dndtStart[i];
+  return invariance + (pairs + scale * (std::abs(e) * r + std::abs(r) * e));
 }
 
 }  // namespace fipsph

@@ -22,7 +22,12 @@ function(fipsph_add_tests exe label pattern)
   catch_discover_tests(${exe} PROPERTIES LABELS ${label})
 endfunction()
 
-fipsph_add_tests(solver_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers/*.cpp fipsph_solvers)
+# The SPH PPE test matrix: used by the solver tests and by experiments/benchmark's solver bench.
+add_library(fipsph_sph_ppe_fixture STATIC support/sph_ppe_fixture.cpp)
+target_link_libraries(fipsph_sph_ppe_fixture PUBLIC fipsph_solvers)
+target_compile_options(fipsph_sph_ppe_fixture PRIVATE ${FIPSPH_WARNINGS})
+
+fipsph_add_tests(solver_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/solvers/*.cpp fipsph_sph_ppe_fixture)
 fipsph_add_tests(scene_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/scene/*.cpp fipsph_scene)
 fipsph_add_tests(io_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/io/*.cpp fipsph_io yaml-cpp)
 fipsph_add_tests(unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp fipsph_app)

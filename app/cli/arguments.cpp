@@ -75,7 +75,7 @@ run the scene gets a row with the reason; the others still run.
 Options:
   --models A,B,...  treatments to compare (default single_phase,plain_multiphase,fip); a
                     treatment's options follow a colon, joined by '+', e.g.
-                    --models fip:row=H1a,fip:row=H1b,plain_multiphase:interface_coefficient=interface_aware
+                    --models fip:row=flux_continuity,fip:row=split_source,plain_multiphase:interface_coefficient=interface_aware
   --set KEY=VALUE   override a scene field (repeatable), as for `fipsph run`
   --out DIR         output directory (default runs/<scene name>-ablation)
   --quiet, -q       no progress lines on stderr

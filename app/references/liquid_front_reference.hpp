@@ -1,6 +1,6 @@
 // reference.type = liquid_front: tracks the dam-break front of the densest fluid
 // (liquid_front.hpp) where no published data exist (the gas-liquid dam break, docs/cases.md 3.4:
-// the seed shows snapshots only). Columns: front_x [m] and, with reference.column_width a,
+// the FIP paper shows snapshots only). Columns: front_x [m] and, with reference.column_width a,
 // front_Z = (x_front + d/2 - x_wall) / a. It compares with nothing, so its "errors" are the
 // measures a later comparison needs: the front at the end and the time it reached the far wall.
 #pragma once

@@ -1,5 +1,5 @@
-// What a run measures its error against (promise 1: every run reports an error against a
-// reference). A reference samples the state every step (its own CSV columns) and reduces the
+// What a run measures its error against (every run reports an error against a reference,
+// docs/output.md). A reference samples the state every step (its own CSV columns) and reduces the
 // samples to named error measures at the end.
 #pragma once
 

@@ -58,7 +58,7 @@ std::vector<AblationRow> runAblation(const Scene& scene, const AblationOptions& 
         const std::size_t eq = kv.find('=');
         if (eq == std::string::npos || eq == 0)
           throw std::invalid_argument(fmt::format(
-              "ablate --models '{}': '{}' is not key=value (e.g. fip:row=H1b)", spec, kv));
+              "ablate --models '{}': '{}' is not key=value (e.g. fip:row=split_source)", spec, kv));
         s.interface.options.set(kv.substr(0, eq), ParamValue{kv.substr(eq + 1)});
         if (plus == std::string::npos) break;
         start = plus + 1;

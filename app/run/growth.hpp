@@ -1,4 +1,4 @@
-// The growth factor of the step map at rest (issue 9, "diagnostics that find a break").
+// The growth factor of the step map at rest (docs/method.md section 15, "diagnostics that find a break").
 //
 // A scheme that holds a fluid at rest exactly may still be unstable there: one step maps a
 // small perturbation of the rest state to a larger one. Power iteration finds the dominant

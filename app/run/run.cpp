@@ -10,8 +10,10 @@
 #include <optional>
 #include <fmt/format.h>
 #include <stdexcept>
+#include <variant>
 
 #include "app/diagnostics.hpp"
+#include "app/diagnostics_columns.hpp"
 #include "app/io/csv_writer.hpp"
 #include "app/io/manifest.hpp"
 #include "app/io/output_directory.hpp"
@@ -23,7 +25,6 @@
 #include "core/isph_stepper.hpp"
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
-#include "strategies/registry.hpp"
 #include "strategies/run_parts.hpp"
 
 namespace fipsph {
@@ -191,28 +192,15 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
 #endif
   io::writeManifest(out.path("manifest.yaml"), manifest);
 
-  std::vector<std::string> columns{"step", "time", "dt", "kinetic_energy", "potential_energy",
-                                   "total_energy", "energy_drift", "volume_error_mean",
-                                   "volume_error_max", "momentum_x", "momentum_y", "max_speed",
-                                   "surface_particles", "ppe_iterations", "ppe_residual",
-                                   "ppe_setup_seconds", "ppe_solve_seconds", "ppe_converged",
-                                   "stabilisation_activations", "min_pair_distance_over_d",
-                                   "extra_unknowns", "scattered_particles", "mixed_particles",
-                                   "density_mismatch_max",
-                                   // where a break starts: the particle the stabilisation (and
-                                   // the shifting) moved furthest, its phase and neighbours
-                                   "stabilisation_max_over_d", "stabilisation_max_gid",
-                                   "stabilisation_max_phase", "stabilisation_max_same_phase_neighbours",
-                                   "stabilisation_max_other_phase_neighbours",
-                                   "shifting_max_over_d", "shifting_max_gid", "shifting_max_phase",
-                                   "shifting_max_same_phase_neighbours",
-                                   "max_pressure_acceleration", "step_rejections"};
-  // scattered particles of each fluid, when there are several
+  // the columns: app/diagnostics_columns.hpp, then the probe's and the reference's
+  std::vector<std::string> columns;
+  for (const DiagnosticsColumn& c : diagnosticsColumns()) columns.emplace_back(c.name);
+  // per-fluid columns, when there are several fluids
   const int phaseColumns = scene.fluids.size() > 1
                                ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
                                : 0;
-  for (int f = 0; f < phaseColumns; ++f) columns.push_back("scattered_" + scene.fluids[f].name);
-  for (int f = 0; f < phaseColumns; ++f) columns.push_back("kinetic_energy_" + scene.fluids[f].name);
+  for (const PerFluidColumn& c : perFluidColumns())
+    for (int f = 0; f < phaseColumns; ++f) columns.push_back(std::string(c.prefix) + scene.fluids[f].name);
   std::optional<PressureProbe> probe;
   if (scene.reference.hasProbe) {
     probe.emplace(scene.reference.probe.x, scene.reference.probe.y);
@@ -260,14 +248,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
       diag = diagnostics.compute(stepper);
       refValues.clear();
       reference->sample(stepper, refValues);
-      csv.add(rep.step).add(rep.time).add(rep.dt).add(diag.kinetic).add(diag.potential);
-      csv.add(diag.total).add(diag.energyDrift).add(diag.volumeErrorMean).add(diag.volumeErrorMax);
-      csv.add(diag.momentumX).add(diag.momentumY).add(diag.maxSpeed).add(rep.surfaceParticles);
-      csv.add(rep.solve.iterations).add(rep.solve.relativeResidual).add(rep.solve.setupSeconds);
-      csv.add(rep.solve.solveSeconds).add(rep.solve.converged ? 1 : 0);
-      csv.add(rep.stabilisation.activations).add(rep.stabilisation.minPairDistance / scene.d);
-      csv.add(stepper.model().report().extraUnknowns).add(diag.scattered).add(diag.mixed);
-      // max |<rho_i> / (rho_i n_i) - 1| over fluid particles (seed eqs. 3 and 5): zero with FIP,
+      // max |<rho_i> / (rho_i n_i) - 1| over fluid particles (FIP eqs. 3 and 5): zero with FIP,
       // not without; computed only when there are several fluids
       double mismatch = 0.0;
       if (scene.fluids.size() > 1) {
@@ -278,14 +259,12 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
           if (P.kind[i] == Kind::Fluid)
             mismatch = std::max(mismatch, std::abs(rhoAvg[i] / (P.rho[i] * stepper.numberDensity()[i]) - 1.0));
       }
-      csv.add(mismatch);
-      for (const StepReport::Mover* m : {&rep.stabilisationMax, &rep.shiftingMax}) {
-        csv.add(m->displacementOverD).add(m->gid).add(m->phase).add(m->samePhaseNeighbours);
-        if (m == &rep.stabilisationMax) csv.add(m->otherPhaseNeighbours);
-      }
-      csv.add(rep.maxPressureAcceleration).add(rep.rejections);
-      for (int f = 0; f < phaseColumns; ++f) csv.add(diag.scatteredByPhase[f]);
-      for (int f = 0; f < phaseColumns; ++f) csv.add(diag.kineticByPhase[f]);
+      const ModelReport model = stepper.model().report();
+      const StepRecord record{rep, diag, model, mismatch, scene.d};
+      const auto write = [&](const ColumnValue& v) { std::visit([&](auto x) { csv.add(x); }, v); };
+      for (const DiagnosticsColumn& c : diagnosticsColumns()) write(c.value(record));
+      for (const PerFluidColumn& c : perFluidColumns())
+        for (int f = 0; f < phaseColumns; ++f) write(c.value(record, f));
       if (probe) csv.add(probe->sample(stepper));
       for (double v : refValues) csv.add(v);
       csv.endRow();

@@ -20,7 +20,6 @@ struct EffectContext {
   const SupportList* pairs;    // at the start of the step; present only if an effect needs pairs
   const Kernel& kernel;
   const LatticeConstants& lattice;
-  bool crossPhase = true;      // may pair effects couple different phases (InterfaceModel says)
 };
 
 class Effect {

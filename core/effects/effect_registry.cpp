@@ -22,7 +22,8 @@ std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kern
       rho.push_back(f.density);
     }
     const double cK = calibrateOnLattice(kernel, LaplacianType::Morris, scene.d).cK;
-    effects.push_back(std::make_unique<Viscosity>(std::move(mu), std::move(rho), cK));
+    const bool acrossPhases = e.viscosity->phases != ViscositySpec::Phases::Within;
+    effects.push_back(std::make_unique<Viscosity>(std::move(mu), std::move(rho), cK, acrossPhases));
   }
   return effects;
 }

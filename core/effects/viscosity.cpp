@@ -8,8 +8,8 @@
 namespace fipsph {
 
 Viscosity::Viscosity(std::vector<double> muPerPhase, std::vector<double> rhoPerPhase,
-                     double cKMorris)
-    : mu_(std::move(muPerPhase)), cK_(cKMorris) {
+                     double cKMorris, bool acrossPhases)
+    : mu_(std::move(muPerPhase)), cK_(cKMorris), acrossPhases_(acrossPhases) {
   for (std::size_t k = 0; k < mu_.size(); ++k) nuMax_ = std::max(nuMax_, mu_[k] / rhoPerPhase[k]);
 }
 
@@ -25,7 +25,7 @@ void Viscosity::accumulate(const EffectContext& ctx, std::span<double> ax,
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
       const Index j = pairs.j[k];
       const bool fluidJ = P.kind[j] == Kind::Fluid;
-      if (fluidJ && P.phase[j] != P.phase[i] && !ctx.crossPhase) continue;
+      if (fluidJ && P.phase[j] != P.phase[i] && !acrossPhases_) continue;
       // walls and dummies take the viscosity of the fluid next to them (no-slip)
       const double muJ = fluidJ ? mu_[P.phase[j]] : muI;
       const double muIJ = muI + muJ > 0.0 ? 2.0 * muI * muJ / (muI + muJ) : 0.0;

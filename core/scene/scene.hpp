@@ -75,7 +75,14 @@ struct CentralForceSpec {
   double omega = 1.0;  // Omega [1/s]: f = -Omega^2 (x - c)
   Point center;        // c [m]
 };
-struct ViscositySpec {};  // laminar viscosity, Morris form, from each fluid's mu
+// laminar viscosity, Morris form, from each fluid's mu
+struct ViscositySpec {
+  // Which neighbours a particle's viscous sum runs over: its own phase only, or every fluid.
+  // Auto resolves by the interface treatment when the scene is read: within for fip (its
+  // phases meet through the pressure only, docs/method.md section 11), across otherwise.
+  enum class Phases { Auto, Within, Across };
+  Phases phases = Phases::Auto;
+};
 
 // The effects a scene names; an absent effect is never built, computed or allocated.
 struct EffectsSpec {
@@ -186,7 +193,7 @@ struct ReferenceSpec {
   bool hasProbe = false;
 };
 
-// Limits beyond which a run is declared broken (docs/output.md, issue 4).
+// Limits beyond which a run is declared broken (docs/output.md).
 struct GuardSpec {
   double maxVolumeError = 0.5;  // max |n/n0 - 1| over non-surface fluid particles [-]
   std::int64_t maxScattered = std::numeric_limits<std::int64_t>::max();

@@ -47,6 +47,12 @@ inline const NameTable<SchemeSpec::ZeroLevel>& zeroLevelNames() {
       {"centre", SchemeSpec::ZeroLevel::Centre}, {"half_spacing", SchemeSpec::ZeroLevel::HalfSpacing}};
   return t;
 }
+inline const NameTable<ViscositySpec::Phases>& viscosityPhasesNames() {
+  static const NameTable<ViscositySpec::Phases> t = {{"auto", ViscositySpec::Phases::Auto},
+                                                      {"within", ViscositySpec::Phases::Within},
+                                                      {"across", ViscositySpec::Phases::Across}};
+  return t;
+}
 inline const NameTable<GaugeSpec::Type>& gaugeNames() {
   static const NameTable<GaugeSpec::Type> t = {{"point", GaugeSpec::Type::Point},
                                                {"mean", GaugeSpec::Type::Mean}};

@@ -260,8 +260,12 @@ void parseEffects(MapNode& root, Scene& scene) {
   }
   if (m.present("viscosity")) {
     MapNode v(m.log(), m.get("viscosity"), "effects.viscosity", m.markOf("viscosity"));
-    if (v.ok()) v.finish();
-    scene.effects.viscosity = ViscositySpec{};
+    ViscositySpec spec;
+    if (v.ok()) {
+      v.choice("phases", spec.phases, viscosityPhasesNames());
+      v.finish();
+    }
+    scene.effects.viscosity = spec;
   }
   if (m.present("central_force")) {
     MapNode c(m.log(), m.get("central_force"), "effects.central_force", m.markOf("central_force"));
@@ -512,6 +516,10 @@ Scene parseScene(const YAML::Node& rootNode, IssueLog& log) {
   parseEffects(root, scene);
   parseScheme(root, scene, marks);
   parseInterface(root, scene);
+  // the viscous coupling FIP implies (its phases meet through the pressure only)
+  if (scene.effects.viscosity && scene.effects.viscosity->phases == ViscositySpec::Phases::Auto)
+    scene.effects.viscosity->phases =
+        scene.interface.model == "fip" ? ViscositySpec::Phases::Within : ViscositySpec::Phases::Across;
   parseSolver(root, scene);
   parseTime(root, scene);
   parseGauge(root, scene);

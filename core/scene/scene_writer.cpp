@@ -170,7 +170,11 @@ std::string toYaml(const Scene& s) {
     line("  gravity:");
     line(fmt::format("    g: {}  # [m/s^2]", point(s.effects.gravity->g)));
   }
-  if (s.effects.viscosity) line("  viscosity: {}  # laminar, each fluid's viscosity");
+  if (s.effects.viscosity) {
+    line("  viscosity:  # laminar, each fluid's viscosity");
+    line(fmt::format("    phases: {}  # within: own phase only; across: every fluid",
+                     nameOf(viscosityPhasesNames(), s.effects.viscosity->phases)));
+  }
   if (s.effects.centralForce) {
     line("  central_force:  # f = -omega^2 (x - center)");
     line(fmt::format("    omega: {}  # [1/s]", real(s.effects.centralForce->omega)));

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The accuracy-cost report (issue 5): what each choice buys in error and costs in wall time.
+"""The accuracy-cost report (docs/performance.md): what each choice buys in error and costs in wall time.
 
 usage: run.py RUN_ROOT [FIGURE_DIR] [--only CASE]
 
@@ -44,14 +44,15 @@ CASES = {
               ("tolerance", "tol 1e-6", ["solver.tolerance=1e-6"]),
               ("tolerance", "tol 1e-8", ["solver.tolerance=1e-8"]),
               ("treatment", "plain, interface-aware", [IA]),
-              ("treatment", "FIP H1a", ["interface.model=fip"]),
+              ("treatment", "FIP (flux_balance)", ["interface.model=fip"]),
               ("treatment", "single phase", ["interface.model=single_phase"])]),
     "column": ("experiments/hydrostatic_column/scene.yaml", "error.pressure_l2_error_max", "pressure L2 error (max over 2 s)",
                ["fluids.1.density=10"],
                [("treatment", "plain, harmonic (default)", ["interface.model=plain_multiphase"]),
                 ("treatment", "plain, interface-aware", ["interface.model=plain_multiphase", IA]),
-                ("treatment", "FIP H1a", ["interface.model=fip"]),
-                ("treatment", "FIP H1b", ["interface.model=fip", "interface.options.row=H1b"]),
+                ("treatment", "FIP (flux_balance)", ["interface.model=fip"]),
+                ("treatment", "FIP split_source", ["interface.model=fip", "interface.options.row=split_source"]),
+                ("treatment", "FIP flux_continuity", ["interface.model=fip", "interface.options.row=flux_continuity"]),
                 ("resolution", "plain-IA, d = 0.04 m", ["interface.model=plain_multiphase", IA, "resolution=0.04"]),
                 ("tolerance", "plain-IA, tol 1e-6", ["interface.model=plain_multiphase", IA, "solver.tolerance=1e-6"])]),
     "mm": ("experiments/dam_break/scene.yaml", "error.front_error_max", "max |Z - Z_MM|, T <= 2.5",

@@ -1,4 +1,4 @@
-// fipsph_bench: what a step costs, stage by stage, and how it scales (issue 5).
+// fipsph_bench: what a step costs, stage by stage, and how it scales (docs/performance.md).
 //
 //   fipsph_bench stages  [--case NAME] [--sizes 10000,40000,...] [--steps K|auto] [--warmup W]
 //                        [--set key=value ...] [--csv FILE]
@@ -39,7 +39,6 @@
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "solvers/pressure_solver.hpp"
-#include "strategies/registry.hpp"
 #include "strategies/run_parts.hpp"
 
 #ifndef FIPSPH_SOURCE_DIR

@@ -60,7 +60,7 @@ def scaling(bench, figs):
         b = exponent(n, sec) if len(r) > 1 else float("nan")
         ax2.plot(n, us, "o-", label=f"{label} (cost ~ N^{b:.2f})")
     ax2.axhline(2.0, color="0.4", ls=":", lw=1)
-    ax2.text(1.1e4, 2.05, "issue 5 target, 2 us", fontsize=8, color="0.3")
+    ax2.text(1.1e4, 2.05, "target, 2 us", fontsize=8, color="0.3")
     ax2.set_xscale("log")
     ax2.set_xlabel("fluid particles N")
     ax2.set_ylabel("us per particle-step (whole step)")

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The benchmark of issue 5, one command (about 15 min on 2 cores):
+# The benchmark (docs/performance.md), one command (about 15 min on 2 cores):
 #   experiments/benchmark/run.sh OUT_DIR [FIGURE_DIR]
 # Writes OUT_DIR/*.csv and *.md (the tables printed by fipsph_bench) and, through
 # plot_benchmark.py, the figures bench_*.png into FIGURE_DIR (default OUT_DIR). Timings are

@@ -1,12 +1,12 @@
 # Gas-liquid dam break (docs/cases.md 3.4; Colagrossi & Landrini 2003 geometry at prototype
-# scale, the seed's Fig. 4), written by experiments/gas_liquid_dam_break/make_scene.py
+# scale, the FIP paper's Fig. 4), written by experiments/gas_liquid_dam_break/make_scene.py
 #   --height 10 --resolution 1 --end 4
 # Water column 2H x H = 20 m x 10 m in a tank 54 m x 30 m (5.366 H and 3 H
 # rounded to whole spacings), air (1 kg/m^3)
 # everywhere else up to y = 3H, walls left, right and bottom, open top (the air's top is a
 # free surface). Gas incompressible, no surface tension, no viscosity. Probe on the impact wall
 # at y = 0.2 H. No published data: the reference tracks the water front and the time it
-# reaches the far wall; --set interface.model=single_phase drops the air (the seed's top row).
+# reaches the far wall; --set interface.model=single_phase drops the air (the FIP paper's top row).
 name: gas_liquid_dam_break_ci
 description: "Gas-liquid dam break, H = 10 m, d = 1 m, 1000 / 1"
 resolution: 1                  # d [m]

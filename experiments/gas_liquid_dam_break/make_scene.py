@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Writes a gas-liquid dam-break scene (docs/cases.md 3.4; Colagrossi & Landrini 2003 geometry at
-prototype scale, the seed's Fig. 4) from the column height H.
+prototype scale, the FIP paper's Fig. 4) from the column height H.
 
 Water column 2H long and H high against the left wall of a tank 5.366 H long and 3 H high, the
 rest of the tank air up to y = 3 H; walls left, right and bottom; the air's top is a free
 surface (the open-top air layer: p = 0 there, so the PPE is not singular). Gas incompressible,
-no surface tension, no viscosity (the seed names none). Probe on the impact (right) wall at
+no surface tension, no viscosity (the FIP paper names none). Probe on the impact (right) wall at
 y = 0.2 H.
 
     python3 make_scene.py --height 10 --resolution 0.25 --out scene.yaml      # paper: H = 10 m, d = H / 40
@@ -40,14 +40,14 @@ def main():
     # the wall lattice needs whole numbers of spacings: 5.366 H rounded to them
     L, T = round(5.366 * H / d) * d, round(3.0 * H / d) * d
     text = f"""# Gas-liquid dam break (docs/cases.md 3.4; Colagrossi & Landrini 2003 geometry at prototype
-# scale, the seed's Fig. 4), written by experiments/gas_liquid_dam_break/make_scene.py
+# scale, the FIP paper's Fig. 4), written by experiments/gas_liquid_dam_break/make_scene.py
 #   --height {H:g} --resolution {d:g} --end {a.end:g}
 # Water column 2H x H = {2 * H:g} m x {H:g} m in a tank {L:.6g} m x {T:g} m (5.366 H and 3 H
 # rounded to whole spacings), air ({a.gas_density:g} kg/m^3)
 # everywhere else up to y = 3H, walls left, right and bottom, open top (the air's top is a
 # free surface). Gas incompressible, no surface tension, no viscosity. Probe on the impact wall
 # at y = 0.2 H. No published data: the reference tracks the water front and the time it
-# reaches the far wall; --set interface.model=single_phase drops the air (the seed's top row).
+# reaches the far wall; --set interface.model=single_phase drops the air (the FIP paper's top row).
 name: {a.name}
 description: "Gas-liquid dam break, H = {H:g} m, d = {d:g} m, {a.liquid_density:g} / {a.gas_density:g}"
 resolution: {d:g}                  # d [m]

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of the hard cases (issue 4; the seed's Figs. 2-4) from the project's own runs.
+"""Figures of the hard cases (the FIP paper's Figs. 2-4) from the project's own runs.
 
 usage: plot_hard_cases.py FIGURE_DIR RUN_ROOT
 
@@ -159,7 +159,7 @@ def dam_break_figures(figdir, root):
     if not runs:
         print("no gas-liquid dam break runs: skipped")
         return
-    # the seed's comparison: FIP against the conventional scheme (single phase if either is missing)
+    # the FIP paper's comparison: FIP against the conventional scheme (single phase if either is missing)
     shown = [(m, r) for m, r in runs if m in ("fip", "plain_multiphase")]
     if len(shown) < 2:
         shown = [(m, r) for m, r in runs if m in ("single_phase", "fip")]

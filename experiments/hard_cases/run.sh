@@ -1,5 +1,5 @@
 #!/bin/bash
-# The hard cases of issue 4 (docs/cases.md 3.2-3.4) with each interface treatment from identical
+# The hard cases (docs/cases.md 3.2-3.4) with each interface treatment from identical
 # initial particles, then their figures. One command:
 #
 #   experiments/hard_cases/run.sh ci    RUN_ROOT [FIGURE_DIR]   # CI sizes, about 3 min

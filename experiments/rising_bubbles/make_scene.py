@@ -4,7 +4,7 @@
 Two bubbles of radius R_b in a liquid box with walls and an open top; the lower bubble at
 (x0, y0), the upper one `spacing` centre-to-centre away at `offset` degrees from the vertical.
 Viscosities from the Reynolds number Re = rho_l sqrt(g 2 R_b) 2 R_b / mu_l, the bubbles' a
-tenth of the liquid's (docs/cases.md's proposal; the seed says "consistent with [Grenier 2013]").
+tenth of the liquid's (docs/cases.md's proposal; the FIP paper says "consistent with [Grenier 2013]").
 
     python3 make_scene.py --resolution 0.005 --out scene.yaml          # paper resolution
     python3 make_scene.py --resolution 0.02 --end 0.4 --out ci.yaml    # the CI size

@@ -1,4 +1,4 @@
-// Stability suite (issue 4; docs/cases.md 3.2-3.4): the hard cases at CI sizes, run to a
+// Stability suite (docs/cases.md 3.2-3.4): the hard cases at CI sizes, run to a
 // physically meaningful time (not to a step count chosen to end before trouble). A run that
 // completes has, by the run guard, finite positions and velocities, every particle inside the
 // domain, a converged PPE at every step and a time step above time.dt_min. On top of that:
@@ -11,7 +11,7 @@
 //     integration and the particle regularisation.
 // What holds and what does not (docs/results-hard-cases.md): both multiphase treatments are
 // stable on the bubbles and, with the bounded DS (docs/method.md section 9), on the gas-liquid
-// dam break; the conventional scheme with the published DS breaks there, as the seed says. On
+// dam break; the conventional scheme with the published DS breaks there, as the FIP paper says. On
 // the drop both complete but their particles cluster (mean volume error 12-14 %; an affine
 // stretch of the lattice to a_max accounts for 1.3 % only) and FIP gains 2.2 % energy in the
 // period: tests/validation/test_oscillating_drop.cpp locks those at their measured values
@@ -79,7 +79,7 @@ TEST_CASE("gas-liquid dam break FIP stays stable", "[stability][dam_break]") {
   checkStable(damBreak("fip", {"interface.model=fip"}), {0.05});
 }
 
-// The seed: "the simulation of multiphase flow without FIP breaks up at an early stage". The
+// The FIP paper: "the simulation of multiphase flow without FIP breaks up at an early stage". The
 // conventional scheme (harmonic links, the published DS: no cap, no isolated-particle rule)
 // must break and be caught by the guard, with its frames and the last good and the failing
 // state kept. With the bounded DS it completes (the test above for interface-aware links;

@@ -20,7 +20,7 @@ inline Scene twoPhaseColumn(double d, double w, double h, double rhoLight, const
   return s;
 }
 
-// A one-entry option list, e.g. params("row", "H1a") for interface.options.
+// A one-entry option list, e.g. params("row", "flux_continuity") for interface.options.
 inline ParamList params(const std::string& key, const std::string& value) {
   ParamList p;
   p.set(key, ParamValue{value});

@@ -1,4 +1,4 @@
-// What a run that breaks leaves behind (issue 9, "diagnostics that find a break"): the failing
+// What a run that breaks leaves behind (docs/method.md section 15): the failing
 // state with its acceleration split, and, when the PPE is what failed, the system itself in
 // Matrix Market form with its right-hand side, so that it can be loaded into another solver.
 // Reference: the file formats (Matrix Market coordinate real general; one value per line).

@@ -1,4 +1,5 @@
-// Closed domains and the time-step controls of issue 9.
+// Closed domains (the gauge, docs/method.md section 14) and the time-step controls
+// (time.pressure_acceleration_limit, time.max_displacement; docs/scene-reference.md).
 //
 // References:
 //  - a closed tank at rest: p = rho g (y_top - y) + C is exact for every constant C; the PPE

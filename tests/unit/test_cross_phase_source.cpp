@@ -47,7 +47,7 @@ Energies projectNoise(const std::string& model, const std::string& source) {
 
 // Measured (d = 0.04 m, 0.6 m x 0.6 m, one step at Courant 0.1): with the published source the
 // projection multiplies the kinetic energy by 2.4 and puts 61 % of it into the heavy phase
-// (the light-to-heavy pump, issue 9); with the adjoint source it removes energy (0.96 FIP,
+// (the light-to-heavy pump, docs/method.md section 11); with the adjoint source it removes energy (0.96 FIP,
 // 0.93 plain) and leaves < 2 % in the heavy phase.
 TEST_CASE("cross-phase source: the adjoint source cannot pump light-phase noise into the heavy phase", "[source]") {
   for (const char* model : {"fip", "plain_multiphase"}) {

@@ -1,5 +1,5 @@
-// The interface treatments, checked against the seed's definitions and conservation laws.
-// References: seed eq. 5 (<rho_i> = rho_i n_i exactly with FIP); seed eq. 4 (a FIP exists
+// The interface treatments, checked against the FIP paper's definitions and conservation laws.
+// References: FIP eq. 5 (<rho_i> = rho_i n_i exactly with FIP); FIP eq. 4 (a FIP exists
 // exactly where a particle has other-phase neighbours); pairwise antisymmetry of the
 // symmetric corrected gradient (Newton's third law: sum of pressure forces = 0 in an isolated
 // configuration); the PPE matrix is symmetric exactly when docs/method.md says so.
@@ -30,7 +30,7 @@ IsphStepper makeStepper(const Scene& s, double jitter = 0.0) {
 }
 }  // namespace
 
-TEST_CASE("FIP: <rho_i> = rho_i n_i for every particle (seed eq. 5)", "[fip]") {
+TEST_CASE("FIP: <rho_i> = rho_i n_i for every particle (FIP eq. 5)", "[fip]") {
   Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
   IsphStepper st = makeStepper(s, 0.2);
   st.step();  // builds the FIP aggregates at x*
@@ -66,7 +66,7 @@ TEST_CASE("plain multiphase: <rho_i> differs from rho_i n_i next to the interfac
   CHECK(worst > 10.0);
 }
 
-TEST_CASE("FIP unknowns = particles with other-phase neighbours (seed eq. 4)", "[fip]") {
+TEST_CASE("FIP unknowns = particles with other-phase neighbours (FIP eq. 4)", "[fip]") {
   Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
   IsphStepper st = makeStepper(s, 0.2);
   st.step();
@@ -106,7 +106,7 @@ TEST_CASE("FIP rows keep their slots while the interface stays put", "[fip]") {
   const std::int32_t rows = st.lastSystem().numRows;
   for (int k = 0; k < 3; ++k) {
     st.step();
-    CHECK_FALSE(st.model().renumberedExtraUnknowns());
+    CHECK_FALSE(st.model().report().renumberedExtraUnknowns);
   }
   CHECK(st.lastSystem().layout == layout);
   CHECK(st.lastSystem().numRows == rows);
@@ -132,12 +132,12 @@ TEST_CASE("FIP flux-balance row holds a column at rest for density ratios 2 to 1
   }
 }
 
-TEST_CASE("PPE symmetry: FIP H1a and plain are symmetric with the symmetric Laplacians", "[fip][plain]") {
+TEST_CASE("PPE symmetry: FIP flux_continuity and plain are symmetric with the symmetric Laplacians", "[fip][plain]") {
   for (const char* model : {"fip", "plain_multiphase"})
     for (auto lc : {LaplacianCorrection::None, LaplacianCorrection::SurfaceDiagonal}) {
       Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, model);
       s.scheme.laplacianCorrection = lc;
-      if (std::string(model) == "fip") s.interface.options = testing::params("row", "H1a");
+      if (std::string(model) == "fip") s.interface.options = testing::params("row", "flux_continuity");
       IsphStepper st = makeStepper(s, 0.2);
       st.step();
       INFO(model << " laplacian_correction " << static_cast<int>(lc));
@@ -201,9 +201,9 @@ TEST_CASE("bad input: multiphase treatments need several phases, FIP different d
   CHECK_THROWS_WITH(makeInterfaceModel(same), Catch::Contains("same density") && Catch::Contains("1000"));
   Scene bad = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
   bad.interface.options.set("row", ParamValue{std::string("H9")});
-  CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.row") && Catch::Contains("H1a"));
+  CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.row") && Catch::Contains("flux_continuity"));
   bad.interface.options.entries.clear();
-  bad.interface.options.set("rows", ParamValue{std::string("H1a")});
+  bad.interface.options.set("rows", ParamValue{std::string("flux_continuity")});
   CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.rows"));
   for (const char* model : {"fip", "plain_multiphase"}) {
     bad.interface.model = model;
@@ -246,4 +246,16 @@ TEST_CASE("FIP moment term: removes the first-order rest-state error on a displa
   Scene bad = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
   bad.interface.options = testing::params("moment_term", "maybe");
   CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.moment_term = 'maybe'") && Catch::Contains("on, off"));
+}
+
+TEST_CASE("FIP rows: the first names H1a, H1b, H2 still select the same rows", "[fip]") {
+  using Row = FipModel::Row;
+  for (const auto& [old, now, row] : {std::tuple{"H1a", "flux_continuity", Row::FluxContinuity},
+                                      std::tuple{"H1b", "split_source", Row::SplitSource},
+                                      std::tuple{"H2", "stiff_interface", Row::StiffInterface}}) {
+    INFO(old);
+    CHECK(FipModel(testing::params("row", old)).row() == row);
+    CHECK(FipModel(testing::params("row", now)).row() == row);
+  }
+  CHECK(FipModel(ParamList{}).row() == Row::FluxBalance);
 }

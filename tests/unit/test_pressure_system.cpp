@@ -90,7 +90,7 @@ TEST_CASE("one PPE row per fluid and wall particle; Dirichlet rows are scaled id
   for (Index i = 0; i < P.size(); ++i) {
     if (P.kind[i] == Kind::Dummy) continue;
     const auto b = A.rowPtr[r], e = A.rowPtr[r + 1];
-    if (role[i] != PpeRole::Unknown) {
+    if (role[i] != PpeRole::Solved) {
       REQUIRE(e - b == 1);
       CHECK(A.col[b] == r);
       CHECK(A.val[b] > 0.0);

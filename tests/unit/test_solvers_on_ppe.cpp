@@ -9,7 +9,6 @@
 
 #include "core/isph_stepper.hpp"
 #include "core/particle_generation.hpp"
-#include "strategies/registry.hpp"
 #include "strategies/run_parts.hpp"
 #include "tests/support/scenes.hpp"
 

@@ -82,3 +82,21 @@ TEST_CASE("DS across phases: by mass, or by volume next to an isolated particle"
   CHECK(byVolume.P.x[0] == Approx(-0.3).epsilon(1e-12));
   CHECK(byVolume.distance() == Approx(kDDS).epsilon(1e-12));
 }
+
+TEST_CASE("ADS stops a pair that would close inside d_DS in the next step, by velocity only", "[stabilisation]") {
+  // 1.0 apart (outside d_DS = 0.9), closing at 2 m/s: in the next step of 0.1 s they would be
+  // 0.8 apart. DS leaves them alone; ADS changes only the velocities, so that the separation
+  // predicted at the end of the next step is d_DS, with momentum conserved.
+  Pair ds(1.0, 1000.0, 1000.0, 1.0, -1.0);
+  Stabilisation a;
+  CHECK(a.apply({StabilisationType::DS, kDDS, 0.0, 0}, kDt, ds.P, ds.pairs, ds.xs, ds.ys, ds.surface).activations == 0);
+  CHECK(ds.P.u[0] == 1.0);
+
+  Pair ads(1.0, 1000.0, 1000.0, 1.0, -1.0);
+  Stabilisation b;
+  const StabilisationResult r = b.apply({StabilisationType::ADS, kDDS, 0.0, 0}, kDt, ads.P, ads.pairs, ads.xs, ads.ys, ads.surface);
+  CHECK(r.activations == 1);
+  CHECK(ads.distance() == Approx(1.0).epsilon(1e-15));  // positions untouched
+  CHECK(std::abs(ads.momentum()) < 1e-9);
+  CHECK(ads.distance() + kDt * (ads.P.u[1] - ads.P.u[0]) == Approx(kDDS).epsilon(1e-12));
+}

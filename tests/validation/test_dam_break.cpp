@@ -1,7 +1,7 @@
 // Single-phase dam break against Martin & Moyce (1952), docs/cases.md 3.5, at a/d = 20.
 //
 // What is asserted, and why:
-//  - The bar |Z - Z_MM| < 0.15 for T <= 2.5 is not met: the simulated front leads the
+//  - The bar of docs/cases.md 3.5, |Z - Z_MM| < 0.15 for T <= 2.5 is not met: the simulated front leads the
 //    experiment by 0.2-0.3 around T = 1.2-1.8, and the lead does not shrink from a/d = 20 to 40
 //    (docs/results-single-phase.md), which points at the experiment's finite gate-release time
 //    rather than at the discretisation. The deviation is locked at its measured value (0.2655

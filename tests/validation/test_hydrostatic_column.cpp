@@ -1,8 +1,8 @@
-// Layered fluids at rest (docs/cases.md 3.1; issues 3 and 9): two-phase columns at 1:1000 and
+// Layered fluids at rest (docs/cases.md 3.1): two-phase columns at 1:1000 and
 // 1:100 and a three-layer column (1000 / 100 / 1), each with an open top (p = 0 on the light
 // fluid's surface) and closed (walls on every side: the gauge fixes the pressure constant and
 // the reference compares up to it), 2 s. Reference: the layered hydrostatic pressure
-// (HydrostaticReference). Bounds of the issues: L2 relative pressure error < 2 %,
+// (HydrostaticReference). Bounds (docs/cases.md 3.1): L2 relative pressure error < 2 %,
 // max|u| / sqrt(g * 1 m) < 1e-3, interface spread < 0.5 d; for the treatments that are exact
 // at rest (FIP's flux-balance row, plain multiphase with interface-aware links; derivations
 // in docs/method.md sections 8 and 11) the state must stay at rest to round-off: both errors
@@ -102,28 +102,28 @@ TEST_CASE("column 1:1000, plain multiphase with harmonic links drifts (locked)",
   checkDrift(column("plain_h_1000", {kPlain}), 0.0868, 0.709);
 }
 
-TEST_CASE("column 1:1000, FIP row H1a leaves rest at once (locked)", "[validation][column]") {
-  // the seed's rows read as H1a: no single aggregated FIP value balances the column
+TEST_CASE("column 1:1000, FIP row flux_continuity leaves rest at once (locked)", "[validation][column]") {
+  // the FIP paper's rows read as flux_continuity: no single aggregated FIP value balances the column
   // (docs/method.md section 11); over 0.2 s
-  checkDrift(column("fip_h1a_1000", {"interface.options.row=H1a", "time.end=0.2"}), 0.491, 1.88);
+  checkDrift(column("fip_h1a_1000", {"interface.options.row=flux_continuity", "time.end=0.2"}), 0.491, 1.88);
 }
 
-TEST_CASE("column 1:100, FIP row H1a leaves rest (locked)", "[validation][column]") {
-  checkDrift(column("fip_h1a_100", {"interface.options.row=H1a", "fluids.1.density=100", "time.end=0.5"}), 0.617, 0.330);
+TEST_CASE("column 1:100, FIP row flux_continuity leaves rest (locked)", "[validation][column]") {
+  checkDrift(column("fip_h1a_100", {"interface.options.row=flux_continuity", "fluids.1.density=100", "time.end=0.5"}), 0.617, 0.330);
 }
 
-// FIP row H2 (docs/method.md section 11): the layered rest state solves its PPE up to the
+// FIP row stiff_interface (docs/method.md section 11): the layered rest state solves its PPE up to the
 // links' finite stiffness (FIP-FIP pressure drop ~ rho_light g d / stiffness), asserted for
 // the first step with a direct solve; over 2 s a perturbation growing from the wall-interface
 // corners breaks the rest (locked).
-TEST_CASE("column 1:1000, FIP row H2 solves the layered rest state in the first step", "[validation][column]") {
-  const RunSummary s = column("fip_h2_step1", {"interface.options={row: H2, stiffness: 1.0e4}",
+TEST_CASE("column 1:1000, FIP row stiff_interface solves the layered rest state in the first step", "[validation][column]") {
+  const RunSummary s = column("fip_h2_step1", {"interface.options={row: stiff_interface, stiffness: 1.0e4}",
                                                "solver.method=direct", "time.max_steps=1"});
   INFO(formatSummary(s));
   CHECK(testing::errorOf(s, "pressure_l2_error_max") < 1e-6);
   CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-6);
 }
 
-TEST_CASE("column 1:1000, FIP row H2 over 2 s drifts (locked)", "[validation][column]") {
-  checkDrift(column("fip_h2_1000", {"interface.options={row: H2, stiffness: 1.0e4}", "solver.method=direct"}), 0.0503, 0.181);
+TEST_CASE("column 1:1000, FIP row stiff_interface over 2 s drifts (locked)", "[validation][column]") {
+  checkDrift(column("fip_h2_1000", {"interface.options={row: stiff_interface, stiffness: 1.0e4}", "solver.method=direct"}), 0.0503, 0.181);
 }

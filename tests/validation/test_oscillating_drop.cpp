@@ -1,8 +1,7 @@
 // Two-fluid oscillating drop, 1:1000, over one period at the CI resolution d = 0.04 m
-// (docs/cases.md 3.2; issue 3). Reference: the exact ellipse ODE integrated in the code
+// (docs/cases.md 3.2). Reference: the exact ellipse ODE integrated in the code
 // (DropEllipseReference; its values are checked against docs/cases.md in
-// tests/unit/test_drop_reference.cpp). Bounds from the issues: period error < 2 % (issue 3;
-// asserted here at issue 9's 1 %: measured 0.32 % FIP, 0.33 % plain, with the period's extrema
+// tests/unit/test_drop_reference.cpp). Bounds: period error < 1 % (measured 0.32 % FIP, 0.33 % plain, with the period's extrema
 // from a least-squares parabola, series_extremum.hpp), a_max error < 3 %, energy drift < 1 %,
 // no heavy particle outside the exact inner ellipse + 2 d.
 //

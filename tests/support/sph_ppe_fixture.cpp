@@ -1,4 +1,4 @@
-#include "sph_ppe_fixture.hpp"
+#include "tests/support/sph_ppe_fixture.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,25 +1,26 @@
 // The cost of one VTU frame, against the two floors it cannot beat: copying the same bytes in
-// memory, and writing the same bytes to a file. Hidden ("[.]"): run by hand with
-//   io_tests "[.bench]"
-// writing under the build tree, or under $FIPSPH_BENCH_DIR if set (e.g. /dev/shm: tmpfs has no
-// writeback, so the numbers are the CPU cost alone).
-// It prints numbers and asserts nothing about time (docs/output.md records them).
-#include <catch2/catch.hpp>
+// memory, and writing the same bytes to a file. Run by hand:
+//   build/experiments/fipsph_vtu_bench
+// writing into a new folder under the working directory, or under $FIPSPH_BENCH_DIR if set
+// (e.g. /dev/shm: tmpfs has no writeback, so the numbers are the CPU cost alone); it removes
+// only the folder it made. It prints numbers (docs/output.md records them).
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
+#include <cstdlib>  // mkdtemp (POSIX)
 #include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "app/io/atomic_file.hpp"
 #include "app/io/vtu_writer.hpp"
-#include "io_test_dir.hpp"
 
 using namespace fipsph::io;
 
@@ -40,13 +41,20 @@ struct Samples {
 
 }  // namespace
 
-TEST_CASE("VTU write cost: 100k particles, 10 arrays", "[.bench]") {
+// A new folder of our own under base (never one that exists: we delete it at the end).
+std::filesystem::path makeOwnFolder(const std::filesystem::path& base) {
+  std::string name = (base / "fipsph-vtu-bench-XXXXXX").string();
+  if (mkdtemp(name.data()) == nullptr)
+    throw std::runtime_error("cannot create a folder under " + base.string());
+  return name;
+}
+
+int main() {
   constexpr std::size_t n = 100'000;
   constexpr int repeats = 30;
   const char* benchDir = std::getenv("FIPSPH_BENCH_DIR");
-  const auto dir = benchDir != nullptr ? std::filesystem::path(benchDir) / "fipsph-vtu-bench"
-                                       : test::freshDir("vtu_bench");
-  std::filesystem::create_directories(dir);
+  const auto dir = makeOwnFolder(benchDir != nullptr ? std::filesystem::path(benchDir)
+                                                     : std::filesystem::current_path());
 
   // 10 point arrays: 6 double scalars, 2 double 2-vectors, int64 id, uint8 phase.
   std::vector<std::vector<double>> d(10, std::vector<double>(n));
@@ -95,7 +103,7 @@ TEST_CASE("VTU write cost: 100k particles, 10 arrays", "[.bench]") {
     t0 = std::chrono::steady_clock::now();
     std::memcpy(dst.data(), src.data(), bytes);
     copy.s.push_back(seconds(t0));
-    REQUIRE(dst[bytes / 2] == 1);
+    if (dst[bytes / 2] != 1) return 1;  // keeps the copy from being optimised away
 
     t0 = std::chrono::steady_clock::now();
     AtomicFile f(dir / fmt::format("raw_{:06d}.bin", r));
@@ -117,6 +125,6 @@ TEST_CASE("VTU write cost: 100k particles, 10 arrays", "[.bench]") {
   report("VtuWriter::write", vtu);
   report("floor: memcpy of the same bytes", copy);
   report("floor: one write() of the same bytes", raw);
-  CHECK(bytes > n * (6 * 8 + 2 * 24 + 8 + 1 + 24));
   std::filesystem::remove_all(dir);
+  return 0;
 }

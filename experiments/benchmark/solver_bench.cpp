@@ -1,8 +1,7 @@
-// Timing of the PPE solvers on the SPH test matrix: hidden by default (tag [.bench]), no
-// assertions on time. Produces the tables of docs/solvers.md:
-//   build/tests/solver_tests "[.bench]"
+// fipsph_solver_bench: timing of the PPE solvers on the SPH test matrix
+// (tests/support/sph_ppe_fixture.hpp). Produces the tables of docs/solvers.md:
+//   build/experiments/fipsph_solver_bench
 // FIPSPH_BENCH_SIZES=128,512 (lattice side; default 128 and 512, i.e. 16k and 262k unknowns).
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,7 +11,7 @@
 #include <vector>
 
 #include "solvers/pressure_solver.hpp"
-#include "sph_ppe_fixture.hpp"
+#include "tests/support/sph_ppe_fixture.hpp"
 
 using namespace fipsph;
 
@@ -39,7 +38,7 @@ SolverSpec spec(const std::string& method, const std::string& preconditioner) {
 
 }  // namespace
 
-TEST_CASE("solver timings on the SPH PPE", "[.bench]") {
+int main() {
   fmt::print("{}\n", solverLibraryVersions());
   for (const int side : benchSides()) {
     test::LatticePpe lattice;
@@ -117,4 +116,5 @@ TEST_CASE("solver timings on the SPH PPE", "[.bench]") {
                  st.solveSeconds);
     }
   }
+  return 0;
 }

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "solvers/pressure_solver.hpp"
-#include "sph_ppe_fixture.hpp"
+#include "tests/support/sph_ppe_fixture.hpp"
 
 using namespace fipsph;
 using fipsph::test::Reference;

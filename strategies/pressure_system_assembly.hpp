@@ -1,0 +1,91 @@
+// The one PPE loop every treatment shares (docs/method.md section 1, step 4). It writes, for
+// every particle row in order,
+//   unknown row    sum_j a_ij (p_i - p_j) [+ the treatment's links to its own unknowns] = b_i
+//   surface row    S (p_i + delta n . grad p_i) = 0          (half-spacing zero level)
+//   Dirichlet row  S p_i = 0                                  (free surface, dry wall)
+// and then the treatment's extra unknowns (FIP pressures). What differs between treatments is
+// a RowRecipe, a plain struct with these members (all called inside the loop, so keep them
+// inline; see ContinuumModel and FipModel):
+//
+//   bool   sees(Index i, std::int64_t k)       does pair k enter row i directly?
+//   double hiddenKernelCoefficient(std::int64_t k)
+//                                               density-free weight with which a pair the row
+//                                               does not see still counts in the row's moment
+//                                               (0: it does not; pressure_poisson_row.hpp)
+//   double beta(Index i, std::int64_t k)       the link's inverse density (1/rho)_ij
+//   void   addOwnLinks(Index i, const RowCoefficients& row, PressureRowWriter& w)
+//                                               links of row i to the treatment's unknowns
+//                                               (row: the moment m_i of the row's support)
+//   double source(Index i)                      b_i of an unknown row (pressureSource)
+//   std::int32_t extraRows()                    number of extra unknowns, after the particle rows
+//   bool   keepsSymmetry()                      the treatment's own rows are symmetric
+//   bool   oneSidedCouplings()                  some links appear in one row only
+//   bool   renumbered()                         extra unknowns moved since the last system
+//   void   writeExtraRows(PressureRowWriter& w) the extra unknowns' rows, in order
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/gradient_correction.hpp"
+#include "core/step_context.hpp"
+#include "solvers/pressure_system.hpp"
+#include "strategies/pair_coefficients.hpp"
+#include "strategies/pressure_poisson_row.hpp"
+
+namespace fipsph {
+
+class PressureSystemAssembler {
+ public:
+  template <class RowRecipe>
+  void assemble(const StepContext& ctx, const CorrectionMatrices& L, RowRecipe& recipe,
+                PressureSystem& system) {
+    const Particles& P = ctx.particles;
+    const SupportList& pairs = ctx.pairs;
+    const std::int32_t extra = recipe.extraRows();
+    writer_.begin(system, ctx.particleRows + extra, extra,
+                  laplacianKeepsSymmetry(ctx.scheme) && recipe.keepsSymmetry());
+    system.oneSidedCouplings = recipe.oneSidedCouplings();
+    // a kept preconditioner fits only while every row means the same unknown
+    if (recipe.renumbered()) ++system.layout;
+    for (Index i = 0; i < P.size(); ++i) {
+      if (ctx.row[i] < 0) continue;
+      writer_.startRow(ctx.row[i]);
+      const auto sees = [&](Index a, std::int64_t k) { return recipe.sees(a, k); };
+      const auto weight = [&](std::int64_t k) { return kernelCoefficient(ctx, k); };
+      const auto beta = [&](std::int64_t k) { return recipe.beta(i, k); };
+      const auto hidden = [&](std::int64_t k) { return recipe.hiddenKernelCoefficient(k); };
+      const RowCoefficients row = pressureRowCoefficients(ctx, i, L.xx[i], L.xy[i], L.yy[i],
+                                                          weight, beta, sees, hidden, a_);
+      for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k)
+        if (recipe.sees(i, k)) addPressureLink(writer_, ctx, i, k, a_[k - pairs.begin(i)], P.rho[i]);
+      recipe.addOwnLinks(i, row, writer_);
+      switch (ctx.role[i]) {
+        case PpeRole::Surface: {
+          // the treatment's own links are left out of the surface closure (docs/method.md)
+          const double scale = writer_.currentDiagonal();
+          writer_.resetRow();
+          writeSurfaceRow(writer_, ctx, i, L.xx[i], L.xy[i], L.yy[i], scale, sees);
+          break;
+        }
+        case PpeRole::Dirichlet:
+        case PpeRole::Neumann:  // a dry wall
+          writer_.finishDirichletRow(writer_.currentDiagonal(), P.x[i], P.y[i]);
+          break;
+        case PpeRole::Solved:
+          writer_.diagonal(row.extraDiagonal);
+          writer_.addRhs(recipe.source(i));
+          writer_.finishRow(P.p[i], P.x[i], P.y[i]);
+          break;
+      }
+    }
+    recipe.writeExtraRows(writer_);
+    writer_.end();
+  }
+
+ private:
+  PressureRowWriter writer_;
+  std::vector<double> a_;  // coefficients of the row being written
+};
+
+}  // namespace fipsph

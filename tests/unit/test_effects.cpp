@@ -1,0 +1,124 @@
+// Each effect on its own, against the term of the momentum equation it adds. References: the
+// definitions (gravity a = g; central force a = -Omega^2 (x - c)); for viscosity the calibrated
+// Morris Laplacian of docs/method.md section 7 (exact for u = y^2 on the lattice: a = 2 nu),
+// its pairwise antisymmetry (linear momentum conserved on any particle set), and the
+// effects.viscosity.phases rule (within: no sum over other-phase neighbours).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/effects/central_force.hpp"
+#include "core/effects/gravity.hpp"
+#include "core/effects/viscosity.hpp"
+#include "core/lattice_calibration.hpp"
+#include "core/neighbour_search.hpp"
+#include "tests/support/lattice.hpp"
+
+using namespace fipsph;
+
+namespace {
+struct Block {
+  double d = 0.01;  // [m]
+  int nx = 20, ny = 20;
+  Kernel kernel{KernelType::WendlandC2, 1.2 * 0.01};
+  LatticeConstants lattice = calibrateOnLattice(kernel, LaplacianType::Morris, 0.01);
+  Particles P;
+  NeighbourSearch search{kernel.supportRadius(), kernel.supportRadius() * 1.2};
+  SupportList pairs;
+  explicit Block(double jitter, double rho = 1000.0) {
+    P = testing::latticeBlock(nx, ny, d, jitter, rho);
+    search.rebuild(P);
+    pairs.build(P, search, kernel);
+  }
+  [[nodiscard]] bool interior(Index i) const {
+    const double m = 3.0 * d;
+    return P.x[i] > m && P.x[i] < nx * d - m && P.y[i] > m && P.y[i] < ny * d - m;
+  }
+  [[nodiscard]] EffectContext context() const { return {P, &pairs, kernel, lattice}; }
+};
+}  // namespace
+
+TEST_CASE("gravity adds g to every fluid particle", "[effects]") {
+  Block b(0.1);
+  b.P.add(0.0, -0.01, 0.0, 0.0, 0.1, 1000.0, 0, Kind::Wall, 9999);
+  std::vector<double> ax(b.P.size(), 0.5), ay(b.P.size(), 0.0);
+  Gravity(0.0, -9.81).accumulate(b.context(), ax, ay);
+  for (Index i = 0; i < b.P.size(); ++i) {
+    const bool fluid = b.P.kind[i] == Kind::Fluid;
+    CHECK(ax[i] == 0.5);  // adds to what is there
+    CHECK(ay[i] == (fluid ? -9.81 : 0.0));
+  }
+  // from rest, one step must not fall more than alpha_dt d: dt = sqrt(2 alpha d / g)
+  CHECK(Gravity(0.0, -9.81).timeStepLimit(0.01, 0.1) == Approx(std::sqrt(2.0 * 0.1 * 0.01 / 9.81)).epsilon(1e-12));
+}
+
+TEST_CASE("central force pulls each particle to the centre with Omega^2 times its offset", "[effects]") {
+  Block b(0.1);
+  const double omega = 2.0, cx = 0.1, cy = 0.05;
+  std::vector<double> ax(b.P.size(), 0.0), ay(b.P.size(), 0.0);
+  CentralForce(omega, cx, cy, 0.2).accumulate(b.context(), ax, ay);
+  for (Index i = 0; i < b.P.size(); ++i) {
+    CHECK(ax[i] == Approx(-omega * omega * (b.P.x[i] - cx)).margin(1e-15));
+    CHECK(ay[i] == Approx(-omega * omega * (b.P.y[i] - cy)).margin(1e-15));
+  }
+}
+
+TEST_CASE("viscosity: u = y^2 on the lattice accelerates by 2 nu, u linear by 0", "[effects]") {
+  Block b(0.0, 1.0);
+  const double mu = 0.5;  // [Pa s], rho = 1: nu = 0.5 m^2/s
+  const double cK = b.lattice.cK;
+  for (Index i = 0; i < b.P.size(); ++i) b.P.u[i] = b.P.y[i] * b.P.y[i];
+  std::vector<double> ax(b.P.size(), 0.0), ay(b.P.size(), 0.0);
+  Viscosity({mu}, {1.0}, cK, true).accumulate(b.context(), ax, ay);
+  int checked = 0;
+  for (Index i = 0; i < b.P.size(); ++i) {
+    if (!b.interior(i)) continue;
+    ++checked;
+    CHECK(ax[i] == Approx(2.0 * mu).epsilon(1e-9));
+    CHECK(std::abs(ay[i]) < 1e-9);
+  }
+  CHECK(checked > 100);
+  for (Index i = 0; i < b.P.size(); ++i) b.P.u[i] = 3.0 * b.P.x[i] - 2.0 * b.P.y[i];
+  std::fill(ax.begin(), ax.end(), 0.0);
+  Viscosity({mu}, {1.0}, cK, true).accumulate(b.context(), ax, ay);
+  for (Index i = 0; i < b.P.size(); ++i)
+    if (b.interior(i)) CHECK(std::abs(ax[i]) < 1e-9);
+}
+
+TEST_CASE("viscosity conserves linear momentum on a disordered set", "[effects]") {
+  Block b(0.2);
+  for (Index i = 0; i < b.P.size(); ++i) {
+    b.P.u[i] = std::sin(40.0 * b.P.y[i]);
+    b.P.v[i] = std::cos(30.0 * b.P.x[i]);
+  }
+  std::vector<double> ax(b.P.size(), 0.0), ay(b.P.size(), 0.0);
+  Viscosity({1e-3}, {1000.0}, b.lattice.cK, true).accumulate(b.context(), ax, ay);
+  double px = 0.0, py = 0.0, scale = 0.0;
+  for (Index i = 0; i < b.P.size(); ++i) {
+    px += b.P.m[i] * ax[i];
+    py += b.P.m[i] * ay[i];
+    scale += b.P.m[i] * std::hypot(ax[i], ay[i]);
+  }
+  REQUIRE(scale > 0.0);
+  CHECK(std::abs(px) < 1e-12 * scale);
+  CHECK(std::abs(py) < 1e-12 * scale);
+}
+
+TEST_CASE("viscosity phases within: no viscous force across phases", "[effects]") {
+  // the upper half is another phase moving at 1 m/s, the lower half at rest: with `within`
+  // nothing acts on either (each phase is uniform), with `across` the shear layer is felt
+  Block b(0.0);
+  const double yMid = 0.5 * b.ny * b.d;
+  for (Index i = 0; i < b.P.size(); ++i)
+    if (b.P.y[i] > yMid) {
+      b.P.phase[i] = 1;
+      b.P.u[i] = 1.0;
+    }
+  std::vector<double> ax(b.P.size(), 0.0), ay(b.P.size(), 0.0);
+  Viscosity({1e-3, 1e-3}, {1000.0, 1000.0}, b.lattice.cK, false).accumulate(b.context(), ax, ay);
+  for (Index i = 0; i < b.P.size(); ++i) CHECK(ax[i] == 0.0);
+  Viscosity({1e-3, 1e-3}, {1000.0, 1000.0}, b.lattice.cK, true).accumulate(b.context(), ax, ay);
+  double felt = 0.0;
+  for (Index i = 0; i < b.P.size(); ++i)
+    if (std::abs(b.P.y[i] - yMid) < b.d) felt = std::max(felt, std::abs(ax[i]));
+  CHECK(felt > 1e-3);
+}
