@@ -1,6 +1,8 @@
 #include "app/references/drop_ellipse_reference.hpp"
 
 #include <algorithm>
+#include <array>
+#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -12,61 +14,93 @@
 namespace fipsph {
 
 namespace {
-constexpr double kStep = 1e-4;  // RK4 step of the exact solution [s]
+
+namespace odeint = boost::numeric::odeint;
+using OdeState = std::array<double, 3>;  // A [1/s], a [m], b [m]
+
+// Error control of the exact solution: |error| <= kAbsTol + kRelTol |x| per step (Dormand-
+// Prince 5(4)); the characteristic times are refined to kTimeTol by bisection on the
+// stepper's dense output.
+constexpr double kAbsTol = 1e-13;  // [1/s], [m]
+constexpr double kRelTol = 1e-12;  // [-]
+constexpr double kTimeTol = 1e-12;  // [s]
+constexpr double kFirstStep = 1e-3;  // [s], adapted by the controller
+
+auto makeStepper() {
+  return odeint::make_dense_output(kAbsTol, kRelTol, odeint::runge_kutta_dopri5<OdeState>());
 }
 
-DropEllipseSolution::DropEllipseSolution(double A0, double omega, double R)
-    : omega2_(omega * omega), R_(R), s0_{A0, R, R}, s_{A0, R, R} {}
+}  // namespace
 
-void DropEllipseSolution::rk4(DropEllipseState& s, double h) const {
-  const auto rhs = [this](const DropEllipseState& q) {
-    const double a2 = q.a * q.a, b2 = q.b * q.b;
-    return DropEllipseState{(q.A * q.A + omega2_) * (b2 - a2) / (a2 + b2), q.A * q.a, -q.A * q.b};
-  };
-  const auto add = [](const DropEllipseState& q, const DropEllipseState& k, double c) {
-    return DropEllipseState{q.A + c * k.A, q.a + c * k.a, q.b + c * k.b};
-  };
-  const DropEllipseState k1 = rhs(s), k2 = rhs(add(s, k1, 0.5 * h)), k3 = rhs(add(s, k2, 0.5 * h)),
-                         k4 = rhs(add(s, k3, h));
-  s.A += h / 6.0 * (k1.A + 2 * k2.A + 2 * k3.A + k4.A);
-  s.a += h / 6.0 * (k1.a + 2 * k2.a + 2 * k3.a + k4.a);
-  s.b += h / 6.0 * (k1.b + 2 * k2.b + 2 * k3.b + k4.b);
+struct DropEllipseSolution::Integrator {
+  decltype(makeStepper()) stepper = makeStepper();
+};
+
+DropEllipseSolution::DropEllipseSolution(double A0, double omega, double R)
+    : omega2_(omega * omega), R_(R), s0_{A0, R, R} {}
+
+DropEllipseSolution::~DropEllipseSolution() = default;
+DropEllipseSolution::DropEllipseSolution(DropEllipseSolution&&) noexcept = default;
+DropEllipseSolution& DropEllipseSolution::operator=(DropEllipseSolution&&) noexcept = default;
+
+void DropEllipseSolution::restart() {
+  if (!integrator_) integrator_ = std::make_unique<Integrator>();
+  integrator_->stepper.initialize(OdeState{s0_.A, s0_.a, s0_.b}, 0.0, kFirstStep);
+}
+
+void DropEllipseSolution::rhs(const std::array<double, 3>& q, std::array<double, 3>& dqdt) const {
+  const double A = q[0], a2 = q[1] * q[1], b2 = q[2] * q[2];
+  dqdt = {(A * A + omega2_) * (b2 - a2) / (a2 + b2), A * q[1], -A * q[2]};
 }
 
 DropEllipseState DropEllipseSolution::at(double t) {
-  if (t < t_) {  // restart: queries normally come in increasing time
-    s_ = s0_;
-    t_ = 0.0;
-  }
-  while (t_ + kStep <= t) {
-    rk4(s_, kStep);
-    t_ += kStep;
-  }
-  DropEllipseState s = s_;
-  if (t > t_) rk4(s, t - t_);
-  return s;
+  // queries normally come in increasing time; an earlier one restarts from t = 0
+  if (!integrator_ || t < integrator_->stepper.previous_time()) restart();
+  auto& st = integrator_->stepper;
+  const auto f = [this](const OdeState& q, OdeState& dq, double) { rhs(q, dq); };
+  while (st.current_time() < t) st.do_step(f);
+  OdeState q;
+  st.calc_state(t, q);
+  return {q[0], q[1], q[2]};
 }
 
 void DropEllipseSolution::characteristics(double& period, double& aMax, double& tMax) {
-  // First maximum of a (A changes sign from + to -), then the period as the first return
-  // of a to R from below, refined linearly between steps.
-  DropEllipseState s = s0_;
-  double t = 0.0;
-  aMax = s.a;
-  tMax = 0.0;
-  bool pastMin = false;
-  period = std::numeric_limits<double>::quiet_NaN();
-  for (int n = 0; n < 10'000'000; ++n) {
-    const DropEllipseState prev = s;
-    rk4(s, kStep);
-    t += kStep;
-    if (s.a > aMax && !pastMin) {
-      aMax = s.a;
-      tMax = t;
+  // First maximum of a (A changes sign from + to -), then the period as the first return of
+  // a to R from below after its minimum (A from - to +); each crossing located by bisection
+  // on the dense output.
+  restart();
+  auto& st = integrator_->stepper;
+  const auto f = [this](const OdeState& q, OdeState& dq, double) { rhs(q, dq); };
+  const auto stateAt = [&](double t) {
+    OdeState q;
+    st.calc_state(t, q);
+    return q;
+  };
+  // the time in [lo, hi] where g(state) changes sign (g(lo) and g(hi) of opposite signs)
+  const auto crossing = [&](double lo, double hi, auto g) {
+    const bool lowSign = g(stateAt(lo)) < 0.0;
+    while (hi - lo > kTimeTol) {
+      const double mid = 0.5 * (lo + hi);
+      ((g(stateAt(mid)) < 0.0) == lowSign ? lo : hi) = mid;
     }
-    if (prev.A < 0.0 && s.A >= 0.0) pastMin = true;  // minimum of a
-    if (pastMin && prev.a < R_ && s.a >= R_) {
-      period = t - kStep + kStep * (R_ - prev.a) / (s.a - prev.a);
+    return 0.5 * (lo + hi);
+  };
+  period = std::numeric_limits<double>::quiet_NaN();
+  aMax = s0_.a;
+  tMax = 0.0;
+  bool pastMax = false, pastMin = false;
+  for (int n = 0; n < 10'000'000; ++n) {
+    st.do_step(f);
+    const double t0 = st.previous_time(), t1 = st.current_time();
+    const OdeState q0 = st.previous_state(), q1 = st.current_state();
+    if (!pastMax && q0[0] > 0.0 && q1[0] <= 0.0) {  // da/dt = A a: the maximum of a at A = 0
+      tMax = crossing(t0, t1, [](const OdeState& q) { return q[0]; });
+      aMax = stateAt(tMax)[1];
+      pastMax = true;
+    }
+    if (pastMax && q0[0] < 0.0 && q1[0] >= 0.0) pastMin = true;  // minimum of a
+    if (pastMin && q0[1] < R_ && q1[1] >= R_) {
+      period = crossing(t0, t1, [this](const OdeState& q) { return q[1] - R_; });
       return;
     }
   }

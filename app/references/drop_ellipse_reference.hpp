@@ -3,9 +3,10 @@
 // with semi-axes (a, b), the inner one (a, b) r/R, with
 //   dA/dt = (A^2 + Omega^2)(b^2 - a^2)/(a^2 + b^2),  da/dt = A a,  db/dt = -A b,
 //   a(0) = b(0) = R, A(0) = A0, ab = R^2,
-// integrated here with classical RK4 (step 1e-4 s: the solution is smooth; the table in
-// docs/cases.md, period 4.8272 s and a_max/R = 1.93185 at A0 = Omega = 1, is reproduced to 1e-5,
-// tests/unit/test_drop_reference.cpp).
+// integrated here with Boost.Odeint's error-controlled Dormand-Prince 5(4) stepper with dense
+// output (per-step tolerance 1e-12 relative, 1e-13 absolute), the period and the first maximum
+// of a located on the dense output to 1e-12 s; the table in docs/cases.md (period 4.8272 s and
+// a_max/R = 1.93185 at A0 = Omega = 1) is reproduced, tests/unit/test_drop_reference.cpp.
 //
 // Measured from the particles: a_sim = (R/r) 2 sqrt(<x^2>) over the heavy core (a uniform
 // ellipse has <x^2> = a^2/4), so the light phase, whose particles may scatter, does not bias
@@ -13,6 +14,9 @@
 // from a least-squares parabola over +-T/10 (series_extremum.hpp); the first maximum a_max (the
 // three-point vertex); and the heavy particles outside the exact inner ellipse grown by 2 d.
 #pragma once
+
+#include <array>
+#include <memory>
 
 #include "app/references/reference.hpp"
 
@@ -25,16 +29,21 @@ struct DropEllipseState {
 class DropEllipseSolution {
  public:
   DropEllipseSolution(double A0, double omega, double R);
+  ~DropEllipseSolution();
+  DropEllipseSolution(DropEllipseSolution&&) noexcept;
+  DropEllipseSolution& operator=(DropEllipseSolution&&) noexcept;
   // The exact state at time t [s] (integrated on demand from the last query).
   [[nodiscard]] DropEllipseState at(double t);
   // Period and first maximum of a, found by integrating one period [s], [m], [s].
   void characteristics(double& period, double& aMax, double& tMax);
 
  private:
-  void rk4(DropEllipseState& s, double h) const;
+  struct Integrator;  // the odeint stepper (kept out of this header)
+  void restart();
+  void rhs(const std::array<double, 3>& q, std::array<double, 3>& dqdt) const;
   double omega2_, R_;
-  DropEllipseState s0_, s_;
-  double t_ = 0.0;
+  DropEllipseState s0_;
+  std::unique_ptr<Integrator> integrator_;
 };
 
 class DropEllipseReference final : public Reference {

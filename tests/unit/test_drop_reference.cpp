@@ -2,9 +2,9 @@
 // A0 = Omega = 1: period 4.8272 s, a_max / R = 1.93185 at t = 1.2070 s;
 // A0 = 0.5, Omega = 1: period 4.5674 s, a_max / R = 1.41421 at t = 1.1420 s.
 // The bounds are half a unit in the last digit given, except for the first period: the ODE's
-// period is 4.82734 s (RK4 at 1e-4 s and 2e-4 s agree to 1e-7), 1.4e-4 above the table, whose
-// t_max = 1.2070 s (= P/4 = 1.20684 s) shows it was made with a ~1e-3 s step; the bound there
-// is 2e-4 s (4e-5 relative, far inside the 2 % the drop test allows).
+// period is 4.82734 s (Dormand-Prince at 1e-12 and the former RK4 at 1e-4 s agree to 1.2e-9 s),
+// 1.4e-4 above the table, whose t_max = 1.2070 s (= P/4 = 1.20684 s) shows it was made with a
+// ~1e-3 s step; the bound there is 2e-4 s (4e-5 relative, far inside the 1 % the drop test allows).
 // Conservation law: ab = R^2 along the solution (da/dt = A a, db/dt = -A b).
 #include <catch2/catch.hpp>
 
@@ -32,7 +32,27 @@ TEST_CASE("drop ODE reproduces the docs/cases.md table", "[reference][drop]") {
     s.characteristics(period, aMax, tMax);
     CHECK(period == Approx(r.period).margin(c.periodMargin));
     CHECK(aMax == Approx(r.aMax).margin(5e-6));
-    CHECK(tMax == Approx(r.tMax).margin(5e-4));  // tMax is resolved to the 1e-4 s RK4 step
+    CHECK(tMax == Approx(r.tMax).margin(5e-4));  // the table's t_max is given to 1e-3 s
+  }
+}
+
+// A first integral of the ODE (docs/cases.md 3.2): with a = R e^s, A = ds/dt and ab = R^2,
+// (A^2 + Omega^2) cosh(2 s) = A0^2 + Omega^2, so the first maximum (A = 0) is
+// a_max / R = sqrt(c + sqrt(c^2 - 1)), c = 1 + A0^2 / Omega^2: sqrt(2 + sqrt 3) for A0 = Omega
+// and sqrt(2) for A0 = Omega / 2. The integrator's tolerance is 1e-12 relative per step.
+TEST_CASE("drop ODE: a_max and the first integral match the closed form", "[reference][drop]") {
+  for (const double A0 : {1.0, 0.5, 0.2}) {
+    INFO("A0 = " << A0);
+    const double c = 1.0 + A0 * A0;
+    DropEllipseSolution s(A0, 1.0, 1.0);
+    double period = 0, aMax = 0, tMax = 0;
+    s.characteristics(period, aMax, tMax);
+    CHECK(aMax == Approx(std::sqrt(c + std::sqrt(c * c - 1.0))).epsilon(1e-11));
+    CHECK(s.at(tMax).A == Approx(0.0).margin(1e-10));
+    for (double t : {0.3, 1.7, 2.9, 4.1, 9.5}) {
+      const DropEllipseState e = s.at(t);
+      CHECK((e.A * e.A + 1.0) * std::cosh(2.0 * std::log(e.a)) == Approx(c).epsilon(1e-11));
+    }
   }
 }
 
