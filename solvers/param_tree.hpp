@@ -27,6 +27,7 @@ struct ParamValue {
 struct ParamEntry {
   std::string key;
   ParamValue value;
+  std::string location = {};  // where a scene file wrote it ("scene.yaml:12:5"), if known
 };
 
 inline const ParamEntry* ParamList::find(const std::string& key) const {

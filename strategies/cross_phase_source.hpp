@@ -11,24 +11,22 @@
 //     is Hu & Adams' 2 rho_j / (rho_i + rho_j). Walls and dummies keep weight 1.
 #pragma once
 
-#include <fmt/format.h>
-#include <stdexcept>
-#include <string>
-
 #include "core/particles.hpp"
-#include "solvers/param_tree.hpp"
+#include "strategies/model_options.hpp"
 
 namespace fipsph {
 
 enum class CrossPhaseSource { NumberDensity, Adjoint };
 
-inline CrossPhaseSource parseCrossPhaseSource(const ParamEntry& e, const char* model) {
-  const auto* v = std::get_if<std::string>(&e.value.value);
-  if (!v || (*v != "number_density" && *v != "adjoint"))
-    throw std::invalid_argument(fmt::format(
-        "interface.options.source = '{}': must be number_density or adjoint (interface.model = {})",
-        v ? *v : std::string("(not a string)"), model));
-  return *v == "adjoint" ? CrossPhaseSource::Adjoint : CrossPhaseSource::NumberDensity;
+// The declaration of the `source` option, shared by the multiphase treatments.
+inline ModelOption crossPhaseSourceOption() {
+  return {"source", {"number_density", "adjoint"}, "number_density",
+          "number_density: every pair weight 1 (the published HS); adjoint: cross-phase pairs "
+          "weighted rho_j beta_ij, the adjoint of the gradient (docs/method.md section 6)"};
+}
+inline CrossPhaseSource crossPhaseSourceFrom(const ModelOptions& options) {
+  return options.choice("source", "number_density") == "adjoint" ? CrossPhaseSource::Adjoint
+                                                                : CrossPhaseSource::NumberDensity;
 }
 
 // The adjoint weight of pair (i, j), beta its link's inverse density [m^3/kg]: rho_j beta

@@ -1,13 +1,10 @@
 #include "strategies/fip_model.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
-#include <optional>
 #include <stdexcept>
-#include <utility>
 
 #include "core/hs_source.hpp"
 #include "strategies/pair_coefficients.hpp"
@@ -16,39 +13,28 @@
 
 namespace fipsph {
 
-namespace {
-
-std::string optionString(const ParamList& options, const std::string& key, const std::string& fallback,
-                         const std::vector<std::string>& allowed) {
-  const ParamEntry* e = options.find(key);
-  if (!e) return fallback;
-  const auto* s = std::get_if<std::string>(&e->value.value);
-  if (!s || std::find(allowed.begin(), allowed.end(), *s) == allowed.end())
-    throw std::invalid_argument(fmt::format("interface.options.{} = {}: must be one of {}", key,
-                                            s ? "'" + *s + "'" : std::string("a non-string value"),
-                                            fmt::join(allowed, ", ")));
-  return *s;
+const std::vector<ModelOption>& FipModel::declaredOptions() {
+  static const std::vector<ModelOption> options{
+      {"row", {"flux_balance", "flux_continuity", "split_source", "stiff_interface"}, "flux_balance",
+       "the FIP row (docs/method.md section 11): flux_balance, the FIP holds the interface pressure "
+       "and each pair's half-fluxes balance (derived, exact at rest); flux_continuity, the FIP "
+       "paper's chain read literally (b_iF = 0); split_source, the FIP carries the cross-phase "
+       "volume error; stiff_interface, an interface node through stiff links (derived). The "
+       "first names H1a, H1b, H2 are still read, with a deprecation note",
+       {{"H1a", "flux_continuity"}, {"H1b", "split_source"}, {"H2", "stiff_interface"}}},
+      {"correction", {"same_phase", "all"}, "all for flux_balance and stiff_interface, same_phase otherwise",
+       "the neighbours of the gradient correction matrix"},
+      {"interface_coefficient", {"harmonic", "interface_aware"}, "harmonic",
+       "the FIP-FIP link of flux_continuity and split_source: harmonic mean, or the series mean at "
+       "the estimated interface"},
+      {"stiffness", {}, "1000.0", "stiff_interface's FIP-FIP link relative to the light phase's own links"},
+      crossPhaseSourceOption(),
+      {"moment_term", {"on", "off"}, "on",
+       "the FIP term of the consistent Laplacian correction of flux_balance rows "
+       "(docs/method.md section 11); off only for ablations"},
+  };
+  return options;
 }
-
-// The first names of the rows (lab labels) are still read, with a note on stderr once per
-// process: scenes and scripts written with them keep working.
-std::optional<std::string> renamedRow(const ParamList& options) {
-  const ParamEntry* e = options.find("row");
-  const auto* row = e ? std::get_if<std::string>(&e->value.value) : nullptr;
-  if (!row) return std::nullopt;
-  static const std::vector<std::pair<std::string, std::string>> renamed = {
-      {"H1a", "flux_continuity"}, {"H1b", "split_source"}, {"H2", "stiff_interface"}};
-  for (const auto& [old, now] : renamed) {
-    if (*row != old) continue;
-    static std::atomic<bool> told{false};
-    if (!told.exchange(true))
-      fmt::print(stderr, "note: interface.options.row = {} is deprecated; it is now called {}\n", old, now);
-    return now;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
 
 double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
   // theta = phi_i / (phi_i + phi_j), kept inside [theta_min, 1 - theta_min] with
@@ -66,44 +52,23 @@ double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
   return std::isfinite(t) ? std::clamp(t, tMin, 1.0 - tMin) : 0.5;
 }
 
-FipModel::FipModel(const ParamList& options) {
-  for (const ParamEntry& e : options.entries)
-    if (e.key != "row" && e.key != "correction" && e.key != "interface_coefficient" &&
-        e.key != "stiffness" && e.key != "source" && e.key != "moment_term")
-      throw std::invalid_argument(fmt::format(
-          "interface.options.{}: unknown option of interface.model = fip; allowed: row, "
-          "correction, interface_coefficient, stiffness, source, moment_term",
-          e.key));
-  if (const ParamEntry* e = options.find("source")) crossPhaseSource_ = parseCrossPhaseSource(*e, "fip");
-  const std::optional<std::string> renamed = renamedRow(options);
-  const std::string row =
-      renamed ? *renamed
-              : optionString(options, "row", "flux_balance",
-                             {"flux_balance", "flux_continuity", "split_source", "stiff_interface"});
+FipModel::FipModel(const ParamList& given) {
+  const ModelOptions options(name(), declaredOptions(), given);
+  crossPhaseSource_ = crossPhaseSourceFrom(options);
+  const std::string row = options.choice("row", "flux_balance");
   row_ = row == "flux_continuity" ? Row::FluxContinuity
          : row == "split_source"  ? Row::SplitSource
          : row == "stiff_interface" ? Row::StiffInterface
                                    : Row::FluxBalance;
-  interfaceAware_ = optionString(options, "interface_coefficient", "harmonic",
-                                 {"harmonic", "interface_aware"}) == "interface_aware";
-  // stiff_interface's gradient continues i's own-phase field through the FIP, so it needs the moment of
-  // the whole support
-  correction_ = optionString(options, "correction", interfaceNode() ? "all" : "same_phase",
-                             {"same_phase", "all"}) == "all"
+  interfaceAware_ = options.choice("interface_coefficient", "harmonic") == "interface_aware";
+  // an interface node's gradient continues i's own-phase field through the FIP, so it needs
+  // the moment of the whole support
+  correction_ = options.choice("correction", interfaceNode() ? "all" : "same_phase") == "all"
                     ? Correction::All
                     : Correction::SamePhase;
   // the FIP term of the consistent correction (fipMomentCorrection), off only for ablations
-  momentTerm_ = optionString(options, "moment_term", "on", {"on", "off"}) == "on";
-  if (const ParamEntry* e = options.find("stiffness")) {
-    const auto* d = std::get_if<double>(&e->value.value);
-    const auto* l = std::get_if<long long>(&e->value.value);
-    const double v = d ? *d : l ? static_cast<double>(*l) : -1.0;
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw std::invalid_argument(fmt::format(
-          "interface.options.stiffness: must be a finite number > 0 (the FIP-FIP link of row "
-          "stiff_interface relative to the light phase's own links)"));
-    stiffness_ = v;
-  }
+  momentTerm_ = options.choice("moment_term", "on") == "on";
+  stiffness_ = options.positive("stiffness", stiffness_);
 }
 
 void FipModel::checkScene(const Scene& scene) const {

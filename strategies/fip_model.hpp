@@ -53,6 +53,7 @@
 #include "core/interface_model.hpp"
 #include "solvers/param_tree.hpp"
 #include "strategies/cross_phase_source.hpp"
+#include "strategies/model_options.hpp"
 #include "strategies/pressure_system_assembly.hpp"
 
 namespace fipsph {
@@ -62,8 +63,10 @@ class FipModel final : public InterfaceModel {
   enum class Row { FluxContinuity, SplitSource, StiffInterface, FluxBalance };
   enum class Correction { SamePhase, All };
 
-  // Reads interface.options (row, correction, interface_coefficient, stiffness, source); throws
-  // std::invalid_argument naming the option.
+  // The options it reads from interface.options (docs/scene-reference.md is generated from it).
+  static const std::vector<ModelOption>& declaredOptions();
+  // Reads interface.options; throws std::invalid_argument naming the option, the value and
+  // what is allowed.
   explicit FipModel(const ParamList& options);
 
   [[nodiscard]] std::string_view name() const override { return "fip"; }

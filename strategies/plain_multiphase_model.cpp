@@ -13,23 +13,20 @@ void requireSeveralPhases(const Scene& scene, std::string_view model) {
         model, scene.fluids.size(), scene.fluids.empty() ? "" : scene.fluids.front().name));
 }
 
-PlainMultiphaseModel::PlainMultiphaseModel(const ParamList& options) {
-  for (const ParamEntry& e : options.entries) {
-    if (e.key == "source") {
-      crossPhaseSource_ = parseCrossPhaseSource(e, "plain_multiphase");
-      continue;
-    }
-    if (e.key != "interface_coefficient")
-      throw std::invalid_argument(fmt::format(
-          "interface.options.{}: unknown option of interface.model = plain_multiphase; allowed: "
-          "interface_coefficient, source",
-          e.key));
-    const auto* v = std::get_if<std::string>(&e.value.value);
-    if (!v || (*v != "harmonic" && *v != "interface_aware"))
-      throw std::invalid_argument(
-          "interface.options.interface_coefficient: must be harmonic or interface_aware");
-    interfaceAware_ = *v == "interface_aware";
-  }
+const std::vector<ModelOption>& PlainMultiphaseModel::declaredOptions() {
+  static const std::vector<ModelOption> options{
+      {"interface_coefficient", {"harmonic", "interface_aware"}, "harmonic",
+       "the link across an interface: harmonic mean 2/(rho_i + rho_j) (conventional), or the "
+       "series mean at the estimated interface (docs/method.md section 8)"},
+      crossPhaseSourceOption(),
+  };
+  return options;
+}
+
+PlainMultiphaseModel::PlainMultiphaseModel(const ParamList& given) {
+  const ModelOptions options(name(), declaredOptions(), given);
+  crossPhaseSource_ = crossPhaseSourceFrom(options);
+  interfaceAware_ = options.choice("interface_coefficient", "harmonic") == "interface_aware";
 }
 
 void PlainMultiphaseModel::checkScene(const Scene& scene) const {

@@ -17,6 +17,8 @@ class PlainMultiphaseModel final : public ContinuumModel {
   // interface_aware (the link across an interface is the series mean at the estimated
   // interface position; docs/method.md)
   explicit PlainMultiphaseModel(const ParamList& options);
+  // The options it reads from interface.options (docs/scene-reference.md is generated from it).
+  static const std::vector<ModelOption>& declaredOptions();
   [[nodiscard]] std::string_view name() const override { return "plain_multiphase"; }
   void checkScene(const Scene& scene) const override;
 };

@@ -9,22 +9,64 @@
 
 namespace fipsph {
 
+namespace {
+const std::vector<ModelOption>& noOptions() {
+  static const std::vector<ModelOption> none;
+  return none;
+}
+}  // namespace
+
+const std::vector<TreatmentEntry>& treatments() {
+  static const std::vector<TreatmentEntry> table{
+      {"single_phase", "one fluid (the densest); the others are void", noOptions,
+       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> {
+         (void)ModelOptions("single_phase", noOptions(), o);  // takes none: refuse any
+         return std::make_unique<SinglePhaseModel>();
+       }},
+      {"plain_multiphase", "all phases one continuum, harmonic-mean links (the conventional scheme)",
+       PlainMultiphaseModel::declaredOptions,
+       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<PlainMultiphaseModel>(o); }},
+      {"fip", "Fluid Interphase Particles: phases meet through virtual particles with their own pressures",
+       FipModel::declaredOptions,
+       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<FipModel>(o); }},
+  };
+  return table;
+}
+
 const std::vector<std::string>& interfaceModelNames() {
-  static const std::vector<std::string> names{"single_phase", "plain_multiphase", "fip"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const TreatmentEntry& t : treatments()) n.push_back(t.name);
+    return n;
+  }();
   return names;
 }
 
 std::unique_ptr<InterfaceModel> makeInterfaceModel(const Scene& scene) {
-  std::unique_ptr<InterfaceModel> model;
   const std::string& name = scene.interface.model;
-  if (name == "single_phase") model = std::make_unique<SinglePhaseModel>();
-  if (name == "plain_multiphase") model = std::make_unique<PlainMultiphaseModel>(scene.interface.options);
-  if (name == "fip") model = std::make_unique<FipModel>(scene.interface.options);
-  if (!model)
-    throw std::invalid_argument(fmt::format("interface.model = '{}': unknown treatment; allowed: {}",
-                                            name, fmt::join(interfaceModelNames(), ", ")));
-  model->checkScene(scene);
-  return model;
+  for (const TreatmentEntry& t : treatments()) {
+    if (t.name != name) continue;
+    std::unique_ptr<InterfaceModel> model = t.make(scene.interface.options);
+    model->checkScene(scene);
+    return model;
+  }
+  throw std::invalid_argument(fmt::format("interface.model = '{}': unknown treatment; allowed: {}",
+                                          name, fmt::join(interfaceModelNames(), ", ")));
+}
+
+std::string modelOptionsMarkdown() {
+  std::string md = "| model | option | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  for (const TreatmentEntry& t : treatments())
+    for (const ModelOption& o : t.options()) {
+      std::vector<std::string> allowed;
+      for (const std::string& c : o.choices) allowed.push_back("`" + c + "`");
+      const bool word = !o.choices.empty() && o.defaultValue.find(' ') == std::string::npos;
+      md += fmt::format("| `{}` | `{}` | {} | {} | {} |\n", t.name, o.key,
+                        word || o.choices.empty() ? "`" + o.defaultValue + "`" : o.defaultValue,
+                        o.choices.empty() ? std::string("a finite number > 0") : fmt::format("{}", fmt::join(allowed, ", ")),
+                        o.doc);
+    }
+  return md;
 }
 
 }  // namespace fipsph

@@ -7,11 +7,12 @@
 #include <vector>
 
 #include "app/run/run.hpp"
+#include "strategies/registry.hpp"
 
 namespace fipsph {
 
 struct AblationOptions {
-  std::vector<std::string> models{"single_phase", "plain_multiphase", "fip"};
+  std::vector<std::string> models = interfaceModelNames();  // every registered treatment
   std::string outDir;                    // DIR/<model>/ per run, DIR/ablation.{csv,md}
   bool progress = true;
   std::vector<std::string> commandLine;

@@ -34,6 +34,12 @@ const OverrideRecord* IssueLog::overrideBelow(const std::string& field) const {
   return nullptr;
 }
 
+std::string IssueLog::where(const YAML::Mark& mark, const std::string& field) const {
+  if (const OverrideRecord* own = overrideFor(field)) return "--set " + own->argument;
+  if (mark.line < 0) return file_;
+  return fmt::format("{}:{}:{}", file_, mark.line + 1, mark.column + 1);
+}
+
 void IssueLog::add(const YAML::Mark& mark, std::string field, std::string value,
                    std::string message) {
   add(mark, std::move(field), std::move(value), std::move(message), {});
@@ -364,7 +370,7 @@ bool readParams(IssueLog& log, const YAML::Node& node, const std::string& path,
     }
     ParamValue value;
     if (readParamValue(log, it->second, childPath, it->first.Mark(), value))
-      list.entries.push_back(ParamEntry{key, std::move(value)});
+      list.entries.push_back(ParamEntry{key, std::move(value), log.where(it->second.Mark(), childPath)});
     else
       ok = false;
   }

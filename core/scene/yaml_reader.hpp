@@ -42,6 +42,10 @@ class IssueLog {
   [[nodiscard]] const std::string& file() const { return file_; }
   std::vector<SceneIssue>& issues() { return issues_; }
 
+  // Where a field's value came from, for messages raised after parsing: "file:line:col", or
+  // "--set ARG" when an override gave it.
+  [[nodiscard]] std::string where(const YAML::Mark& mark, const std::string& field) const;
+
  private:
   [[nodiscard]] const OverrideRecord* overrideFor(const std::string& field) const;
   // An override of a node strictly below `field` (domain.min for "domain").

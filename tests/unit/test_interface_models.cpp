@@ -210,7 +210,7 @@ TEST_CASE("bad input: multiphase treatments need several phases, FIP different d
     bad.interface.options.entries.clear();
     bad.interface.options.set("source", ParamValue{std::string("adjiont")});
     CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.source = 'adjiont'") &&
-                                                  Catch::Contains("number_density or adjoint"));
+                                                  Catch::Contains("number_density, adjoint"));
   }
   bad.interface.model = "fipp";
   CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("unknown treatment") && Catch::Contains("fip"));
