@@ -8,6 +8,12 @@
 
 namespace fipsph {
 
+// How the PPE continues the pressure into dummy particles (scheme.wall_pressure; docs/method.md section 8).
+enum class WallPressureType {
+  Hydrostatic,  // dummy pressure = row particle's pressure + rho f . (x_dummy - x_i) (Neumann dp/dn = rho f.n)
+  Copy,         // dummy pressure = row particle's pressure (homogeneous Neumann)
+};
+
 struct BodyForce {
   double gx = 0.0, gy = 0.0;   // uniform part g [m/s^2]
   double omega2 = 0.0;         // central part Omega^2 [1/s^2]

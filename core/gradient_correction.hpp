@@ -17,6 +17,13 @@
 
 namespace fipsph {
 
+// The form of the pressure gradient the corrector uses (scheme.gradient; docs/method.md section 5).
+enum class GradientType {
+  CorrectedDifference,     // sum V_j (p_j - p_i) L_i grad W: exact for linear p
+  CorrectedAntisymmetric,  // sum V_j (p_j - p_i) (L_i + L_j)/2 grad W: docs/method.md section 5 literally
+  CorrectedSymmetric,      // sum V_j (p_j + p_i) (L_i + L_j)/2 grad W: conserves momentum
+};
+
 struct CorrectionMatrices {
   std::vector<double> xx, xy, yy;  // symmetric 2x2 per particle [-]
   std::int64_t fallbacks = 0;      // particles that got the identity this step

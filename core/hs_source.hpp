@@ -16,6 +16,12 @@
 
 namespace fipsph {
 
+// The PPE source (docs/method.md, "source").
+enum class SourceType {
+  HS,                   // c_S/(n0 dt) Dn/Dt, the number-density rate (Khayyer, Gotoh & Shao 2009)
+  CorrectedDivergence,  // -div u*/dt with the corrected divergence: exact for linear u on any set
+};
+
 struct PairVelocity {
   const Particles& P;
   const BodyForce& force;

@@ -14,6 +14,13 @@
 
 namespace fipsph {
 
+// How the PPE Laplacian is made consistent where the kernel support is not symmetric
+// (docs/method.md, "the PPE Laplacian").
+enum class LaplacianCorrection {
+  None,             // the calibrated Laplacian as it is: symmetric matrix
+  SurfaceDiagonal,  // free-surface rows get the missing flux |m_i|/delta_i on the diagonal: symmetric
+  Consistent,       // every row exact for linear pressure: a_ij - V_j m_i . L_i grad W_ij; not symmetric
+};
 enum class LaplacianType {
   // Morris (1997) / Shao & Lo (2003): K = -2 W'(r) r / (r^2 + eta^2), eta = 0.01 h (only guards r -> 0).
   // Positive for every pair, so the PPE matrix is an M-matrix.

@@ -22,7 +22,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
   if (active) {
     du_.assign(n, 0.0);
     dv_.assign(n, 0.0);
-    if (type == StabilisationType::Shift) {
+    if (type == StabilisationType::DsPositions) {
       pendingX_.assign(n, 0.0);
       pendingY_.assign(n, 0.0);
     }
@@ -114,7 +114,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
     }
   }
   res.maxDisplacement = dt * std::sqrt(max2);
-  if (type == StabilisationType::Shift) {
+  if (type == StabilisationType::DsPositions) {
     shift(dt, params.minDet, P, pairs, surface);
     // the shift may have dropped an outward part: report what was applied
     double maxShift2 = 0.0;

@@ -6,7 +6,7 @@
 // ADS, as read here (the published definition was not available): the same correction on the
 // separation predicted at the end of the next step, r + dt u_ij, applied to velocities only, so
 // that no pair can approach inside d_DS within a step.
-// Shift: the DS displacement applied to positions only, with the velocity re-interpolated at
+// ds_positions (first called shift): the DS displacement applied to positions only, with the velocity re-interpolated at
 // the new position (a particle-shifting reading of "advective" stabilisation: it regularises
 // the particle distribution without taking energy out of the flow).
 #pragma once
@@ -16,10 +16,13 @@
 #include <vector>
 
 #include "core/particles.hpp"
-#include "core/scene/scene.hpp"
 #include "core/support_list.hpp"
 
 namespace fipsph {
+
+// scheme.stabilisation: none, ds, ads, ds_positions (the DS displacement applied to positions
+// only; not Fickian shifting, which is scheme.shifting).
+enum class StabilisationType { None, DS, ADS, DsPositions };
 
 struct StabilisationParams {
   StabilisationType type = StabilisationType::DS;

@@ -12,8 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "core/kernel.hpp"
-#include "core/laplacian.hpp"
+// The numerics choices a scheme block names live with their numerics:
+#include "core/body_force.hpp"           // WallPressureType
+#include "core/gradient_correction.hpp"  // GradientType
+#include "core/hs_source.hpp"            // SourceType
+#include "core/kernel.hpp"               // KernelType
+#include "core/laplacian.hpp"            // LaplacianType, LaplacianCorrection
+#include "core/stabilisation.hpp"        // StabilisationType
 #include "core/scene/expression.hpp"
 #include "solvers/param_tree.hpp"
 #include "solvers/pressure_solver.hpp"
@@ -89,29 +94,6 @@ struct EffectsSpec {
   std::optional<GravitySpec> gravity;
   std::optional<CentralForceSpec> centralForce;
   std::optional<ViscositySpec> viscosity;
-};
-
-enum class GradientType {
-  CorrectedDifference,     // sum V_j (p_j - p_i) L_i grad W: exact for linear p
-  CorrectedAntisymmetric,  // sum V_j (p_j - p_i) (L_i + L_j)/2 grad W: docs/method.md section 5 literally
-  CorrectedSymmetric,      // sum V_j (p_j + p_i) (L_i + L_j)/2 grad W: conserves momentum
-};
-enum class StabilisationType { None, DS, ADS, Shift };
-// The PPE source (docs/method.md, "source").
-enum class SourceType {
-  HS,                   // c_S/(n0 dt) Dn/Dt, the number-density rate (Khayyer, Gotoh & Shao 2009)
-  CorrectedDivergence,  // -div u*/dt with the corrected divergence: exact for linear u on any set
-};
-// How the PPE Laplacian is made consistent where the kernel support is not symmetric
-// (docs/method.md, "the PPE Laplacian").
-enum class LaplacianCorrection {
-  None,             // the calibrated Laplacian as it is: symmetric matrix
-  SurfaceDiagonal,  // free-surface rows get the missing flux |m_i|/delta_i on the diagonal: symmetric
-  Consistent,       // every row exact for linear pressure: a_ij - V_j m_i . L_i grad W_ij; not symmetric
-};
-enum class WallPressureType {
-  Hydrostatic,  // dummy pressure = row particle's pressure + rho f . (x_dummy - x_i) (Neumann dp/dn = rho f.n)
-  Copy,         // dummy pressure = row particle's pressure (homogeneous Neumann)
 };
 
 // The shared ISPH discretisation (docs/method.md section 1). Defaults: docs/method.md.

@@ -34,7 +34,9 @@ inline const NameTable<StabilisationType>& stabilisationNames() {
   static const NameTable<StabilisationType> t = {{"none", StabilisationType::None},
                                                  {"ds", StabilisationType::DS},
                                                  {"ads", StabilisationType::ADS},
-                                                 {"shift", StabilisationType::Shift}};
+                                                 {"ds_positions", StabilisationType::DsPositions},
+                                                 // the first name, still read (a note says so)
+                                                 {"shift", StabilisationType::DsPositions}};
   return t;
 }
 inline const NameTable<WallPressureType>& wallPressureNames() {

@@ -297,6 +297,9 @@ void parseScheme(MapNode& root, Scene& scene, SceneMarks& marks) {
   m.choice("source", s.source, sourceNames());
   m.boolean("ecs", s.ecs);
   m.real("density_invariance", s.densityInvariance, interval(0.0, false, 1.0, false, "-"));
+  if (m.has("stabilisation") && m.get("stabilisation").IsScalar() && m.get("stabilisation").Scalar() == "shift")
+    fmt::print(stderr, "note: scheme.stabilisation = shift is deprecated; it is now called ds_positions "
+                       "(the DS displacement applied to positions; Fickian shifting is scheme.shifting)\n");
   m.choice("stabilisation", s.stabilisation, stabilisationNames());
   m.real("stabilisation_distance", s.stabilisationDistance, interval(0.0, true, 1.0, false, "d"));
   m.real("stabilisation_cap", s.stabilisationCap, interval(0.0, false, 1.0, false, "d_DS"));

@@ -280,3 +280,12 @@ TEST_CASE("scene: effects.viscosity.phases resolves auto by the treatment and na
   CHECK_THAT(e, Catch::Contains("effects.viscosity.phases") && Catch::Contains("sideways") &&
                     Catch::Contains("within"));
 }
+
+TEST_CASE("scene: scheme.stabilisation ds_positions, and its first name shift, select one scheme", "[scene]") {
+  for (const char* name : {"ds_positions", "shift"}) {
+    INFO(name);
+    const auto s = fipsph::loadSceneFromText(kHead + kWater + "scheme: {stabilisation: " + name + "}\n", "t.yaml", {});
+    CHECK(s.scheme.stabilisation == fipsph::StabilisationType::DsPositions);
+    CHECK_THAT(fipsph::toYaml(s), Catch::Contains("stabilisation: ds_positions"));
+  }
+}
