@@ -6,20 +6,20 @@
 
 namespace fipsph {
 
-Diagnostics::Diagnostics(const IsphStepper& stepper) {
-  const Particles& P = stepper.particles();
+Diagnostics::Diagnostics(const StateView& state) {
+  const Particles& P = state.particles;
   yRef_ = std::numeric_limits<double>::infinity();
   for (Index i = 0; i < P.size(); ++i)
     if (P.kind[i] == Kind::Fluid) yRef_ = std::min(yRef_, P.y[i]);
-  e0_ = compute(stepper).total;
+  e0_ = compute(state).total;
 }
 
-StepDiagnostics Diagnostics::compute(const IsphStepper& stepper) const {
-  const Particles& P = stepper.particles();
-  const BodyForce& f = stepper.bodyForce();
-  const double n0 = stepper.lattice().n0;
-  const auto& n = stepper.numberDensity();
-  const auto& surface = stepper.freeSurface();
+StepDiagnostics Diagnostics::compute(const StateView& state) const {
+  const Particles& P = state.particles;
+  const BodyForce& f = state.bodyForce;
+  const double n0 = state.lattice.n0;
+  const auto& n = state.numberDensity;
+  const auto& surface = state.freeSurface;
   const bool haveGeometry = n.size() == static_cast<std::size_t>(P.size());
   StepDiagnostics s;
   double umax2 = 0.0, volSum = 0.0;
@@ -44,21 +44,21 @@ StepDiagnostics Diagnostics::compute(const IsphStepper& stepper) const {
     }
   }
   s.total = s.kinetic + s.potential;
-  if (haveGeometry) countScatteredAndMixed(stepper, s);
+  if (haveGeometry) countScatteredAndMixed(state, s);
   s.energyDrift = e0_ != 0.0 ? (s.total - e0_) / std::abs(e0_) : 0.0;
   s.volumeErrorMean = volCount > 0 ? volSum / static_cast<double>(volCount) : 0.0;
   s.maxSpeed = std::sqrt(umax2);
   return s;
 }
 
-void Diagnostics::countScatteredAndMixed(const IsphStepper& stepper, StepDiagnostics& s) {
+void Diagnostics::countScatteredAndMixed(const StateView& state, StepDiagnostics& s) {
   std::int64_t& scattered = s.scattered;
   std::int64_t& mixed = s.mixed;
   s.scatteredByPhase.fill(0);
-  const Particles& P = stepper.particles();
-  const SupportList& pairs = stepper.pairs();
-  const double w0 = stepper.kernel().w(0.0);
-  const double limit = 0.3 * stepper.lattice().n0;
+  const Particles& P = state.particles;
+  const SupportList& pairs = state.pairs;
+  const double w0 = state.kernel.w(0.0);
+  const double limit = 0.3 * state.lattice.n0;
   scattered = 0;
   mixed = 0;
   if (pairs.offsets.size() != static_cast<std::size_t>(P.size()) + 1) return;

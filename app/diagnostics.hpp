@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "core/isph_stepper.hpp"
+#include "core/state_view.hpp"
 
 namespace fipsph {
 
@@ -29,10 +29,10 @@ struct StepDiagnostics {
 class Diagnostics {
  public:
   // Fixes the potential-energy datum (lowest fluid particle at the start) and E0.
-  explicit Diagnostics(const IsphStepper& stepper);
-  [[nodiscard]] StepDiagnostics compute(const IsphStepper& stepper) const;
+  explicit Diagnostics(const StateView& state);
+  [[nodiscard]] StepDiagnostics compute(const StateView& state) const;
   // Scattered and mixed particles (one pass over the support pairs).
-  static void countScatteredAndMixed(const IsphStepper& stepper, StepDiagnostics& s);
+  static void countScatteredAndMixed(const StateView& state, StepDiagnostics& s);
   [[nodiscard]] double initialEnergy() const { return e0_; }
 
  private:

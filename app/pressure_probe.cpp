@@ -5,9 +5,9 @@
 
 namespace fipsph {
 
-double PressureProbe::sample(const IsphStepper& stepper) const {
-  const Particles& P = stepper.particles();
-  const Kernel& kernel = stepper.kernel();
+double PressureProbe::sample(const StateView& state) const {
+  const Particles& P = state.particles;
+  const Kernel& kernel = state.kernel;
   const double rs2 = kernel.supportRadius() * kernel.supportRadius();
   double sw = 0.0, swp = 0.0;
   for (Index i = 0; i < P.size(); ++i) {

@@ -5,7 +5,8 @@
 // A brute-force pass over the particles: O(N) once per step, cheaper than the neighbour search.
 #pragma once
 
-#include "core/isph_stepper.hpp"
+#include "core/scene/scene.hpp"
+#include "core/state_view.hpp"
 
 namespace fipsph {
 
@@ -13,7 +14,7 @@ class PressureProbe {
  public:
   PressureProbe(double x, double y) : x_(x), y_(y) {}
   // NaN when no particle lies within the support (the probe is dry and outside everything).
-  [[nodiscard]] double sample(const IsphStepper& stepper) const;
+  [[nodiscard]] double sample(const StateView& state) const;
 
  private:
   double x_, y_;  // [m]

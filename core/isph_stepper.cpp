@@ -65,6 +65,17 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
   chooseNextDt();
 }
 
+StateView::StateView(const IsphStepper& s)
+    : particles(s.particles()),
+      pairs(s.pairs()),
+      numberDensity(s.numberDensity()),
+      freeSurface(s.freeSurface()),
+      kernel(s.kernel()),
+      lattice(s.lattice()),
+      bodyForce(s.bodyForce()),
+      time(s.time()),
+      nextDt(s.nextDt()) {}
+
 StepContext IsphStepper::context() const {
   StepContext ctx{P_,  pairs_, kernel_, lattice_, scene_.scheme, force_, dt_, n_, role_, row_,
                   particleRows_, phi_, {}, {}};

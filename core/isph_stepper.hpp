@@ -30,6 +30,7 @@
 #include "core/scene/scene.hpp"
 #include "core/stabilisation.hpp"
 #include "core/stage_timer.hpp"
+#include "core/state_view.hpp"
 #include "core/step_context.hpp"
 #include "core/support_list.hpp"
 #include "solvers/pressure_solver.hpp"

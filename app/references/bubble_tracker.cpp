@@ -10,13 +10,13 @@
 
 namespace fipsph {
 
-BubbleTracker::BubbleTracker(const Scene& scene, const IsphStepper& stepper) {
+BubbleTracker::BubbleTracker(const Scene& scene, const StateView& state) {
   if (scene.fluids.size() < 2)
     throw std::invalid_argument("reference.type = bubbles: needs a scene with two or more fluids");
-  const Particles& P = stepper.particles();
+  const Particles& P = state.particles;
   heavy_ = densestPhase(P);
   link2_ = 1.5 * scene.d * 1.5 * scene.d;
-  (void)clusters(stepper);
+  (void)clusters(state);
   // the initial groups, ordered by the height of their centroid (bubble 1 is the lowest)
   std::vector<double> cy(static_cast<std::size_t>(P.size()), 0.0);
   for (Index i = 0; i < P.size(); ++i)
@@ -50,9 +50,9 @@ Index BubbleTracker::find(Index a) {
   return a;
 }
 
-int BubbleTracker::clusters(const IsphStepper& stepper) {
-  const Particles& P = stepper.particles();
-  const SupportList& pairs = stepper.pairs();
+int BubbleTracker::clusters(const StateView& state) {
+  const Particles& P = state.particles;
+  const SupportList& pairs = state.pairs;
   parent_.resize(static_cast<std::size_t>(P.size()));
   std::iota(parent_.begin(), parent_.end(), Index{0});
   const auto light = [&](Index i) { return P.kind[i] == Kind::Fluid && P.phase[i] != heavy_; };
@@ -85,8 +85,8 @@ std::vector<std::string> BubbleTracker::columns() const {
   return c;
 }
 
-void BubbleTracker::sample(const IsphStepper& stepper, std::vector<double>& values) {
-  const Particles& P = stepper.particles();
+void BubbleTracker::sample(const StateView& state, std::vector<double>& values) {
+  const Particles& P = state.particles;
   double sx[kMaxBubbles] = {}, sy[kMaxBubbles] = {}, sv[kMaxBubbles] = {}, sm[kMaxBubbles] = {};
   for (Index i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::Fluid || static_cast<std::size_t>(P.gid[i]) >= groupOfGid_.size()) continue;
@@ -105,10 +105,10 @@ void BubbleTracker::sample(const IsphStepper& stepper, std::vector<double>& valu
     lastY_[b] = sy[b] / m;
     lastV_[b] = sv[b] / m;
   }
-  const int n = clusters(stepper);
+  const int n = clusters(state);
   values.push_back(n);
-  if (mergeTime_ < 0.0 && bubbles_ > 1 && n < bubbles_) mergeTime_ = stepper.time();
-  lastTime_ = stepper.time();
+  if (mergeTime_ < 0.0 && bubbles_ > 1 && n < bubbles_) mergeTime_ = state.time;
+  lastTime_ = state.time;
 }
 
 std::vector<std::pair<std::string, double>> BubbleTracker::errors() const {

@@ -19,10 +19,10 @@ class BubbleTracker final : public Reference {
   static constexpr int kMaxBubbles = 4;
   static constexpr int kMinClusterParticles = 5;
 
-  BubbleTracker(const Scene& scene, const IsphStepper& stepper);
+  BubbleTracker(const Scene& scene, const StateView& state);
   [[nodiscard]] std::string_view name() const override { return "bubbles"; }
   [[nodiscard]] std::vector<std::string> columns() const override;
-  void sample(const IsphStepper& stepper, std::vector<double>& values) override;
+  void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
 
   [[nodiscard]] int bubbles() const { return bubbles_; }
@@ -30,7 +30,7 @@ class BubbleTracker final : public Reference {
  private:
   // connected groups of light particles (pairs closer than the link length) with at least
   // kMinClusterParticles members; parent_ and sizes_ hold the groups
-  int clusters(const IsphStepper& stepper);
+  int clusters(const StateView& state);
   Index find(Index a);
 
   std::uint8_t heavy_ = 0;

@@ -106,7 +106,7 @@ void DropEllipseSolution::characteristics(double& period, double& aMax, double& 
   }
 }
 
-DropEllipseReference::DropEllipseReference(const Scene& scene, const IsphStepper& stepper)
+DropEllipseReference::DropEllipseReference(const Scene& scene, const StateView& state)
     : exact_(scene.initialVelocity.rate,
              scene.effects.centralForce ? scene.effects.centralForce->omega : 0.0, 1.0) {
   if (!scene.effects.centralForce)
@@ -127,19 +127,19 @@ DropEllipseReference::DropEllipseReference(const Scene& scene, const IsphStepper
   r_ = scene.fluids.size() > 1 ? 0.5 * (b.x - a.x) : R_;
   exact_ = DropEllipseSolution(scene.initialVelocity.rate, scene.effects.centralForce->omega, R_);
   exact_.characteristics(exactPeriod_, exactAMax_, exactTMax_);
-  e0_ = Diagnostics(stepper).initialEnergy();
-  (void)stepper;
+  e0_ = Diagnostics(state).initialEnergy();
+  (void)state;
 }
 
 std::vector<std::string> DropEllipseReference::columns() const {
   return {"drop_a", "drop_a_exact", "drop_heavy_outside", "drop_energy_drift"};
 }
 
-void DropEllipseReference::sample(const IsphStepper& stepper, std::vector<double>& values) {
-  const Particles& P = stepper.particles();
-  const DropEllipseState ex = exact_.at(stepper.time());
+void DropEllipseReference::sample(const StateView& state, std::vector<double>& values) {
+  const Particles& P = state.particles;
+  const DropEllipseState ex = exact_.at(state.time);
   const double ain = ex.a * r_ / R_ + 2.0 * d_, bin = ex.b * r_ / R_ + 2.0 * d_;
-  const BodyForce& f = stepper.bodyForce();
+  const BodyForce& f = state.bodyForce;
   double sx2 = 0.0, sV = 0.0, energy = 0.0;
   std::int64_t outside = 0;
   for (Index i = 0; i < P.size(); ++i) {
@@ -152,7 +152,7 @@ void DropEllipseReference::sample(const IsphStepper& stepper, std::vector<double
     if ((rx / ain) * (rx / ain) + (ry / bin) * (ry / bin) > 1.0) ++outside;
   }
   const double a = (R_ / r_) * 2.0 * std::sqrt(sx2 / sV);
-  t_.push_back(stepper.time());
+  t_.push_back(state.time);
   a_.push_back(a);
   maxOutside_ = std::max(maxOutside_, outside);
   lastDrift_ = (energy - e0_) / std::abs(e0_);

@@ -48,10 +48,10 @@ class DropEllipseSolution {
 
 class DropEllipseReference final : public Reference {
  public:
-  DropEllipseReference(const Scene& scene, const IsphStepper& stepper);
+  DropEllipseReference(const Scene& scene, const StateView& state);
   [[nodiscard]] std::string_view name() const override { return "drop_ellipse"; }
   [[nodiscard]] std::vector<std::string> columns() const override;
-  void sample(const IsphStepper& stepper, std::vector<double>& values) override;
+  void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
 
  private:

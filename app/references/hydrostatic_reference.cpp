@@ -8,12 +8,12 @@
 
 namespace fipsph {
 
-HydrostaticReference::HydrostaticReference(const Scene& scene, const IsphStepper& stepper) {
+HydrostaticReference::HydrostaticReference(const Scene& scene, const StateView& state) {
   if (!scene.effects.gravity || scene.effects.gravity->g.x != 0.0 || !(scene.effects.gravity->g.y < 0.0))
     throw std::invalid_argument(
         "reference.type = hydrostatic: needs effects.gravity with g = [0, -g], g > 0");
   g_ = -scene.effects.gravity->g.y;
-  const Particles& P = stepper.particles();
+  const Particles& P = state.particles;
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
   ySurface_ = -std::numeric_limits<double>::infinity();
   yBottom_ = std::numeric_limits<double>::infinity();
@@ -87,8 +87,8 @@ std::vector<std::string> HydrostaticReference::columns() const {
   return {"pressure_l2_error", "speed_ratio", "max_displacement_over_d"};
 }
 
-void HydrostaticReference::sample(const IsphStepper& stepper, std::vector<double>& values) {
-  const Particles& P = stepper.particles();
+void HydrostaticReference::sample(const StateView& state, std::vector<double>& values) {
+  const Particles& P = state.particles;
   double num = 0.0, den = 0.0, umax2 = 0.0, disp2 = 0.0;
   double offset = 0.0;  // closed: the best constant, mean(p - p_exact)
   if (closed_) {
@@ -114,7 +114,7 @@ void HydrostaticReference::sample(const IsphStepper& stepper, std::vector<double
   maxL2_ = std::max(maxL2_, lastL2_);
   const double ratio = std::sqrt(umax2) / std::sqrt(g_ * depth_);
   maxSpeedRatio_ = std::max(maxSpeedRatio_, ratio);
-  const double disp = std::sqrt(disp2) / stepper.lattice().d;
+  const double disp = std::sqrt(disp2) / state.lattice.d;
   maxDisplacement_ = std::max(maxDisplacement_, disp);
   values.push_back(lastL2_);
   values.push_back(ratio);

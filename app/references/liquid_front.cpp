@@ -5,11 +5,11 @@
 
 namespace fipsph {
 
-double liquidFront(const IsphStepper& stepper, std::uint8_t phase) {
-  const Particles& P = stepper.particles();
-  const SupportList& pairs = stepper.pairs();
-  const double limit = 0.3 * stepper.lattice().n0;
-  const double w0 = stepper.kernel().w(0.0);
+double liquidFront(const StateView& state, std::uint8_t phase) {
+  const Particles& P = state.particles;
+  const SupportList& pairs = state.pairs;
+  const double limit = 0.3 * state.lattice.n0;
+  const double w0 = state.kernel.w(0.0);
   const bool havePairs = pairs.offsets.size() == static_cast<std::size_t>(P.size()) + 1;
   double front = -std::numeric_limits<double>::infinity();
   for (Index i = 0; i < P.size(); ++i) {

@@ -4,12 +4,13 @@
 // droplet is that of the air it flies in; only the same-phase part says it is detached.
 #pragma once
 
-#include "core/isph_stepper.hpp"
+#include "core/scene/scene.hpp"
+#include "core/state_view.hpp"
 
 namespace fipsph {
 
 // x [m] of the front of phase `phase` (-inf when it has no supported particle).
-double liquidFront(const IsphStepper& stepper, std::uint8_t phase);
+double liquidFront(const StateView& state, std::uint8_t phase);
 
 // The phase of the densest fluid among the particles.
 std::uint8_t densestPhase(const Particles& particles);

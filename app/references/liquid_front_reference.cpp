@@ -8,10 +8,10 @@
 
 namespace fipsph {
 
-LiquidFrontReference::LiquidFrontReference(const Scene& scene, const IsphStepper& stepper) {
+LiquidFrontReference::LiquidFrontReference(const Scene& scene, const StateView& state) {
   a_ = scene.reference.columnWidth;
   d_ = scene.d;
-  const Particles& P = stepper.particles();
+  const Particles& P = state.particles;
   phase_ = densestPhase(P);
   xWall_ = std::numeric_limits<double>::infinity();
   xFar_ = -std::numeric_limits<double>::infinity();
@@ -26,11 +26,11 @@ LiquidFrontReference::LiquidFrontReference(const Scene& scene, const IsphStepper
   xWall_ -= 0.5 * d_;
 }
 
-void LiquidFrontReference::sample(const IsphStepper& stepper, std::vector<double>& values) {
-  const double front = liquidFront(stepper, phase_);
+void LiquidFrontReference::sample(const StateView& state, std::vector<double>& values) {
+  const double front = liquidFront(state, phase_);
   frontFinal_ = front;
   // the front has reached the far wall when it is within a spacing of the last fluid column
-  if (impactTime_ < 0.0 && front >= xFar_ - d_) impactTime_ = stepper.time();
+  if (impactTime_ < 0.0 && front >= xFar_ - d_) impactTime_ = state.time;
   values.push_back(front);
   values.push_back(a_ > 0.0 ? (front + 0.5 * d_ - xWall_) / a_ : std::numeric_limits<double>::quiet_NaN());
 }

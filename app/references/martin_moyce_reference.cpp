@@ -17,7 +17,7 @@ const std::vector<std::pair<double, double>>& MartinMoyceReference::data() {
   return d;
 }
 
-MartinMoyceReference::MartinMoyceReference(const Scene& scene, const IsphStepper& stepper) {
+MartinMoyceReference::MartinMoyceReference(const Scene& scene, const StateView& state) {
   if (!(scene.reference.columnWidth > 0.0))
     throw std::invalid_argument("reference.column_width: must be > 0 m for martin_moyce");
   if (!scene.effects.gravity)
@@ -25,7 +25,7 @@ MartinMoyceReference::MartinMoyceReference(const Scene& scene, const IsphStepper
   a_ = scene.reference.columnWidth;
   g_ = std::hypot(scene.effects.gravity->g.x, scene.effects.gravity->g.y);
   d_ = scene.d;
-  const Particles& P = stepper.particles();
+  const Particles& P = state.particles;
   phase_ = densestPhase(P);
   xWall_ = std::numeric_limits<double>::infinity();
   for (Index i = 0; i < P.size(); ++i)
@@ -33,10 +33,10 @@ MartinMoyceReference::MartinMoyceReference(const Scene& scene, const IsphStepper
   xWall_ -= 0.5 * d_;
 }
 
-void MartinMoyceReference::sample(const IsphStepper& stepper, std::vector<double>& values) {
-  const double front = liquidFront(stepper, phase_);
+void MartinMoyceReference::sample(const StateView& state, std::vector<double>& values) {
+  const double front = liquidFront(state, phase_);
   const double Z = (front + 0.5 * d_ - xWall_) / a_;
-  const double T = stepper.time() * std::sqrt(2.0 * g_ / a_);
+  const double T = state.time * std::sqrt(2.0 * g_ / a_);
   T_.push_back(T);
   Z_.push_back(Z);
   values.push_back(T);

@@ -9,7 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/isph_stepper.hpp"
+#include "core/scene/scene.hpp"
+#include "core/state_view.hpp"
 
 namespace fipsph {
 
@@ -20,13 +21,13 @@ class Reference {
   // Column names this reference adds to diagnostics.csv.
   [[nodiscard]] virtual std::vector<std::string> columns() const = 0;
   // Samples the current state; appends one value per column to `values`.
-  virtual void sample(const IsphStepper& stepper, std::vector<double>& values) = 0;
+  virtual void sample(const StateView& state, std::vector<double>& values) = 0;
   // Error measures over the run so far, e.g. {"front_error_max", 0.08}.
   [[nodiscard]] virtual std::vector<std::pair<std::string, double>> errors() const = 0;
 };
 
 // The reference the scene names (scene.reference.type), built on the initial state.
 // Throws std::invalid_argument naming `reference.type` if the scene cannot support it.
-std::unique_ptr<Reference> makeReference(const Scene& scene, const IsphStepper& stepper);
+std::unique_ptr<Reference> makeReference(const Scene& scene, const StateView& state);
 
 }  // namespace fipsph

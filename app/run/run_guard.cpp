@@ -5,7 +5,7 @@
 
 namespace fipsph {
 
-std::string RunGuard::check(const IsphStepper& stepper, const StepReport& rep,
+std::string RunGuard::check(const StateView& state, const StepReport& rep,
                             const StepDiagnostics& diag) const {
   const auto broke = [&](const std::string& why) {
     return fmt::format("broke at t = {:.6g} s, step {}, because {}", rep.time, rep.step, why);
@@ -13,7 +13,7 @@ std::string RunGuard::check(const IsphStepper& stepper, const StepReport& rep,
   if (!rep.finite) return broke("a fluid position or velocity is not finite (NaN or infinity)");
   if (!rep.solve.converged)
     return broke(fmt::format("the PPE solve failed: {}", rep.solve.message.empty() ? "not converged" : rep.solve.message));
-  const Particles& P = stepper.particles();
+  const Particles& P = state.particles;
   const Point lo = scene_.domainMin, hi = scene_.domainMax;
   for (Index i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
@@ -21,9 +21,9 @@ std::string RunGuard::check(const IsphStepper& stepper, const StepReport& rep,
       return broke(fmt::format("particle {} left the domain [{}, {}] x [{}, {}] m at ({:.4g}, {:.4g}) m",
                                P.gid[i], lo.x, hi.x, lo.y, hi.y, P.x[i], P.y[i]));
   }
-  if (stepper.time() < scene_.time.end * (1.0 - 1e-12) && stepper.nextDt() < scene_.time.dtMin)
+  if (state.time < scene_.time.end * (1.0 - 1e-12) && state.nextDt < scene_.time.dtMin)
     return broke(fmt::format("the time step collapsed to {:.3e} s (time.dt_min = {:.3e} s); max |u| = {:.4g} m/s",
-                             stepper.nextDt(), scene_.time.dtMin, rep.maxSpeed));
+                             state.nextDt, scene_.time.dtMin, rep.maxSpeed));
   if (diag.volumeErrorMax > scene_.guard.maxVolumeError)
     return broke(fmt::format("the volume error max |n/n0 - 1| = {:.3g} exceeds guard.max_volume_error = {:.3g}",
                              diag.volumeErrorMax, scene_.guard.maxVolumeError));

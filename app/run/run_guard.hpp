@@ -13,7 +13,7 @@ class RunGuard {
  public:
   explicit RunGuard(const Scene& scene) : scene_(scene) {}
   // Empty if the step is healthy, else the reason the run must stop.
-  [[nodiscard]] std::string check(const IsphStepper& stepper, const StepReport& rep,
+  [[nodiscard]] std::string check(const StateView& state, const StepReport& rep,
                                   const StepDiagnostics& diag) const;
 
  private:
