@@ -3,7 +3,10 @@
 
 #include <random>
 
+#include "core/kernel.hpp"
+#include "core/neighbour_search.hpp"
 #include "core/particles.hpp"
+#include "core/support_list.hpp"
 
 namespace fipsph::testing {
 
@@ -23,5 +26,31 @@ inline Particles latticeBlock(int nx, int ny, double d, double jitter = 0.0,
     }
   return P;
 }
+
+// A lattice block with its support pairs (Wendland C2, h = 1.2 d): particles may be edited,
+// then rebuild() refreshes the pairs.
+struct LatticePairs {
+  int nx, ny;
+  double d;  // [m]
+  Kernel kernel;
+  Particles P;
+  NeighbourSearch search;
+  SupportList pairs;
+  LatticePairs(int nx_, int ny_, double d_, double jitter = 0.0, double rho = 1000.0)
+      : nx(nx_), ny(ny_), d(d_), kernel(KernelType::WendlandC2, 1.2 * d_),
+        P(latticeBlock(nx_, ny_, d_, jitter, rho)),
+        search(kernel.supportRadius(), kernel.supportRadius() * 1.2) {
+    rebuild();
+  }
+  void rebuild() {
+    search.rebuild(P);
+    pairs.build(P, search, kernel);
+  }
+  // at least 3 d from the block's edges: a full support
+  [[nodiscard]] bool interior(Index i) const {
+    const double m = 3.0 * d;
+    return P.x[i] > m && P.x[i] < nx * d - m && P.y[i] > m && P.y[i] < ny * d - m;
+  }
+};
 
 }  // namespace fipsph::testing

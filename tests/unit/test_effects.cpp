@@ -10,29 +10,14 @@
 #include "core/effects/gravity.hpp"
 #include "core/effects/viscosity.hpp"
 #include "core/lattice_calibration.hpp"
-#include "core/neighbour_search.hpp"
 #include "tests/support/lattice.hpp"
 
 using namespace fipsph;
 
 namespace {
-struct Block {
-  double d = 0.01;  // [m]
-  int nx = 20, ny = 20;
-  Kernel kernel{KernelType::WendlandC2, 1.2 * 0.01};
-  LatticeConstants lattice = calibrateOnLattice(kernel, LaplacianType::Morris, 0.01);
-  Particles P;
-  NeighbourSearch search{kernel.supportRadius(), kernel.supportRadius() * 1.2};
-  SupportList pairs;
-  explicit Block(double jitter, double rho = 1000.0) {
-    P = testing::latticeBlock(nx, ny, d, jitter, rho);
-    search.rebuild(P);
-    pairs.build(P, search, kernel);
-  }
-  [[nodiscard]] bool interior(Index i) const {
-    const double m = 3.0 * d;
-    return P.x[i] > m && P.x[i] < nx * d - m && P.y[i] > m && P.y[i] < ny * d - m;
-  }
+struct Block : testing::LatticePairs {
+  LatticeConstants lattice = calibrateOnLattice(kernel, LaplacianType::Morris, d);
+  explicit Block(double jitter, double rho = 1000.0) : LatticePairs(20, 20, 0.01, jitter, rho) {}
   [[nodiscard]] EffectContext context() const { return {P, &pairs, kernel, lattice}; }
 };
 }  // namespace

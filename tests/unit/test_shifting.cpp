@@ -6,36 +6,23 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/neighbour_search.hpp"
 #include "core/particle_shifting.hpp"
 #include "tests/support/lattice.hpp"
 
 using namespace fipsph;
 
 namespace {
-struct Block {
-  double d = 0.01;  // [m]
-  int nx = 16, ny = 16;
-  Kernel kernel{KernelType::WendlandC2, 1.2 * 0.01};
-  Particles P = testing::latticeBlock(16, 16, 0.01);
-  NeighbourSearch search{kernel.supportRadius(), kernel.supportRadius() * 1.2};
-  SupportList pairs;
+struct Block : testing::LatticePairs {
   std::vector<std::uint8_t> surface = std::vector<std::uint8_t>(P.size(), 0);
   ShiftingParams params{2.0, kernel.h(), d, 0.1, 0.1};
-  void build() {
-    search.rebuild(P);
-    pairs.build(P, search, kernel);
-  }
+  Block() : LatticePairs(16, 16, 0.01) {}
+  void build() { rebuild(); }
   // the particle nearest to the block's centre
   [[nodiscard]] Index centre() const {
     Index best = 0;
     for (Index i = 0; i < P.size(); ++i)
       if (std::hypot(P.x[i] - 0.08, P.y[i] - 0.08) < std::hypot(P.x[best] - 0.08, P.y[best] - 0.08)) best = i;
     return best;
-  }
-  [[nodiscard]] bool interior(Index i) const {
-    const double m = 3.0 * d;
-    return P.x[i] > m && P.x[i] < nx * d - m && P.y[i] > m && P.y[i] < ny * d - m;
   }
 };
 constexpr double kDt = 1e-3;  // [s]
