@@ -161,6 +161,100 @@ Setup buildSetup(const Scene& scene) {
   return s;
 }
 
+// Running statistics of a run, for the summary, the manifest and the ablation table.
+struct RunStatistics {
+  double volumeErrorMax = 0.0, energyDrift = 0.0, ppeIterations = 0.0, extraUnknowns = 0.0;
+  double energyGrowthMax = 0.0, volumeErrorMeanMax = 0.0;
+  std::int64_t scatteredMax = 0, mixedMax = 0, mixedFinal = 0;
+
+  void add(const StepDiagnostics& diag, const StepReport& rep, const ModelReport& model) {
+    volumeErrorMax = std::max(volumeErrorMax, diag.volumeErrorMax);
+    energyDrift = diag.energyDrift;
+    energyGrowthMax = std::max(energyGrowthMax, diag.energyDrift);
+    volumeErrorMeanMax = std::max(volumeErrorMeanMax, diag.volumeErrorMean);
+    ppeIterations += rep.solve.iterations;
+    extraUnknowns += static_cast<double>(model.extraUnknowns);
+    scatteredMax = std::max(scatteredMax, diag.scattered);
+    mixedMax = std::max(mixedMax, diag.mixed);
+    mixedFinal = diag.mixed;
+  }
+  [[nodiscard]] std::vector<std::pair<std::string, double>> list(const RunSummary& s, double loopSeconds) const {
+    const double steps = std::max<double>(1.0, static_cast<double>(s.steps));
+    return {{"diagnostics_energy_drift_final", energyDrift},
+            {"energy_growth_max", energyGrowthMax},
+            {"volume_error_max", volumeErrorMax},
+            {"volume_error_mean_max", volumeErrorMeanMax},
+            {"scattered_max", static_cast<double>(scatteredMax)},
+            {"mixed_final", static_cast<double>(mixedFinal)},
+            {"mixed_max", static_cast<double>(mixedMax)},
+            {"ppe_iterations_mean", ppeIterations / steps},
+            {"extra_unknowns_mean", extraUnknowns / steps},
+            {"seconds_per_step", loopSeconds / steps},
+            {"broke_at", s.completed ? std::numeric_limits<double>::quiet_NaN() : s.simulatedTime}};
+  }
+};
+
+// max |<rho_i> / (rho_i n_i) - 1| over fluid particles (FIP eqs. 3 and 5): zero with FIP, not
+// without; computed only when there are several fluids (rhoAvg: scratch, reused)
+double densityMismatch(const Scene& scene, const IsphStepper& stepper, std::vector<double>& rhoAvg) {
+  double mismatch = 0.0;
+  if (scene.fluids.size() < 2) return mismatch;
+  const Particles& P = stepper.particles();
+  rhoAvg.resize(static_cast<std::size_t>(P.size()));
+  stepper.model().smoothedDensity(stepper.context(), rhoAvg);
+  for (Index i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::Fluid)
+      mismatch = std::max(mismatch, std::abs(rhoAvg[i] / (P.rho[i] * stepper.numberDensity()[i]) - 1.0));
+  return mismatch;
+}
+
+// One line on stderr every output.progress_seconds of wall time: where the run is, how fast
+// it goes, and when it will end.
+class ProgressLine {
+ public:
+  explicit ProgressLine(const Scene& scene) : scene_(scene), last_(Clock::now()) {}
+  void maybePrint(const IsphStepper& stepper, const StepReport& rep) {
+    const auto now = Clock::now();
+    const double since = seconds(last_, now);
+    if (since < scene_.output.progressSeconds) return;
+    const double rate = (stepper.time() - lastTime_) / since;  // simulated s per wall s
+    const double stepsPerSecond = static_cast<double>(stepper.steps() - lastStep_) / since;
+    std::fprintf(stderr, "%s\n",
+                 fmt::format("t = {:.4f} / {:.4f} s  step {}  dt = {:.3e} s  {:.1f} steps/s  "
+                             "PPE {} it  ETA {}",
+                             stepper.time(), scene_.time.end, stepper.steps(), rep.dt,
+                             stepsPerSecond, rep.solve.iterations,
+                             formatDuration((scene_.time.end - stepper.time()) / rate))
+                     .c_str());
+    last_ = now;
+    lastTime_ = stepper.time();
+    lastStep_ = stepper.steps();
+  }
+
+ private:
+  const Scene& scene_;
+  Clock::time_point last_;
+  double lastTime_ = 0.0;
+  std::int64_t lastStep_ = 0;
+};
+
+// The run's summary as the manifest's `summary` block.
+void addToManifest(io::RunManifest& manifest, const RunSummary& summary) {
+  manifest.summary.push_back({"steps", summary.steps});
+  manifest.summary.push_back({"simulated_time", summary.simulatedTime});
+  manifest.summary.push_back({"wall_seconds", summary.wallSeconds});
+  manifest.summary.push_back({"particle_steps_per_second", summary.particleStepsPerSecond});
+  for (const auto& st : summary.stages) {
+    std::string key = st.stage;
+    for (char& c : key)
+      if (c == ' ') c = '_';
+    manifest.summary.push_back({"stage_seconds." + key, st.seconds});
+  }
+  manifest.summary.push_back({"reference", summary.referenceName});
+  for (const auto& [k, v] : summary.errors) manifest.summary.push_back({"error." + k, v});
+  for (const auto& [k, v] : summary.statistics) manifest.summary.push_back({"statistics." + k, v});
+}
+
 }  // namespace
 
 std::string checkSceneSetup(const Scene& scene) {
@@ -226,9 +320,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
   }
   double nextFrame = scene.output.every > 0.0 ? scene.output.every : scene.time.end;
   const double eps = 1e-12 * std::max(1.0, scene.time.end);
-  auto lastProgress = Clock::now();
-  double lastProgressTime = 0.0;
-  std::int64_t lastProgressStep = 0;
+  ProgressLine progress(scene);
 
   std::string breakReason;
   bool lastSolveConverged = true;
@@ -236,10 +328,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
   // (copy assignment reuses the buffers: no allocation after the first step)
   Particles lastGood = stepper.particles();
   double lastGoodTime = stepper.time();
-  // running statistics for the summary and the ablation table
-  double volumeErrorMax = 0.0, energyDrift = 0.0, ppeIterations = 0.0, extraUnknowns = 0.0;
-  double energyGrowthMax = 0.0, volumeErrorMeanMax = 0.0;
-  std::int64_t scatteredMax = 0, mixedMax = 0, mixedFinal = 0;
+  RunStatistics statistics;
   while (stepper.time() < scene.time.end - eps && stepper.steps() < scene.time.maxSteps) {
     const StepReport rep = stepper.step();
     StepDiagnostics diag;
@@ -248,19 +337,8 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
       diag = diagnostics.compute(stepper);
       refValues.clear();
       reference->sample(stepper, refValues);
-      // max |<rho_i> / (rho_i n_i) - 1| over fluid particles (FIP eqs. 3 and 5): zero with FIP,
-      // not without; computed only when there are several fluids
-      double mismatch = 0.0;
-      if (scene.fluids.size() > 1) {
-        const Particles& P = stepper.particles();
-        rhoAvg.resize(static_cast<std::size_t>(P.size()));
-        stepper.model().smoothedDensity(stepper.context(), rhoAvg);
-        for (Index i = 0; i < P.size(); ++i)
-          if (P.kind[i] == Kind::Fluid)
-            mismatch = std::max(mismatch, std::abs(rhoAvg[i] / (P.rho[i] * stepper.numberDensity()[i]) - 1.0));
-      }
       const ModelReport model = stepper.model().report();
-      const StepRecord record{rep, diag, model, mismatch, scene.d};
+      const StepRecord record{rep, diag, model, densityMismatch(scene, stepper, rhoAvg), scene.d};
       const auto write = [&](const ColumnValue& v) { std::visit([&](auto x) { csv.add(x); }, v); };
       for (const DiagnosticsColumn& c : diagnosticsColumns()) write(c.value(record));
       for (const PerFluidColumn& c : perFluidColumns())
@@ -269,15 +347,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
       for (double v : refValues) csv.add(v);
       csv.endRow();
     }
-    volumeErrorMax = std::max(volumeErrorMax, diag.volumeErrorMax);
-    energyDrift = diag.energyDrift;
-    energyGrowthMax = std::max(energyGrowthMax, diag.energyDrift);
-    volumeErrorMeanMax = std::max(volumeErrorMeanMax, diag.volumeErrorMean);
-    ppeIterations += rep.solve.iterations;
-    extraUnknowns += static_cast<double>(stepper.model().report().extraUnknowns);
-    scatteredMax = std::max(scatteredMax, diag.scattered);
-    mixedMax = std::max(mixedMax, diag.mixed);
-    mixedFinal = diag.mixed;
+    statistics.add(diag, rep, stepper.model().report());
     lastSolveConverged = rep.solve.converged;
     breakReason = guard.check(stepper, rep, diag);
     if (!breakReason.empty()) break;
@@ -291,24 +361,7 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
       frames.write(stepper);
       while (nextFrame <= stepper.time() + eps) nextFrame += scene.output.every > 0.0 ? scene.output.every : scene.time.end;
     }
-    if (options.progress && scene.output.progressSeconds > 0.0) {
-      const auto now = Clock::now();
-      const double since = seconds(lastProgress, now);
-      if (since >= scene.output.progressSeconds) {
-        const double rate = (stepper.time() - lastProgressTime) / since;  // simulated s per wall s
-        const double stepsPerSecond = static_cast<double>(stepper.steps() - lastProgressStep) / since;
-        std::fprintf(stderr, "%s\n",
-                     fmt::format("t = {:.4f} / {:.4f} s  step {}  dt = {:.3e} s  {:.1f} steps/s  "
-                                 "PPE {} it  ETA {}",
-                                 stepper.time(), scene.time.end, stepper.steps(), rep.dt,
-                                 stepsPerSecond, rep.solve.iterations,
-                                 formatDuration((scene.time.end - stepper.time()) / rate))
-                         .c_str());
-        lastProgress = now;
-        lastProgressTime = stepper.time();
-        lastProgressStep = stepper.steps();
-      }
-    }
+    if (options.progress && scene.output.progressSeconds > 0.0) progress.maybePrint(stepper, rep);
   }
   if (!breakReason.empty()) {
     // keep the failing state as the last frame: it shows where and how the run broke
@@ -331,33 +384,10 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
       loopSeconds > 0.0 ? static_cast<double>(summary.fluidParticles) * static_cast<double>(summary.steps) / loopSeconds : 0.0;
   summary.errors = reference->errors();
   summary.model = std::string(stepper.model().name());
-  const double steps = std::max<double>(1.0, static_cast<double>(summary.steps));
-  summary.statistics = {{"diagnostics_energy_drift_final", energyDrift},
-                        {"energy_growth_max", energyGrowthMax},
-                        {"volume_error_max", volumeErrorMax},
-                        {"volume_error_mean_max", volumeErrorMeanMax},
-                        {"scattered_max", static_cast<double>(scatteredMax)},
-                        {"mixed_final", static_cast<double>(mixedFinal)},
-                        {"mixed_max", static_cast<double>(mixedMax)},
-                        {"ppe_iterations_mean", ppeIterations / steps},
-                        {"extra_unknowns_mean", extraUnknowns / steps},
-                        {"seconds_per_step", loopSeconds / steps},
-                        {"broke_at", summary.completed ? std::numeric_limits<double>::quiet_NaN() : summary.simulatedTime}};
+  summary.statistics = statistics.list(summary, loopSeconds);
 
   manifest.finish(summary.completed ? io::RunStatus::Completed : io::RunStatus::Broke, breakReason);
-  manifest.summary.push_back({"steps", summary.steps});
-  manifest.summary.push_back({"simulated_time", summary.simulatedTime});
-  manifest.summary.push_back({"wall_seconds", summary.wallSeconds});
-  manifest.summary.push_back({"particle_steps_per_second", summary.particleStepsPerSecond});
-  for (const auto& st : summary.stages) {
-    std::string key = st.stage;
-    for (char& c : key)
-      if (c == ' ') c = '_';
-    manifest.summary.push_back({"stage_seconds." + key, st.seconds});
-  }
-  manifest.summary.push_back({"reference", summary.referenceName});
-  for (const auto& [k, v] : summary.errors) manifest.summary.push_back({"error." + k, v});
-  for (const auto& [k, v] : summary.statistics) manifest.summary.push_back({"statistics." + k, v});
+  addToManifest(manifest, summary);
   io::writeManifest(out.path("manifest.yaml"), manifest);
   out.publish();
   return summary;
