@@ -1,7 +1,9 @@
 // The conservative body force of a scene, f(x) = g - Omega^2 (x - c) [m/s^2], as one small
 // value type. The wall-pressure treatment needs it (a dummy particle's pressure differs from its
-// neighbour's by the hydrostatic rho f . dx), and so does the time-step cap; the predictor gets
-// the same forces from the gravity and central-force effects.
+// neighbour's by the hydrostatic rho f . dx), and so do the PPE's hydrostatic terms. It is not
+// declared separately: the gravity and central-force effects add their parts to it
+// (Effect::addConservativeForce, bodyForceOf in core/effects/effect_registry.hpp), the same
+// objects whose accumulate() the predictor calls.
 #pragma once
 
 #include <cmath>

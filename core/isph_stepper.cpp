@@ -19,7 +19,6 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
     : scene_(scene),
       kernel_(scene.scheme.kernel, scene.scheme.hOverD * scene.d),
       lattice_(calibrateOnLattice(kernel_, scene.scheme.laplacian, scene.d)),
-      force_(bodyForceOf(scene)),
       P_(std::move(particles)),
       model_(std::move(model)),
       solver_(std::move(solver)),
@@ -30,6 +29,7 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
     radius = maxFluidDistance(P_, scene.effects.centralForce->center.x,
                               scene.effects.centralForce->center.y);
   effects_ = buildEffects(scene, kernel_, radius);
+  force_ = bodyForceOf(effects_);
   for (const auto& e : effects_) effectsNeedPairs_ = effectsNeedPairs_ || e->needsPairs();
 
   dtCap_ = scene.time.dtMax;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "core/scene/scene_parser.hpp"
 #include "strategies/fip_model.hpp"
 #include "strategies/plain_multiphase_model.hpp"
 #include "strategies/single_phase_model.hpp"
@@ -50,8 +51,18 @@ std::unique_ptr<InterfaceModel> makeInterfaceModel(const Scene& scene) {
     model->checkScene(scene);
     return model;
   }
-  throw std::invalid_argument(fmt::format("interface.model = '{}': unknown treatment; allowed: {}",
-                                          name, fmt::join(interfaceModelNames(), ", ")));
+  const std::string near = closestName(name, interfaceModelNames());
+  const std::string& where = scene.interface.modelWhere;
+  throw std::invalid_argument(fmt::format("{}interface.model = '{}': unknown treatment; allowed: {}{}",
+                                          where.empty() ? "" : where + ": ", name,
+                                          fmt::join(interfaceModelNames(), ", "),
+                                          near.empty() ? "" : " (did you mean '" + near + "'?)"));
+}
+
+std::string interfaceModelsMarkdown() {
+  std::string md = "| model | what it is |\n|---|---|\n";
+  for (const TreatmentEntry& t : treatments()) md += fmt::format("| `{}` | {} |\n", t.name, t.summary);
+  return md;
 }
 
 std::string modelOptionsMarkdown() {

@@ -28,6 +28,10 @@ std::unique_ptr<InterfaceModel> makeInterfaceModel(const Scene& scene);
 
 const std::vector<std::string>& interfaceModelNames();
 
+// The model table of docs/scene-reference.md (name and summary), generated from treatments()
+// (between the page's "generated: interface models" markers; test_model_options.cpp checks it).
+std::string interfaceModelsMarkdown();
+
 // The model-option table of docs/scene-reference.md, generated from the declarations (between
 // the page's "generated: model options" markers; tests/unit/test_model_options.cpp checks it).
 std::string modelOptionsMarkdown();

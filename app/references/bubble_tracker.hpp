@@ -20,7 +20,6 @@ class BubbleTracker final : public Reference {
   static constexpr int kMinClusterParticles = 5;
 
   BubbleTracker(const Scene& scene, const StateView& state);
-  [[nodiscard]] std::string_view name() const override { return "bubbles"; }
   [[nodiscard]] std::vector<std::string> columns() const override;
   void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;

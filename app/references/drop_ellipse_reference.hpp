@@ -49,7 +49,6 @@ class DropEllipseSolution {
 class DropEllipseReference final : public Reference {
  public:
   DropEllipseReference(const Scene& scene, const StateView& state);
-  [[nodiscard]] std::string_view name() const override { return "drop_ellipse"; }
   [[nodiscard]] std::vector<std::string> columns() const override;
   void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;

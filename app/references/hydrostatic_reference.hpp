@@ -18,7 +18,6 @@ namespace fipsph {
 class HydrostaticReference final : public Reference {
  public:
   HydrostaticReference(const Scene& scene, const StateView& state);
-  [[nodiscard]] std::string_view name() const override { return "hydrostatic"; }
   [[nodiscard]] std::vector<std::string> columns() const override;
   void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;

@@ -12,7 +12,6 @@ namespace fipsph {
 class LiquidFrontReference final : public Reference {
  public:
   LiquidFrontReference(const Scene& scene, const StateView& state);
-  [[nodiscard]] std::string_view name() const override { return "liquid_front"; }
   [[nodiscard]] std::vector<std::string> columns() const override { return {"front_x", "front_Z"}; }
   void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;

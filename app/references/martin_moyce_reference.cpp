@@ -19,7 +19,9 @@ const std::vector<std::pair<double, double>>& MartinMoyceReference::data() {
 
 MartinMoyceReference::MartinMoyceReference(const Scene& scene, const StateView& state) {
   if (!(scene.reference.columnWidth > 0.0))
-    throw std::invalid_argument("reference.column_width: must be > 0 m for martin_moyce");
+    throw std::invalid_argument(
+        "reference.column_width: is missing (required for reference.type martin_moyce: the initial "
+        "column width a > 0 [m])");
   if (!scene.effects.gravity)
     throw std::invalid_argument("reference.type = martin_moyce: needs effects.gravity");
   a_ = scene.reference.columnWidth;

@@ -12,7 +12,6 @@ namespace fipsph {
 class MartinMoyceReference final : public Reference {
  public:
   MartinMoyceReference(const Scene& scene, const StateView& state);
-  [[nodiscard]] std::string_view name() const override { return "martin_moyce"; }
   [[nodiscard]] std::vector<std::string> columns() const override { return {"front_T", "front_Z"}; }
   void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;

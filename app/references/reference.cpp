@@ -1,6 +1,7 @@
 #include "app/references/reference.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <stdexcept>
 
 #include "app/references/bubble_tracker.hpp"
@@ -8,6 +9,7 @@
 #include "app/references/hydrostatic_reference.hpp"
 #include "app/references/liquid_front_reference.hpp"
 #include "app/references/martin_moyce_reference.hpp"
+#include "core/scene/scene_parser.hpp"
 
 namespace fipsph {
 
@@ -15,24 +17,52 @@ namespace {
 // Reports no error: for scenes without an exact or published reference.
 class NoReference final : public Reference {
  public:
-  [[nodiscard]] std::string_view name() const override { return "none"; }
   [[nodiscard]] std::vector<std::string> columns() const override { return {}; }
   void sample(const StateView&, std::vector<double>&) override {}
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override { return {}; }
 };
+
+template <class R>
+std::unique_ptr<Reference> make(const Scene& scene, const StateView& state) {
+  return std::make_unique<R>(scene, state);
+}
+std::unique_ptr<Reference> makeNone(const Scene&, const StateView&) { return std::make_unique<NoReference>(); }
+
 }  // namespace
+
+const std::vector<ReferenceEntry>& references() {
+  static const std::vector<ReferenceEntry> table = {
+      {"none", "no reference: the run reports no error", makeNone},
+      {"hydrostatic", "pressure against p = rho g depth and the interface's flatness (docs/cases.md 3.1)",
+       make<HydrostaticReference>},
+      {"martin_moyce", "the front of the densest fluid against Martin & Moyce's data; needs column_width (docs/cases.md 3.5)",
+       make<MartinMoyceReference>},
+      {"drop_ellipse", "the oscillating drop's semi-axes against the exact ODE (docs/cases.md 3.2)",
+       make<DropEllipseReference>},
+      {"liquid_front", "the dam-break front of the densest fluid, with no data to compare with (docs/cases.md 3.4)",
+       make<LiquidFrontReference>},
+      {"bubbles", "light-phase clusters: centroids, rise and merging (docs/cases.md 3.3)", make<BubbleTracker>},
+  };
+  return table;
+}
 
 std::unique_ptr<Reference> makeReference(const Scene& scene, const StateView& state) {
   const std::string& t = scene.reference.type;
-  if (t == "none") return std::make_unique<NoReference>();
-  if (t == "hydrostatic") return std::make_unique<HydrostaticReference>(scene, state);
-  if (t == "martin_moyce") return std::make_unique<MartinMoyceReference>(scene, state);
-  if (t == "drop_ellipse") return std::make_unique<DropEllipseReference>(scene, state);
-  if (t == "liquid_front") return std::make_unique<LiquidFrontReference>(scene, state);
-  if (t == "bubbles") return std::make_unique<BubbleTracker>(scene, state);
-  throw std::invalid_argument(fmt::format(
-      "reference.type = '{}': allowed: none, hydrostatic, martin_moyce, drop_ellipse, "
-      "liquid_front, bubbles", t));
+  for (const ReferenceEntry& r : references())
+    if (r.name == t) return r.make(scene, state);
+  std::vector<std::string> names;
+  for (const ReferenceEntry& r : references()) names.push_back(r.name);
+  const std::string near = closestName(t, names);
+  const std::string& where = scene.reference.typeWhere;
+  throw std::invalid_argument(fmt::format("{}reference.type = '{}': must be one of {}{}",
+                                          where.empty() ? "" : where + ": ", t, fmt::join(names, ", "),
+                                          near.empty() ? "" : " (did you mean '" + near + "'?)"));
+}
+
+std::string referencesMarkdown() {
+  std::string md = "| type | what it measures |\n|---|---|\n";
+  for (const ReferenceEntry& r : references()) md += fmt::format("| `{}` | {} |\n", r.name, r.summary);
+  return md;
 }
 
 }  // namespace fipsph

@@ -5,7 +5,6 @@
 
 #include <memory>
 #include <string>
-#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -17,7 +16,6 @@ namespace fipsph {
 class Reference {
  public:
   virtual ~Reference() = default;
-  [[nodiscard]] virtual std::string_view name() const = 0;
   // Column names this reference adds to diagnostics.csv.
   [[nodiscard]] virtual std::vector<std::string> columns() const = 0;
   // Samples the current state; appends one value per column to `values`.
@@ -26,8 +24,25 @@ class Reference {
   [[nodiscard]] virtual std::vector<std::pair<std::string, double>> errors() const = 0;
 };
 
+// References by name: one table (reference.cpp) with each reference's name, a one-line summary
+// and its constructor; the scene's `reference.type` picks one. Adding a reference means one
+// class and one line in the table.
+struct ReferenceEntry {
+  std::string name;
+  std::string summary;  // one line, for the docs
+  std::unique_ptr<Reference> (*make)(const Scene& scene, const StateView& state);
+};
+
+// Every reference, in the order the docs list them.
+const std::vector<ReferenceEntry>& references();
+
 // The reference the scene names (scene.reference.type), built on the initial state.
-// Throws std::invalid_argument naming `reference.type` if the scene cannot support it.
+// Throws std::invalid_argument naming `reference.type`, where the scene wrote it and the
+// registered names for an unknown name, or why the scene cannot support the reference.
 std::unique_ptr<Reference> makeReference(const Scene& scene, const StateView& state);
+
+// The reference table of docs/scene-reference.md, generated from references() (between the
+// page's "generated: references" markers; tests/unit/test_reference_registry.cpp checks it).
+std::string referencesMarkdown();
 
 }  // namespace fipsph

@@ -255,6 +255,107 @@ void addToManifest(io::RunManifest& manifest, const RunSummary& summary) {
   for (const auto& [k, v] : summary.statistics) manifest.summary.push_back({"statistics." + k, v});
 }
 
+// diagnostics.csv: the columns of app/diagnostics_columns.hpp, the per-fluid ones (several
+// fluids only), the probe's and the reference's; one row per step.
+class DiagnosticsTable {
+ public:
+  DiagnosticsTable(const io::OutputDirectory& out, const Scene& scene, const Reference& reference)
+      : scene_(scene),
+        phaseColumns_(scene.fluids.size() > 1
+                          ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
+                          : 0),
+        csv_(out.path("diagnostics.csv"), columns(scene, reference, phaseColumns_)) {
+    if (scene.reference.hasProbe) probe_.emplace(scene.reference.probe.x, scene.reference.probe.y);
+  }
+
+  void writeRow(const IsphStepper& stepper, Reference& reference, const StepReport& rep, const StepDiagnostics& diag) {
+    refValues_.clear();
+    reference.sample(stepper, refValues_);
+    const ModelReport model = stepper.model().report();
+    const StepRecord record{rep, diag, model, densityMismatch(scene_, stepper, rhoAvg_), scene_.d};
+    const auto write = [&](const ColumnValue& v) { std::visit([&](auto x) { csv_.add(x); }, v); };
+    for (const DiagnosticsColumn& c : diagnosticsColumns()) write(c.value(record));
+    for (const PerFluidColumn& c : perFluidColumns())
+      for (int f = 0; f < phaseColumns_; ++f) write(c.value(record, f));
+    if (probe_) csv_.add(probe_->sample(stepper));
+    for (double v : refValues_) csv_.add(v);
+    csv_.endRow();
+  }
+  void close() { csv_.close(); }
+
+ private:
+  static std::vector<std::string> columns(const Scene& scene, const Reference& reference, int phaseColumns) {
+    std::vector<std::string> names;
+    for (const DiagnosticsColumn& c : diagnosticsColumns()) names.emplace_back(c.name);
+    for (const PerFluidColumn& c : perFluidColumns())
+      for (int f = 0; f < phaseColumns; ++f) names.push_back(std::string(c.prefix) + scene.fluids[f].name);
+    if (scene.reference.hasProbe) names.push_back("probe_pressure");
+    for (const auto& c : reference.columns()) names.push_back(c);
+    return names;
+  }
+
+  const Scene& scene_;
+  int phaseColumns_;
+  io::CsvWriter csv_;
+  std::optional<PressureProbe> probe_;
+  std::vector<double> refValues_, rhoAvg_;  // scratch, reused every row
+};
+
+// When frames are written: every output.every of simulated time (0: the first and last only),
+// and always at the end.
+class FrameSchedule {
+ public:
+  explicit FrameSchedule(const Scene& scene)
+      : every_(scene.output.every > 0.0 ? scene.output.every : scene.time.end),
+        end_(scene.time.end),
+        eps_(1e-12 * std::max(1.0, scene.time.end)),
+        next_(every_) {}
+  [[nodiscard]] double tolerance() const { return eps_; }
+  // Is a frame due at time t? If so, the schedule moves past t.
+  bool due(double t) {
+    if (!(t >= next_ - eps_ || t >= end_ - eps_)) return false;
+    while (next_ <= t + eps_) next_ += every_;
+    return true;
+  }
+
+ private:
+  double every_, end_, eps_, next_;  // [s]
+};
+
+// The state after the last step that passed the guard, written if the next one breaks (copy
+// assignment reuses the buffers: no allocation after the first step).
+struct LastGoodState {
+  Particles particles;
+  double time = 0.0;
+  void keep(const IsphStepper& s) {
+    particles = s.particles();
+    time = s.time();
+  }
+};
+
+// The summary of a finished (or broken) run: counts, times per stage, errors, statistics.
+RunSummary summarise(const IsphStepper& stepper, const Reference& reference, const RunStatistics& statistics,
+                     const std::string& breakReason, Clock::time_point wallStart) {
+  RunSummary summary;
+  const Particles& P = stepper.particles();
+  summary.particles = P.size();
+  for (Index i = 0; i < P.size(); ++i) summary.fluidParticles += P.kind[i] == Kind::Fluid;
+  summary.completed = breakReason.empty();
+  summary.breakReason = breakReason;
+  summary.steps = stepper.steps();
+  summary.simulatedTime = stepper.time();
+  summary.wallSeconds = seconds(wallStart, Clock::now());
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+    summary.stages.push_back({std::string(kStageNames[s]), stepper.timer().seconds(static_cast<Stage>(s))});
+  const double loopSeconds = stepper.timer().total();
+  summary.particleStepsPerSecond =
+      loopSeconds > 0.0 ? static_cast<double>(summary.fluidParticles) * static_cast<double>(summary.steps) / loopSeconds : 0.0;
+  summary.errors = reference.errors();
+  summary.model = std::string(stepper.model().name());
+  summary.statistics = statistics.list(summary, loopSeconds);
+  return summary;
+}
+
 }  // namespace
 
 std::string checkSceneSetup(const Scene& scene) {
@@ -285,67 +386,27 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
   manifest.buildType = FIPSPH_BUILD_TYPE;
 #endif
   io::writeManifest(out.path("manifest.yaml"), manifest);
-
-  // the columns: app/diagnostics_columns.hpp, then the probe's and the reference's
-  std::vector<std::string> columns;
-  for (const DiagnosticsColumn& c : diagnosticsColumns()) columns.emplace_back(c.name);
-  // per-fluid columns, when there are several fluids
-  const int phaseColumns = scene.fluids.size() > 1
-                               ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
-                               : 0;
-  for (const PerFluidColumn& c : perFluidColumns())
-    for (int f = 0; f < phaseColumns; ++f) columns.push_back(std::string(c.prefix) + scene.fluids[f].name);
-  std::optional<PressureProbe> probe;
-  if (scene.reference.hasProbe) {
-    probe.emplace(scene.reference.probe.x, scene.reference.probe.y);
-    columns.push_back("probe_pressure");
-  }
-  for (const auto& c : reference->columns()) columns.push_back(c);
-  io::CsvWriter csv(out.path("diagnostics.csv"), columns);
+  DiagnosticsTable table(out, scene, *reference);
   FrameWriter frames(out, scene.name);
-  std::vector<double> refValues, rhoAvg;
-
-  RunSummary summary;
-  summary.outDir = out.finalPath().string();
-  summary.referenceName = std::string(reference->name());
-  {
-    const Particles& P = stepper.particles();
-    summary.particles = P.size();
-    for (Index i = 0; i < P.size(); ++i) summary.fluidParticles += P.kind[i] == Kind::Fluid;
-  }
-
   {
     auto t = stepper.timer().scope(Stage::Output);
     frames.write(stepper);
   }
-  double nextFrame = scene.output.every > 0.0 ? scene.output.every : scene.time.end;
-  const double eps = 1e-12 * std::max(1.0, scene.time.end);
+  FrameSchedule schedule(scene);
   ProgressLine progress(scene);
 
   std::string breakReason;
   bool lastSolveConverged = true;
-  // the state after the last step that passed the guard, written if the next one breaks
-  // (copy assignment reuses the buffers: no allocation after the first step)
-  Particles lastGood = stepper.particles();
-  double lastGoodTime = stepper.time();
+  LastGoodState lastGood;
+  lastGood.keep(stepper);
   RunStatistics statistics;
-  while (stepper.time() < scene.time.end - eps && stepper.steps() < scene.time.maxSteps) {
+  while (stepper.time() < scene.time.end - schedule.tolerance() && stepper.steps() < scene.time.maxSteps) {
     const StepReport rep = stepper.step();
     StepDiagnostics diag;
     {
       auto t = stepper.timer().scope(Stage::Diagnostics);
       diag = diagnostics.compute(stepper);
-      refValues.clear();
-      reference->sample(stepper, refValues);
-      const ModelReport model = stepper.model().report();
-      const StepRecord record{rep, diag, model, densityMismatch(scene, stepper, rhoAvg), scene.d};
-      const auto write = [&](const ColumnValue& v) { std::visit([&](auto x) { csv.add(x); }, v); };
-      for (const DiagnosticsColumn& c : diagnosticsColumns()) write(c.value(record));
-      for (const PerFluidColumn& c : perFluidColumns())
-        for (int f = 0; f < phaseColumns; ++f) write(c.value(record, f));
-      if (probe) csv.add(probe->sample(stepper));
-      for (double v : refValues) csv.add(v);
-      csv.endRow();
+      table.writeRow(stepper, *reference, rep, diag);
     }
     statistics.add(diag, rep, stepper.model().report());
     lastSolveConverged = rep.solve.converged;
@@ -353,13 +414,11 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
     if (!breakReason.empty()) break;
     {
       auto t = stepper.timer().scope(Stage::Diagnostics);
-      lastGood = stepper.particles();
-      lastGoodTime = stepper.time();
+      lastGood.keep(stepper);
     }
-    if (stepper.time() >= nextFrame - eps || stepper.time() >= scene.time.end - eps) {
+    if (schedule.due(stepper.time())) {
       auto t = stepper.timer().scope(Stage::Output);
       frames.write(stepper);
-      while (nextFrame <= stepper.time() + eps) nextFrame += scene.output.every > 0.0 ? scene.output.every : scene.time.end;
     }
     if (options.progress && scene.output.progressSeconds > 0.0) progress.maybePrint(stepper, rep);
   }
@@ -367,25 +426,14 @@ RunSummary runScene(const Scene& scene, const RunOptions& options) {
     // keep the failing state as the last frame: it shows where and how the run broke
     auto t = stepper.timer().scope(Stage::Output);
     frames.write(stepper);
-    writeState(out.path("last_good.vtu"), lastGood, lastGoodTime);
+    writeState(out.path("last_good.vtu"), lastGood.particles, lastGood.time);
     writeFailingState(out, stepper, !lastSolveConverged);
   }
-  csv.close();
+  table.close();
 
-  summary.completed = breakReason.empty();
-  summary.breakReason = breakReason;
-  summary.steps = stepper.steps();
-  summary.simulatedTime = stepper.time();
-  summary.wallSeconds = seconds(wallStart, Clock::now());
-  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
-    summary.stages.push_back({std::string(kStageNames[s]), stepper.timer().seconds(static_cast<Stage>(s))});
-  const double loopSeconds = stepper.timer().total();
-  summary.particleStepsPerSecond =
-      loopSeconds > 0.0 ? static_cast<double>(summary.fluidParticles) * static_cast<double>(summary.steps) / loopSeconds : 0.0;
-  summary.errors = reference->errors();
-  summary.model = std::string(stepper.model().name());
-  summary.statistics = statistics.list(summary, loopSeconds);
-
+  RunSummary summary = summarise(stepper, *reference, statistics, breakReason, wallStart);
+  summary.outDir = out.finalPath().string();
+  summary.referenceName = scene.reference.type;
   manifest.finish(summary.completed ? io::RunStatus::Completed : io::RunStatus::Broke, breakReason);
   addToManifest(manifest, summary);
   io::writeManifest(out.path("manifest.yaml"), manifest);

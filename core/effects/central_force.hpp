@@ -13,6 +13,12 @@ class CentralForce final : public Effect {
   [[nodiscard]] std::string_view name() const override { return "central_force"; }
   void accumulate(const EffectContext& ctx, std::span<double> ax,
                   std::span<double> ay) const override;
+  // A scene has at most one central force, so its centre is the body force's.
+  void addConservativeForce(BodyForce& f) const override {
+    f.omega2 += omega2_;
+    f.cx = cx_;
+    f.cy = cy_;
+  }
   // As for gravity with g -> Omega^2 R (docs/method.md section 1, step 7).
   [[nodiscard]] double timeStepLimit(double d, double courant) const override;
 

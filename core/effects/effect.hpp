@@ -8,6 +8,7 @@
 #include <span>
 #include <string_view>
 
+#include "core/body_force.hpp"
 #include "core/kernel.hpp"
 #include "core/lattice_calibration.hpp"
 #include "core/particles.hpp"
@@ -31,6 +32,10 @@ class Effect {
   // Adds this effect's acceleration [m/s^2] to (ax, ay) for every fluid particle.
   virtual void accumulate(const EffectContext& ctx, std::span<double> ax,
                           std::span<double> ay) const = 0;
+  // Adds this effect's conservative part to the scene's body force f(x) (gravity, the central
+  // force): the wall-pressure extrapolation and the hydrostatic PPE terms use f, the predictor
+  // uses accumulate(); both come from the same effect object. Default: not a body force.
+  virtual void addConservativeForce(BodyForce& f) const { (void)f; }
   // The largest stable step this effect allows [s] (docs/method.md section 1, step 7).
   [[nodiscard]] virtual double timeStepLimit(double d, double courant) const {
     (void)d;

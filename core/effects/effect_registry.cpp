@@ -28,17 +28,9 @@ std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kern
   return effects;
 }
 
-BodyForce bodyForceOf(const Scene& scene) {
+BodyForce bodyForceOf(const std::vector<std::unique_ptr<Effect>>& effects) {
   BodyForce f;
-  if (scene.effects.gravity) {
-    f.gx = scene.effects.gravity->g.x;
-    f.gy = scene.effects.gravity->g.y;
-  }
-  if (scene.effects.centralForce) {
-    f.omega2 = scene.effects.centralForce->omega * scene.effects.centralForce->omega;
-    f.cx = scene.effects.centralForce->center.x;
-    f.cy = scene.effects.centralForce->center.y;
-  }
+  for (const auto& e : effects) e->addConservativeForce(f);
   return f;
 }
 

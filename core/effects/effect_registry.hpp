@@ -15,7 +15,7 @@ namespace fipsph {
 std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kernel& kernel,
                                                   double fluidRadius);
 
-// The conservative body force the scene names (zero if none).
-BodyForce bodyForceOf(const Scene& scene);
+// The conservative body force f(x) of a list of effects (zero if none is a body force).
+BodyForce bodyForceOf(const std::vector<std::unique_ptr<Effect>>& effects);
 
 }  // namespace fipsph

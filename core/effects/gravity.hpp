@@ -11,6 +11,10 @@ class Gravity final : public Effect {
   [[nodiscard]] std::string_view name() const override { return "gravity"; }
   void accumulate(const EffectContext& ctx, std::span<double> ax,
                   std::span<double> ay) const override;
+  void addConservativeForce(BodyForce& f) const override {
+    f.gx += gx_;
+    f.gy += gy_;
+  }
   // A particle starting from rest must not fall more than alpha_dt d in one step:
   // dt <= sqrt(2 alpha_dt d / |g|).
   [[nodiscard]] double timeStepLimit(double d, double courant) const override;

@@ -1,6 +1,8 @@
 // Region grammar of the scene file (see region_parser.hpp).
 #include "core/scene/region_parser.hpp"
 
+#include "core/scene/scene_fields.hpp"
+
 #include <fmt/format.h>
 
 namespace fipsph::scene_detail {
@@ -132,6 +134,26 @@ bool parseRegion(IssueLog& log, const YAML::Node& node, const std::string& path,
   }
   if (ok) out = std::move(r);
   return ok;
+}
+
+std::string regionYaml(const Region& r) {
+  auto point = [](Point p) { return yamlPoint(p.x, p.y); };
+  switch (r.shape) {
+    case Region::Shape::Rectangle:
+      return fmt::format("{{rectangle: {{min: {}, max: {}}}}}", point(r.min), point(r.max));
+    case Region::Shape::Circle:
+      return fmt::format("{{circle: {{center: {}, radius: {}}}}}", point(r.center), yamlReal(r.radius));
+    case Region::Shape::Union:
+    case Region::Shape::Difference: {
+      std::string parts;
+      for (const Region& p : r.parts) parts += (parts.empty() ? "" : ", ") + regionYaml(p);
+      return fmt::format("{{{}: [{}]}}", r.shape == Region::Shape::Union ? "union" : "difference", parts);
+    }
+    case Region::Shape::Expression:
+      return fmt::format("{{expression: {}, bounds: {{min: {}, max: {}}}}}", yamlQuote(r.expression.text()),
+                         point(r.min), point(r.max));
+  }
+  return "{}";
 }
 
 }  // namespace fipsph::scene_detail

@@ -1,4 +1,4 @@
-// Reading a region (rectangle | circle | union | difference | expression) from the scene
+// Reading (and writing) a region (rectangle | circle | union | difference | expression) from the scene
 // file; the grammar is in docs/scene-reference.md. Internal to core/scene.
 #pragma once
 
@@ -17,5 +17,8 @@ namespace fipsph::scene_detail {
 bool parseRegion(IssueLog& log, const YAML::Node& node, const std::string& path,
                  const YAML::Mark& where, Region& out, ExpressionMarks& expressions,
                  int depth = 0);
+
+// The region as the scene file writes it, in flow style (reads back to the same region).
+std::string regionYaml(const Region& r);
 
 }  // namespace fipsph::scene_detail

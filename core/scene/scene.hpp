@@ -2,8 +2,9 @@
 //
 // The parser (scene_parser.hpp) fills this struct and rejects anything it cannot make sense
 // of; everything downstream (particle generation, effects, the interface model, the solver)
-// reads only this struct. Defaults here are the project's documented defaults
-// (docs/scene-reference.md lists every field).
+// reads only this struct. Defaults here are the project's documented defaults; each field's
+// key, unit, allowed range and doc are declared once in scene_schema.cpp (docs/scene-reference.md
+// is generated from them).
 #pragma once
 
 #include <cstdint>
@@ -131,8 +132,9 @@ struct SchemeSpec {
 };
 
 struct InterfaceSpec {
-  std::string model = "single_phase";  // single_phase | plain_multiphase | fip
+  std::string model = "single_phase";  // a registered treatment (strategies/registry.cpp)
   ParamList options;                   // model-specific, validated by the model
+  std::string modelWhere;              // where `model` was written ("file:line:col", "--set ..."), for messages
 };
 
 struct TimeSpec {
@@ -166,10 +168,8 @@ struct OutputSpec {
 
 // What the run compares itself with (every run reports an error against a reference).
 struct ReferenceSpec {
-  // "none", "hydrostatic" (p = rho g depth, docs/cases.md 3.1), "martin_moyce" (front position,
-  // docs/cases.md 3.5), "drop_ellipse" (docs/cases.md 3.2), "liquid_front" (dam-break front of the
-  // densest fluid, no data), "bubbles" (bubble centroids and merging, docs/cases.md 3.3).
-  std::string type = "none";
+  std::string type = "none";  // a registered reference (app/references/reference.cpp)
+  std::string typeWhere;      // where `type` was written ("file:line:col", "--set ..."), for messages
   double columnWidth = 0.0;   // martin_moyce: a [m]
   Point probe;                // optional pressure probe [m]
   bool hasProbe = false;

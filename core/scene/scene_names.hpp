@@ -1,5 +1,5 @@
-// The scene file's names for each enumerated choice, shared by the parser and toYaml so that
-// the two cannot drift apart. Internal to core/scene.
+// The scene file's names for each enumerated choice, used by the field declarations
+// (scene_schema.cpp) to read, write and document it. Internal to core/scene.
 #pragma once
 
 #include <string>
@@ -34,9 +34,7 @@ inline const NameTable<StabilisationType>& stabilisationNames() {
   static const NameTable<StabilisationType> t = {{"none", StabilisationType::None},
                                                  {"ds", StabilisationType::DS},
                                                  {"ads", StabilisationType::ADS},
-                                                 {"ds_positions", StabilisationType::DsPositions},
-                                                 // the first name, still read (a note says so)
-                                                 {"shift", StabilisationType::DsPositions}};
+                                                 {"ds_positions", StabilisationType::DsPositions}};
   return t;
 }
 inline const NameTable<WallPressureType>& wallPressureNames() {
@@ -88,17 +86,6 @@ inline const NameTable<std::string>& onFailureNames() {
   static const NameTable<std::string> t = {{"error", "error"}, {"fallback", "fallback"}};
   return t;
 }
-inline const NameTable<std::string>& referenceNames() {
-  static const NameTable<std::string> t = {
-      {"none", "none"},
-      {"hydrostatic", "hydrostatic"},
-      {"martin_moyce", "martin_moyce"},
-      {"drop_ellipse", "drop_ellipse"},
-      {"liquid_front", "liquid_front"},
-      {"bubbles", "bubbles"}};
-  return t;
-}
-
 template <class E>
 std::string nameOf(const NameTable<E>& table, const E& value) {
   for (const auto& [name, v] : table)

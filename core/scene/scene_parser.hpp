@@ -8,6 +8,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/scene/scene.hpp"
@@ -48,5 +49,15 @@ Scene loadSceneFromText(const std::string& text, const std::string& sourceName,
 // The scene as resolved: every field with its default filled in, as YAML that
 // loadSceneFromText parses back to an equal Scene (sourceFile aside).
 std::string toYaml(const Scene& scene);
+
+// The closest of `candidates` to `word` within a small edit distance, or "" (for "did you mean"
+// in messages about names checked after parsing, such as interface.model and reference.type).
+std::string closestName(const std::string& word, const std::vector<std::string>& candidates);
+
+// The field tables of docs/scene-reference.md, generated from the field declarations
+// (core/scene/scene_schema.cpp): {section, markdown table}, in the page's order. The page
+// carries each between "<!-- generated: scene fields: SECTION -->" and
+// "<!-- end generated: scene fields -->"; tests/unit/scene/test_scene_fields.cpp checks them.
+std::vector<std::pair<std::string, std::string>> sceneFieldTables();
 
 }  // namespace fipsph

@@ -5,8 +5,10 @@
 // effects.viscosity.phases rule (within: no sum over other-phase neighbours).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <memory>
 
 #include "core/effects/central_force.hpp"
+#include "core/effects/effect_registry.hpp"
 #include "core/effects/gravity.hpp"
 #include "core/effects/viscosity.hpp"
 #include "core/lattice_calibration.hpp"
@@ -45,6 +47,21 @@ TEST_CASE("central force pulls each particle to the centre with Omega^2 times it
     CHECK(ax[i] == Approx(-omega * omega * (b.P.x[i] - cx)).margin(1e-15));
     CHECK(ay[i] == Approx(-omega * omega * (b.P.y[i] - cy)).margin(1e-15));
   }
+}
+
+TEST_CASE("the body force the PPE uses is the force the gravity and central-force effects add", "[effects]") {
+  Block b(0.1);
+  std::vector<std::unique_ptr<Effect>> effects;
+  effects.push_back(std::make_unique<Gravity>(0.3, -9.81));
+  effects.push_back(std::make_unique<CentralForce>(2.0, 0.1, 0.05, 0.2));
+  const BodyForce f = bodyForceOf(effects);
+  std::vector<double> ax(b.P.size(), 0.0), ay(b.P.size(), 0.0);
+  for (const auto& e : effects) e->accumulate(b.context(), ax, ay);
+  for (Index i = 0; i < b.P.size(); ++i) {
+    CHECK(ax[i] == Approx(f.fx(b.P.x[i])).margin(1e-14));
+    CHECK(ay[i] == Approx(f.fy(b.P.y[i])).margin(1e-14));
+  }
+  CHECK_FALSE(bodyForceOf({}).any());  // no effect, no body force
 }
 
 TEST_CASE("viscosity: u = y^2 on the lattice accelerates by 2 nu, u linear by 0", "[effects]") {

@@ -3,26 +3,17 @@
 // wrote it, the value and what is allowed.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "core/scene/scene_parser.hpp"
 #include "strategies/registry.hpp"
+#include "tests/support/generated_docs.hpp"
 
 using namespace fipsph;
 
 namespace {
-const char* kBegin = "<!-- generated: model options (strategies/registry.cpp, modelOptionsMarkdown) -->\n";
+const char* kBegin = "<!-- generated: model options (strategies/registry.cpp, modelOptionsMarkdown) -->";
 const char* kEnd = "<!-- end generated: model options -->";
-
-std::string read(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string kScene = R"(name: t
 resolution: 0.05
@@ -44,21 +35,27 @@ std::string modelError(const Scene& s) {
 }
 }  // namespace
 
-TEST_CASE("docs/scene-reference.md carries the generated model-option table", "[model_options]") {
-  const std::string doc = read(std::string(FIPSPH_SOURCE_DIR) + "/docs/scene-reference.md");
-  const auto b = doc.find(kBegin), e = doc.find(kEnd);
-  REQUIRE(b != std::string::npos);
-  REQUIRE(e != std::string::npos);
-  const std::string written = doc.substr(b + std::string(kBegin).size(), e - b - std::string(kBegin).size());
-  const std::string generated = modelOptionsMarkdown();
-  if (written != generated) {
-    // what the page should hold, to copy between the markers
-    const auto out = std::filesystem::path(FIPSPH_BINARY_DIR) / "model-options.generated.md";
-    std::ofstream(out) << generated;
-    FAIL("docs/scene-reference.md is out of date: paste " << out.string() << " between its markers");
-  }
-  for (const TreatmentEntry& t : treatments())
+TEST_CASE("docs/scene-reference.md carries the generated model and model-option tables", "[model_options][docs]") {
+  const std::string page = std::string(FIPSPH_SOURCE_DIR) + "/docs/scene-reference.md";
+  CHECK(testing::checkGeneratedSection(page, kBegin, kEnd, modelOptionsMarkdown()) == "");
+  CHECK(testing::checkGeneratedSection(page,
+                                       "<!-- generated: interface models (strategies/registry.cpp, interfaceModelsMarkdown) -->",
+                                       "<!-- end generated: interface models -->", interfaceModelsMarkdown()) == "");
+  const std::string written = testing::readWhole(page);
+  for (const TreatmentEntry& t : treatments()) {
+    CHECK(written.find("| `" + t.name + "` | " + t.summary + " |") != std::string::npos);
     for (const ModelOption& o : t.options()) CHECK(written.find("| `" + t.name + "` | `" + o.key + "` |") != std::string::npos);
+  }
+}
+
+TEST_CASE("an unknown interface model is refused with where it was written and a suggestion", "[model_options]") {
+  const Scene s = loadSceneFromText(kScene, "t.yaml", {"interface.model=fpi"});
+  CHECK_THAT(modelError(s), Catch::StartsWith("--set interface.model=fpi: interface.model = 'fpi'") &&
+                                Catch::Contains("single_phase, plain_multiphase, fip") &&
+                                Catch::Contains("(did you mean 'fip'?)"));
+  std::string text = kScene;
+  text.replace(text.find("model: fip"), 10, "model: two_phase");
+  CHECK_THAT(modelError(loadSceneFromText(text, "t.yaml", {})), Catch::StartsWith("t.yaml:7:10: interface.model = 'two_phase'"));
 }
 
 TEST_CASE("a bad model option names where it was written, the value and the allowed ones", "[model_options]") {

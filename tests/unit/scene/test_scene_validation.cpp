@@ -40,8 +40,6 @@ TEST_CASE("scene: missing required fields are reported where they belong", "[sce
               "is missing (required: a finite number > 0 [kg/m^3])");
   expectIssue(kHead + fluid("name: water, density: 1"), 4, "fluids[0].region", "", "is missing");
   expectIssue(kHead, 1, "fluids", "", "is missing (required: a list of 1 to 255 fluids)");
-  expectIssue(kHead + kWater + "resolution2: 1\nreference:\n  type: martin_moyce\n", 7,
-              "reference.column_width", "", "a > 0 [m] for type martin_moyce");
   expectIssue(kHead + kWater + "initial_velocity: {type: uniform}\n", 5, "initial_velocity.value",
               "", "is missing (required: a point [x, y] [m/s])");
   expectIssue(kHead + kWater + "walls:\n  - sides: [left]\n", 6, "walls[0].box", "", "is missing");
@@ -133,8 +131,10 @@ TEST_CASE("scene: enumerated choices list the allowed names", "[scene]") {
               "must be one of none, ds, ads");
   expectIssue(kHead + kWater + "scheme:\n  wall_pressure: mirror\n", 6, "scheme.wall_pressure", "mirror",
               "must be one of hydrostatic, copy");
-  expectIssue(kHead + kWater + "reference:\n  type: colagrossi\n", 6, "reference.type", "colagrossi",
-              "must be one of none, hydrostatic, martin_moyce");
+  // reference.type and interface.model are checked by their registries when the run is set up
+  // (tests/unit/test_reference_registry.cpp, test_model_options.cpp); here only their spelling
+  expectIssue(kHead + kWater + "reference:\n  type: 3d-front\n", 6, "reference.type", "\"3d-front\"",
+              "must be a reference name (letters, digits and '_')");
   expectIssue(kHead + kWater + "solver:\n  on_failure: retry\n", 6, "solver.on_failure", "retry",
               "must be one of error, fallback");
   expectIssue(kHead + kWater + "initial_velocity: {type: vortex}\n", 5, "initial_velocity.type", "vortex",
@@ -142,7 +142,7 @@ TEST_CASE("scene: enumerated choices list the allowed names", "[scene]") {
   expectIssue(kHead + kWater + "walls:\n  - {box: {min: [0, 0], max: [1, 1]}, sides: [left, rigth]}\n", 6,
               "walls[0].sides[1]", "rigth", "must be one of left, right, bottom, top (did you mean 'right'?)");
   expectIssue(kHead + kWater + "interface:\n  model: 2phase\n", 6, "interface.model", "\"2phase\"",
-              "must be a model name");
+              "must be an interface model name");
 }
 
 TEST_CASE("scene: fluid lists: duplicates, too many, none", "[scene]") {

@@ -1,0 +1,700 @@
+// Every field of the scene file, block by block: key, type, unit, default (the struct's own
+// default in scene.hpp), what is allowed and what it means. To add a field: a member with its
+// default in scene.hpp and one line here; the parser, `fipsph validate`, the resolved scene and
+// the tables of docs/scene-reference.md follow (tests/unit/scene/test_scene_fields.cpp fails
+// until the page is regenerated).
+#include "core/scene/scene_schema.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/scene/region_parser.hpp"
+#include "core/scene/scene_checks.hpp"
+#include "core/scene/scene_names.hpp"
+
+namespace fipsph::scene_detail {
+
+namespace {
+
+// ------------------------------------------------------------------- how each type is read
+
+IntegerRule atLeast(long long lo, bool orInfinity = false) {
+  IntegerRule r;
+  r.lo = lo;
+  r.allowInfinity = orInfinity;
+  return r;
+}
+IntegerRule between(long long lo, long long hi) {
+  IntegerRule r;
+  r.lo = lo;
+  r.hi = hi;
+  return r;
+}
+NumberRule orInfinity(NumberRule r) {
+  r.allowInfinity = true;
+  return r;
+}
+
+template <class F>
+F required(F f) {
+  f.required = true;
+  return f;
+}
+template <class F>
+F when(F f, std::string key, std::string value) {
+  f.whenKey = std::move(key);
+  f.whenValue = std::move(value);
+  return f;
+}
+template <class F>
+F defaultIs(F f, std::string text) {
+  f.defaultText = std::move(text);
+  return f;
+}
+
+// The declaration part every field has; the helpers below add how it is read and written.
+template <class B>
+Field<B> field(std::string key, std::string type, std::string unit, std::string allowed, std::string doc) {
+  Field<B> f;
+  f.key = std::move(key);
+  f.type = std::move(type);
+  f.unit = std::move(unit);
+  f.allowed = std::move(allowed);
+  f.doc = std::move(doc);
+  return f;
+}
+
+template <class B>
+Field<B> number(std::string key, double B::*m, NumberRule rule, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "number", rule.unit, rule.describe(), std::move(doc));
+  f.read = [m, rule](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return n.real(k, b.*m, rule, c.required);
+  };
+  f.write = [m](const B& b) { return yamlReal(b.*m); };
+  return f;
+}
+
+template <class B, class I>
+Field<B> integer(std::string key, I B::*m, IntegerRule rule, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "integer", "", rule.describe(), std::move(doc));
+  f.read = [m, rule](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return n.integer(k, b.*m, rule, c.required);
+  };
+  f.write = [m](const B& b) { return yamlCount(static_cast<std::int64_t>(b.*m)); };
+  return f;
+}
+
+template <class B>
+Field<B> flag(std::string key, bool B::*m, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "bool", "", "true or false", std::move(doc));
+  f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext&) { return n.boolean(k, b.*m); };
+  f.write = [m](const B& b) { return std::string(b.*m ? "true" : "false"); };
+  return f;
+}
+
+// A word from `names`; `renamed` lists earlier words still read, each with a note on stderr
+// (once per process) naming the new one.
+template <class B, class E>
+Field<B> choice(std::string key, E B::*m, const NameTable<E>& (*names)(), std::string doc,
+                std::vector<std::pair<std::string, std::string>> renamed = {}) {
+  std::vector<std::string> words;
+  for (const auto& [word, value] : names()) words.push_back("`" + word + "`");
+  Field<B> f = field<B>(std::move(key), "choice", "", joinNames(words), std::move(doc));
+  f.read = [m, names, renamed](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    if (n.has(k) && n.get(k).IsScalar())
+      for (const auto& [old, now] : renamed)
+        if (n.get(k).Scalar() == old) {
+          static std::set<std::string> noted;
+          if (noted.insert(n.childPath(k) + old).second)
+            fmt::print(stderr, "note: {} = {} is deprecated; it is now called {}\n", n.childPath(k), old, now);
+          for (const auto& [word, value] : names())
+            if (word == now) b.*m = value;
+          return true;
+        }
+    return n.choice(k, b.*m, names(), c.required);
+  };
+  f.write = [m, names](const B& b) { return nameOf(names(), b.*m); };
+  return f;
+}
+
+template <class B>
+Field<B> point(std::string key, Point B::*m, const char* unit, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "point", unit, "[x, y], two finite numbers", std::move(doc));
+  f.read = [m, unit](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return n.point(k, b.*m, unit, c.required);
+  };
+  f.write = [m](const B& b) { return yamlPoint((b.*m).x, (b.*m).y); };
+  return f;
+}
+
+// A point that may be left out (std::nullopt: the documented default applies).
+template <class B>
+Field<B> optionalPoint(std::string key, std::optional<Point> B::*m, const char* unit,
+                       std::string doc, std::string defaultText) {
+  Field<B> f = field<B>(std::move(key), "point", unit, "[x, y], two finite numbers", std::move(doc));
+  f.defaultText = std::move(defaultText);
+  f.read = [m, unit](MapNode& n, const std::string& k, B& b, FieldReadContext&) {
+    if (!n.present(k)) return true;
+    Point p;
+    if (!n.point(k, p, unit)) return false;
+    b.*m = p;
+    return true;
+  };
+  f.write = [m](const B& b) { return b.*m ? yamlPoint((b.*m)->x, (b.*m)->y) : std::string(); };
+  return f;
+}
+
+// Free text (any string, "" included).
+template <class B>
+Field<B> text(std::string key, std::string B::*m, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "string", "", "any text", std::move(doc));
+  f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return n.string(k, b.*m, c.required);
+  };
+  f.write = [m](const B& b) { return yamlQuote(b.*m); };
+  return f;
+}
+
+// A string that must name something (a solver method): checked where it is used.
+template <class B>
+Field<B> nonEmpty(std::string key, std::string B::*m, std::string what, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "string", "", "non-empty", std::move(doc));
+  f.read = [m, what](MapNode& n, const std::string& k, B& b, FieldReadContext&) {
+    std::string s = b.*m;
+    if (!n.string(k, s)) return false;
+    if (!n.has(k)) return true;
+    if (s.empty()) {
+      n.log().add(n.markOf(k), n.childPath(k), "\"\"", "must name " + what);
+      return false;
+    }
+    b.*m = s;
+    return true;
+  };
+  f.write = [m](const B& b) { return yamlQuote(b.*m); };
+  return f;
+}
+
+bool isFileName(const std::string& s) {
+  if (s.empty()) return false;
+  for (const char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  return s != "." && s != "..";
+}
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (const char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+// A name that becomes part of output file names (the scene's, a fluid's).
+template <class B>
+Field<B> fileName(std::string key, std::string B::*m, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "name", "", "letters, digits, '_', '-' and '.'", std::move(doc));
+  f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    std::string s = b.*m;
+    if (!n.string(k, s, c.required)) return false;
+    if (!n.has(k)) return true;
+    if (!isFileName(s)) {
+      n.log().add(n.markOf(k), n.childPath(k), "\"" + s + "\"",
+                  "must be a non-empty name of letters, digits, '_', '-' and '.' (it names "
+                  "output files)");
+      return false;
+    }
+    b.*m = s;
+    return true;
+  };
+  f.write = [m](const B& b) { return yamlQuote(b.*m); };
+  return f;
+}
+
+// The name of something a registry outside core/scene owns (an interface model, a reference):
+// only its spelling is checked here, the registry checks that it exists when the run is set up
+// (`fipsph validate` does).
+template <class B>
+Field<B> registeredName(std::string key, std::string B::*m, std::string B::*where, std::string what,
+                        std::string doc) {
+  Field<B> f = field<B>(std::move(key), "name", "", "a registered " + what + " name (letters, digits and '_')", std::move(doc));
+  f.read = [m, where, what](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    std::string s = b.*m;
+    if (!n.string(k, s, c.required)) return false;
+    if (!n.has(k)) return true;
+    b.*where = n.log().where(n.markOf(k), n.childPath(k));
+    if (!isIdentifier(s)) {
+      n.log().add(n.markOf(k), n.childPath(k), "\"" + s + "\"",
+                  std::string("must be ") + (std::string("aeiou").find(what[0]) != std::string::npos ? "an " : "a ") +
+                      what + " name (letters, digits and '_')");
+      return false;
+    }
+    b.*m = s;
+    return true;
+  };
+  f.write = [m](const B& b) { return b.*m; };
+  return f;
+}
+
+template <class B>
+Field<B> passThrough(std::string key, ParamList B::*m, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "pass-through", "", "a map of numbers, booleans, strings and maps", std::move(doc));
+  f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext&) { return n.params(k, b.*m); };
+  f.writeLines = [m](std::string& out, const std::string& k, const B& b, int indent) {
+    yamlParams(out, k, b.*m, indent);
+  };
+  return f;
+}
+
+template <class B>
+Field<B> expression(std::string key, Expression B::*m, std::string what, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "expression", "", "an expression in x, y [m] (below)", std::move(doc));
+  f.read = [m, what](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return readExpression(n, k, b.*m, what, c.required, c.expressions);
+  };
+  f.write = [m](const B& b) { return yamlQuote((b.*m).text()); };
+  return f;
+}
+
+std::string boxText(Point lo, Point hi) {
+  return fmt::format("{{min: {}, max: {}}}", yamlPoint(lo.x, lo.y), yamlPoint(hi.x, hi.y));
+}
+
+// "min must be below max" for a box given as two point fields of one block.
+template <class B>
+void checkBox(const B& b, BlockRead& r, IssueLog& log, const std::string& box, Point B::*lo, Point B::*hi) {
+  if (!r.present(box) || !r.ok(box) || !r.ok(box + ".min") || !r.ok(box + ".max")) return;
+  if ((b.*lo).x < (b.*hi).x && (b.*lo).y < (b.*hi).y) return;
+  log.add(r.mark(box + ".max"), r.path(box), boxText(b.*lo, b.*hi), "min must be below max in both x and y");
+  r.fail(box);
+}
+
+}  // namespace
+
+// ----------------------------------------------------------------------------- the blocks
+
+const Block<Scene>& topLevelBlock() {
+  static const Block<Scene> b = [] {
+    Block<Scene> k{"", "", {}, nullptr};
+    k.fields = {
+        required(fileName("name", &Scene::name, "names the output files and the default output folder runs/<name>")),
+        text("description", &Scene::description, "free text, recorded in the manifest"),
+        required(number("resolution", &Scene::d, positive("m"), "d, the initial particle spacing")),
+        required(defaultIs(point("domain.min", &Scene::domainMin, "m", "lower-left corner of the box the fluid must stay in (both corners when the block is given)"),
+                           "derived (below)")),
+        required(defaultIs(point("domain.max", &Scene::domainMax, "m", "upper-right corner; a fluid particle outside the box breaks the run"),
+                           "derived (below)")),
+        defaultIs(point("lattice.origin", &Scene::latticeOrigin, "m", "particles start at origin + (i d, j d)"),
+                  "derived (below)"),
+    };
+    k.check = [](const Scene& s, BlockRead& r, IssueLog& log) {
+      checkBox(s, r, log, "domain", &Scene::domainMin, &Scene::domainMax);
+    };
+    return k;
+  }();
+  return b;
+}
+
+const Block<FluidSpec>& fluidBlock() {
+  static const Block<FluidSpec> b = [] {
+    Block<FluidSpec> k{"fluids[i]", "", {}, nullptr};
+    Field<FluidSpec> region = field<FluidSpec>("region", "region", "m", "a region (below) with at least one lattice point",
+        "where the fluid starts");
+    region.required = true;
+    region.read = [](MapNode& n, const std::string& key, FluidSpec& f, FieldReadContext& c) {
+      if (!n.present(key)) {
+        n.requiredMissing(key, "a region, e.g. {rectangle: {min: [x, y], max: [x, y]}}");
+        return false;
+      }
+      return parseRegion(n.log(), n.get(key), n.childPath(key), n.markOf(key), f.region, c.expressions);
+    };
+    region.write = [](const FluidSpec& f) { return regionYaml(f.region); };
+    k.fields = {
+        required(fileName("name", &FluidSpec::name, "unique among the fluids; the list's order is the phase id")),
+        required(number("density", &FluidSpec::density, positive("kg/m^3"), "rho; particle masses are rho d^2")),
+        number("viscosity", &FluidSpec::viscosity, nonNegative("Pa s"),
+               "dynamic viscosity mu, used only with the viscosity effect"),
+        region,
+    };
+    return k;
+  }();
+  return b;
+}
+
+const Block<InitialVelocitySpec>& initialVelocityBlock() {
+  using V = InitialVelocitySpec;
+  static const Block<V> b = [] {
+    Block<V> k{"initial_velocity", "", {}, nullptr};
+    k.fields = {
+        choice("type", &V::type, initialVelocityNames,
+               "zero; uniform: u = value; strain: u = rate (x - cx), v = -rate (y - cy); expression: u, v"),
+        required(when(point("value", &V::value, "m/s", "the uniform velocity"), "type", "uniform")),
+        required(when(number("rate", &V::rate, anyFinite("1/s"), "the strain rate A0"), "type", "strain")),
+        when(point("center", &V::center, "m", "the strain centre (cx, cy)"), "type", "strain"),
+        required(when(expression("u", &V::u,
+                                 "u [m/s] as an expression in x, y [m], e.g. \"0.01*sin(2*pi*x)\" or \"0\"",
+                                 "u [m/s] at each fluid particle"),
+                      "type", "expression")),
+        required(when(expression("v", &V::v,
+                                 "v [m/s] as an expression in x, y [m], e.g. \"0.01*sin(2*pi*x)\" or \"0\"",
+                                 "v [m/s] at each fluid particle"),
+                      "type", "expression")),
+    };
+    return k;
+  }();
+  return b;
+}
+
+const Block<WallSpec>& wallBlock() {
+  static const Block<WallSpec> b = [] {
+    Block<WallSpec> k{"walls[i]", "", {}, nullptr};
+    Field<WallSpec> box = field<WallSpec>("box", "`{min: point, max: point}`", "m", "min < max in x and y; width and height whole multiples of d",
+        "the tank's inner faces; wall particles sit at box.min + ((i + 1/2) d, (j + 1/2) d)");
+    box.required = true;
+    box.read = [](MapNode& w, const std::string& key, WallSpec& wall, FieldReadContext&) {
+      if (!w.present(key)) {
+        w.requiredMissing(key, "{min: [x, y], max: [x, y]}, the tank's inner faces [m]");
+        return false;
+      }
+      MapNode m(w.log(), w.get(key), w.childPath(key), w.markOf(key));
+      if (!m.ok()) return false;
+      bool ok = m.point("min", wall.min, "m", true);
+      ok = m.point("max", wall.max, "m", true) && ok;
+      m.finish();
+      if (ok && !(wall.min.x < wall.max.x && wall.min.y < wall.max.y)) {
+        w.log().add(m.markOf("max"), w.childPath(key), displayValue(w.get(key)),
+                    "min must be below max in both x and y");
+        ok = false;
+      }
+      return ok;
+    };
+    box.write = [](const WallSpec& w) { return boxText(w.min, w.max); };
+
+    static const std::vector<std::string> kSides = {"left", "right", "bottom", "top"};
+    Field<WallSpec> sides = field<WallSpec>("sides", "list of `left` \\| `right` \\| `bottom` \\| `top`", "", "non-empty, no side twice",
+        "the sides the tank has");
+    sides.defaultText = "`[left, right, bottom]` (open top)";
+    sides.read = [](MapNode& w, const std::string& key, WallSpec& wall, FieldReadContext&) {
+      if (!w.has(key)) {
+        if (!w.present(key)) return true;
+        w.requiredMissing(key, "a non-empty list of " + joinNames(kSides));
+        return false;
+      }
+      const YAML::Node list = w.get(key);
+      const std::string path = w.childPath(key);
+      if (!list.IsSequence() || list.size() == 0) {
+        w.log().add(w.markOf(key), path, displayValue(list), "must be a non-empty list of " + joinNames(kSides));
+        return false;
+      }
+      bool ok = true;
+      wall.left = wall.right = wall.bottom = wall.top = false;
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string sp = fmt::format("{}[{}]", path, i);
+        std::string side;
+        if (!readString(w.log(), list[i], sp, w.markOf(key), side)) {
+          ok = false;
+          continue;
+        }
+        bool* on = side == "left"     ? &wall.left
+                   : side == "right"  ? &wall.right
+                   : side == "bottom" ? &wall.bottom
+                   : side == "top"    ? &wall.top
+                                      : nullptr;
+        if (on == nullptr) {
+          std::string message = "must be one of " + joinNames(kSides);
+          if (const std::string near = closestMatch(side, kSides); !near.empty())
+            message += " (did you mean '" + near + "'?)";
+          w.log().add(markOr(list[i], w.markOf(key)), sp, side, message);
+          ok = false;
+        } else if (*on) {
+          w.log().add(markOr(list[i], w.markOf(key)), sp, side, "is listed twice");
+          ok = false;
+        } else {
+          *on = true;
+        }
+      }
+      return ok;
+    };
+    sides.write = [](const WallSpec& w) {
+      std::string s;
+      for (const auto& [on, name] : {std::pair{w.left, "left"}, std::pair{w.right, "right"},
+                                     std::pair{w.bottom, "bottom"}, std::pair{w.top, "top"}})
+        if (on) s += (s.empty() ? "" : ", ") + std::string(name);
+      return "[" + s + "]";
+    };
+    k.fields = {
+        box,
+        sides,
+        integer("layers", &WallSpec::layers, between(0, 20),
+                "rows of wall particles; 0 = ceil(2 h / d), enough to fill the kernel support (3 at h/d = 1.2)"),
+    };
+    return k;
+  }();
+  return b;
+}
+
+const Block<GravitySpec>& gravityBlock() {
+  static const Block<GravitySpec> b{
+      "effects.gravity", "", {point("g", &GravitySpec::g, "m/s^2", "body force per unit mass")}, nullptr};
+  return b;
+}
+
+const Block<ViscositySpec>& viscosityBlock() {
+  static const Block<ViscositySpec> b{
+      "effects.viscosity",
+      "laminar (Morris form), each fluid's viscosity",
+      {choice("phases", &ViscositySpec::phases, viscosityPhasesNames,
+              "within: a particle's viscous sum runs over its own phase only; across: over every fluid "
+              "(harmonic mean of mu); auto: within for interface.model fip, across otherwise (the "
+              "resolved scene writes the value used)")},
+      nullptr};
+  return b;
+}
+
+const Block<CentralForceSpec>& centralForceBlock() {
+  static const Block<CentralForceSpec> b{
+      "effects.central_force",
+      "f = -omega^2 (x - center)",
+      {number("omega", &CentralForceSpec::omega, nonNegative("1/s"), "Omega in f = -Omega^2 (x - center)"),
+       point("center", &CentralForceSpec::center, "m", "the centre c")},
+      nullptr};
+  return b;
+}
+
+const Block<SchemeSpec>& schemeBlock() {
+  using S = SchemeSpec;
+  static const Block<S> b = [] {
+    Block<S> k{"scheme", "", {}, nullptr};
+    k.fields = {
+        choice("kernel", &S::kernel, kernelNames, "the smoothing kernel, support radius 2h for both"),
+        number("h_over_d", &S::hOverD, interval(1.0, false, 2.0, false, "-"), "smoothing length h / d"),
+        choice("laplacian", &S::laplacian, laplacianNames, "the PPE Laplacian (docs/method.md section 7)"),
+        choice("gradient", &S::gradient, gradientNames, "the pressure gradient (docs/method.md section 5)"),
+        number("correction_min_det", &S::correctionMinDet, interval(0.0, false, 1.0, true, "-"),
+               "below this determinant of the moment matrix the gradient correction is the identity, "
+               "and DS / shifting move a particle without the Taylor correction of its velocity"),
+        choice("source", &S::source, sourceNames,
+               "the PPE source: hs, the number-density rate (Khayyer et al. 2009); corrected_divergence, "
+               "-div u*/dt, exact for linear velocity fields (docs/method.md section 6)"),
+        flag("ecs", &S::ecs, "error-compensating source with hs (Khayyer & Gotoh 2011; docs/method.md section 6)"),
+        number("density_invariance", &S::densityInvariance, interval(0.0, false, 1.0, false, "-"),
+               "gamma of the relaxed density-invariance source gamma (n* - n0)/(n0 dt^2) (Asai et al. "
+               "2012), a restoring term for clustered particles; 0 = off"),
+        choice("stabilisation", &S::stabilisation, stabilisationNames,
+               "dynamic stabilisation (docs/method.md section 9); ds_positions applies the DS displacement "
+               "to positions only (Fickian shifting is `shifting`); its first name shift is still read, "
+               "with a note",
+               {{"shift", "ds_positions"}}),
+        number("stabilisation_distance", &S::stabilisationDistance, interval(0.0, true, 1.0, false, "d"),
+               "d_DS / d, the pair distance DS restores"),
+        number("stabilisation_cap", &S::stabilisationCap, interval(0.0, false, 1.0, false, "d_DS"),
+               "bounded DS: beyond undoing its approach in the step a pair is separated by at most cap "
+               "d_DS per step; 0 = the published, unbounded DS (docs/method.md section 9)"),
+        integer("stabilisation_isolated", &S::stabilisationIsolated, between(0, 100),
+                "a particle with fewer same-phase fluid neighbours shares its cross-phase DS correction "
+                "by volume, not by mass; 0 = off"),
+        choice("shifting", &S::shifting, shiftingNames,
+               "Fickian particle shifting after the corrector (Lind et al. 2012), velocity "
+               "re-interpolated at the new position"),
+        number("shifting_coefficient", &S::shiftingCoefficient, interval(0.0, true, 100.0, false, "-"),
+               "A in dr = -A h |u| dt grad C (Skillen et al. 2013)"),
+        number("shifting_max", &S::shiftingMax, interval(0.0, true, 0.5, false, "d"), "largest shift per step"),
+        number("free_surface.beta", &S::freeSurfaceBeta, interval(0.0, true, 1.0, false, "n0"),
+               "a particle is on the free surface where n < beta n0 ..."),
+        number("free_surface.offset", &S::freeSurfaceOffset, nonNegative("d"),
+               "... and its neighbour centroid is off by more than offset d ..."),
+        number("free_surface.beta_low", &S::freeSurfaceBetaLow, interval(0.0, true, 1.0, false, "n0"),
+               "... or where n < beta_low n0 alone (beta_low <= beta)"),
+        choice("free_surface.zero_level", &S::freeSurfaceZeroLevel, zeroLevelNames,
+               "where p = 0: at the surface particles (centre), or half a spacing outside them along the "
+               "surface normal (docs/method.md section 4)"),
+        number("free_surface.lambda", &S::freeSurfaceLambda, interval(0.0, false, 1.0, true, "lattice lambda_min"),
+               "... or where the smallest eigenvalue of the kernel moment matrix is below lambda times its "
+               "lattice value; 0 turns this test off"),
+        choice("wall_pressure", &S::wallPressure, wallPressureNames,
+               "dummy-particle pressure: hydrostatic, the row particle's plus rho f . dx; copy, the row "
+               "particle's (docs/method.md section 8)"),
+        choice("laplacian_correction", &S::laplacianCorrection, laplacianCorrectionNames,
+               "consistent: every PPE row exact for linear pressure (non-symmetric matrix); "
+               "surface_diagonal: free-surface rows only (symmetric); none (symmetric)"),
+        integer("reorder_every", &S::reorderEvery, atLeast(0),
+                "reorder particles by cell every k neighbour rebuilds; 0 = never"),
+    };
+    k.check = [](const S& s, BlockRead& r, IssueLog& log) {
+      const std::string low = "free_surface.beta_low";
+      if (r.ok("free_surface.beta") && r.ok(low) && s.freeSurfaceBetaLow > s.freeSurfaceBeta)
+        log.add(r.mark(low), r.path(low), fmt::format("{}", s.freeSurfaceBetaLow),
+                fmt::format("must be <= beta = {} (beta_low is the stricter threshold)", s.freeSurfaceBeta));
+    };
+    return k;
+  }();
+  return b;
+}
+
+const Block<InterfaceSpec>& interfaceBlock() {
+  static const Block<InterfaceSpec> b{
+      "interface",
+      "",
+      {registeredName("model", &InterfaceSpec::model, &InterfaceSpec::modelWhere, "interface model",
+                      "the interface treatment: a registered model (docs/scene-reference.md lists them)"),
+       passThrough("options", &InterfaceSpec::options, "the model's own options, checked by the model (below)")},
+      nullptr};
+  return b;
+}
+
+const Block<SolverSpec>& solverBlock() {
+  using S = SolverSpec;
+  static const Block<S> b{
+      "solver",
+      "",
+      {nonEmpty("method", &S::method, "a Krylov method (e.g. CG, GMRES, BICGSTAB, direct)",
+                "CG, GMRES, BICGSTAB (Belos) or direct (Eigen's sparse LU); checked when the solver is built"),
+       nonEmpty("preconditioner", &S::preconditioner, "a preconditioner (e.g. none, muelu)",
+                "none, jacobi, sgs, ilut, riluk, chebyshev (Ifpack2) or muelu; checked when the solver is built"),
+       number("tolerance", &S::tolerance, interval(0.0, true, 1.0, true, "-"),
+              "relative residual ||b - A p|| / ||b|| the solve must reach"),
+       integer("max_iterations", &S::maxIterations, atLeast(1), "Krylov iterations before the solve fails"),
+       flag("warm_start", &S::warmStart, "start from the previous step's pressure"),
+       integer("preconditioner_reuse", &S::preconditionerReuse, atLeast(1),
+               "rebuild the preconditioner every k solves (the default is the fastest of the sweep in "
+               "docs/performance.md)"),
+       choice("on_failure", &S::onFailure, onFailureNames,
+              "error: a solve that does not converge breaks the run; fallback: retry with fallback"),
+       nonEmpty("fallback.method", &S::fallbackMethod, "a Krylov method", "the retry's method"),
+       nonEmpty("fallback.preconditioner", &S::fallbackPreconditioner, "a preconditioner",
+                "the retry's preconditioner"),
+       passThrough("belos", &S::belos, "handed to the Belos solver as a Teuchos::ParameterList"),
+       passThrough("preconditioner_params", &S::preconditionerParams, "handed to Ifpack2 or MueLu")},
+      nullptr};
+  return b;
+}
+
+const Block<TimeSpec>& timeBlock() {
+  using T = TimeSpec;
+  static const Block<T> b = [] {
+    Block<T> k{"time", "", {}, nullptr};
+    k.fields = {
+        number("end", &T::end, positive("s"), "simulated end time"),
+        number("courant", &T::courant, interval(0.0, true, 0.5, false, "-"), "alpha_dt of the time-step limits"),
+        number("dt_max", &T::dtMax, orInfinity(positive("s")), "largest time step; .inf for no cap"),
+        number("dt_min", &T::dtMin, positive("s"),
+               "a step below it (and below dt_max) is a dt collapse and breaks the run"),
+        integer("max_steps", &T::maxSteps, atLeast(1, true), "steps before the run stops; .inf for no limit"),
+        number("pressure_acceleration", &T::pressureAccelerationLimit, interval(0.0, false, 10.0, false, "-"),
+               "c in dt <= c sqrt(h / max|a_p|), a_p the last step's pressure acceleration; 0 = off"),
+        number("max_displacement", &T::maxStepDisplacement, interval(0.0, false, 10.0, false, "d"),
+               "a step that moves a fluid particle further is retaken with a shorter dt (at most 6 "
+               "times); 0 = off"),
+    };
+    k.check = [](const T& t, BlockRead& r, IssueLog& log) {
+      if (r.ok("dt_max") && r.ok("dt_min") && !(t.dtMin < t.dtMax))
+        log.add(r.mark("dt_min"), r.path("dt_min"), fmt::format("{}", t.dtMin),
+                fmt::format("must be below time.dt_max = {}", t.dtMax));
+    };
+    return k;
+  }();
+  return b;
+}
+
+const Block<GaugeSpec>& gaugeBlock() {
+  static const Block<GaugeSpec> b{
+      "gauge",
+      "closed domains only: fixes the pressure constant",
+      {choice("type", &GaugeSpec::type, gaugeNames,
+              "point: the fluid particle nearest to point has pressure; mean: the volume-weighted mean "
+              "fluid pressure is pressure"),
+       optionalPoint("point", &GaugeSpec::point, "m", "where a point gauge holds the pressure",
+                     "top centre of the fluids' bounding box"),
+       number("pressure", &GaugeSpec::pressure, anyFinite("Pa"), "the gauge pressure")},
+      nullptr};
+  return b;
+}
+
+const Block<OutputSpec>& outputBlock() {
+  static const Block<OutputSpec> b{
+      "output",
+      "",
+      {number("every", &OutputSpec::every, nonNegative("s"),
+              "simulated time between frames; 0 = the first and last frame only"),
+       flag("vtu", &OutputSpec::vtu, "write VTU frames and the .pvd series (docs/output.md)"),
+       number("progress_seconds", &OutputSpec::progressSeconds, nonNegative("s"),
+              "wall time between progress lines on stderr; 0 = none")},
+      nullptr};
+  return b;
+}
+
+const Block<ReferenceSpec>& referenceBlock() {
+  using R = ReferenceSpec;
+  static const Block<R> b = [] {
+    Block<R> k{"reference", "", {}, nullptr};
+    Field<R> width = defaultIs(
+        number("column_width", &R::columnWidth, positive("m"),
+               "the initial column width a, for martin_moyce (which requires it)"),
+        "none");
+    width.write = [](const R& r) { return r.columnWidth > 0.0 ? yamlReal(r.columnWidth) : std::string(); };
+    Field<R> probe = field<R>("probe", "point", "m", "[x, y], two finite numbers, inside the domain",
+        "optional pressure probe: adds the column probe_pressure to diagnostics.csv");
+    probe.defaultText = "none";
+    probe.read = [](MapNode& n, const std::string& key, R& r, FieldReadContext&) {
+      if (!n.present(key)) return true;
+      r.hasProbe = n.point(key, r.probe, "m");
+      return r.hasProbe;
+    };
+    probe.write = [](const R& r) { return r.hasProbe ? yamlPoint(r.probe.x, r.probe.y) : std::string(); };
+    k.fields = {
+        registeredName("type", &R::type, &R::typeWhere, "reference",
+                       "what the run's error is measured against: a registered reference (docs/scene-reference.md lists them)"),
+        width,
+        probe,
+    };
+    return k;
+  }();
+  return b;
+}
+
+const Block<GuardSpec>& guardBlock() {
+  static const Block<GuardSpec> b{
+      "guard",
+      "",
+      {number("max_volume_error", &GuardSpec::maxVolumeError, orInfinity(positive("-")),
+              "max |n/n0 - 1| over non-surface fluid particles; .inf switches the check off"),
+       integer("max_scattered", &GuardSpec::maxScattered, atLeast(0, true),
+               "scattered fluid particles (same-phase n < 0.3 n0, any phase); .inf for no limit"),
+       number("max_energy_growth", &GuardSpec::maxEnergyGrowth, orInfinity(positive("-")),
+              "(E - E0)/|E0| above which the run is broken (no scene has an energy source that "
+              "multiplies its energy elevenfold; a blow-up does)")},
+      nullptr};
+  return b;
+}
+
+}  // namespace fipsph::scene_detail
+
+namespace fipsph {
+
+std::vector<std::pair<std::string, std::string>> sceneFieldTables() {
+  using namespace scene_detail;
+  const std::string h = markdownHeader();
+  std::string effects = h;
+  const EffectsSpec none;
+  forEachEffect(none, [&effects](const std::string& key, const auto&, const auto& block) {
+    effects += markdownRows(block, key + ".");
+  });
+  return {
+      {"top level", h + markdownRows(topLevelBlock())},
+      {"fluids[i]", h + markdownRows(fluidBlock())},
+      {"initial_velocity", h + markdownRows(initialVelocityBlock())},
+      {"walls[i]", h + markdownRows(wallBlock())},
+      {"effects", effects},
+      {"scheme", h + markdownRows(schemeBlock())},
+      {"interface", h + markdownRows(interfaceBlock())},
+      {"solver", h + markdownRows(solverBlock())},
+      {"time", h + markdownRows(timeBlock())},
+      {"gauge", h + markdownRows(gaugeBlock())},
+      {"output", h + markdownRows(outputBlock())},
+      {"reference", h + markdownRows(referenceBlock())},
+      {"guard", h + markdownRows(guardBlock())},
+  };
+}
+
+}  // namespace fipsph
