@@ -23,13 +23,16 @@ const std::vector<TreatmentEntry>& treatments() {
        [](const ParamList& o) -> std::unique_ptr<InterfaceModel> {
          (void)ModelOptions("single_phase", noOptions(), o);  // takes none: refuse any
          return std::make_unique<SinglePhaseModel>();
-       }},
+       },
+       ViscositySpec::Phases::Across},
       {"plain_multiphase", "all phases one continuum, harmonic-mean links (the conventional scheme)",
        PlainMultiphaseModel::declaredOptions,
-       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<PlainMultiphaseModel>(o); }},
+       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<PlainMultiphaseModel>(o); },
+       ViscositySpec::Phases::Across},
       {"fip", "Fluid Interphase Particles: phases meet through virtual particles with their own pressures",
        FipModel::declaredOptions,
-       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<FipModel>(o); }},
+       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<FipModel>(o); },
+       ViscositySpec::Phases::Within},
   };
   return table;
 }
@@ -41,6 +44,14 @@ const std::vector<std::string>& interfaceModelNames() {
     return n;
   }();
   return names;
+}
+
+Scene withTreatmentDefaults(Scene scene) {
+  auto& viscosity = scene.effects.viscosity;
+  if (viscosity && viscosity->phases == ViscositySpec::Phases::Auto)
+    for (const TreatmentEntry& t : treatments())
+      if (t.name == scene.interface.model) viscosity->phases = t.viscosityPhases;
+  return scene;
 }
 
 std::unique_ptr<InterfaceModel> makeInterfaceModel(const Scene& scene) {

@@ -17,6 +17,9 @@ struct TreatmentEntry {
   std::string summary;                                      // one line, for --help and the docs
   const std::vector<ModelOption>& (*options)();             // its interface.options
   std::unique_ptr<InterfaceModel> (*make)(const ParamList& options);
+  // What effects.viscosity.phases: auto means under this treatment: within for FIP (its phases
+  // meet through the pressure only, docs/method.md section 11), across for the others.
+  ViscositySpec::Phases viscosityPhases;
 };
 
 // Every treatment, in the order help texts and default ablations list them.
@@ -27,6 +30,12 @@ const std::vector<TreatmentEntry>& treatments();
 std::unique_ptr<InterfaceModel> makeInterfaceModel(const Scene& scene);
 
 const std::vector<std::string>& interfaceModelNames();
+
+// The scene with the defaults that depend on its treatment filled in (effects.viscosity.phases:
+// auto). A run, `validate` and each model of an ablation use the scene through this, so a
+// model's row of an ablation is the run `--set interface.model=...` would make. An unknown
+// model is left for makeInterfaceModel to report.
+Scene withTreatmentDefaults(Scene scene);
 
 // The model table of docs/scene-reference.md (name and summary), generated from treatments()
 // (between the page's "generated: interface models" markers; test_model_options.cpp checks it).

@@ -18,6 +18,7 @@
 #include "core/scene/builtin_scenes.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "solvers/pressure_solver.hpp"
+#include "strategies/registry.hpp"
 
 #ifndef FIPSPH_VERSION
 #define FIPSPH_VERSION "unknown"
@@ -105,7 +106,7 @@ int validate(const cli::Arguments& args) {
   // The description as YAML comments, so that stdout stays a scene file.
   std::string comment = "# ";
   for (const char c : description) comment += c == '\n' ? std::string("\n# ") : std::string(1, c);
-  fmt::print("{}\n# What a run would build:\n{}\n", toYaml(scene), comment);
+  fmt::print("{}\n# What a run would build:\n{}\n", toYaml(withTreatmentDefaults(scene)), comment);
   fmt::print(stderr, "fipsph: scene {} is valid\n", args.scenePath);
   return kOk;
 }

@@ -36,7 +36,7 @@ Particles stepFrom(const Scene& scene, const Particles& start, double& dt) {
 }  // namespace
 
 GrowthResult measureGrowth(const Scene& sceneIn, const GrowthOptions& opt) {
-  Scene scene = sceneIn;
+  Scene scene = withTreatmentDefaults(sceneIn);
   double f = 0.0;  // body force scale [m/s^2]
   if (scene.effects.gravity) f = std::hypot(scene.effects.gravity->g.x, scene.effects.gravity->g.y);
   if (scene.effects.centralForce) f = std::max(f, scene.effects.centralForce->omega * scene.effects.centralForce->omega);

@@ -25,6 +25,7 @@
 #include "core/isph_stepper.hpp"
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
+#include "strategies/registry.hpp"
 #include "strategies/run_parts.hpp"
 
 namespace fipsph {
@@ -358,7 +359,8 @@ RunSummary summarise(const IsphStepper& stepper, const Reference& reference, con
 
 }  // namespace
 
-std::string checkSceneSetup(const Scene& scene) {
+std::string checkSceneSetup(const Scene& input) {
+  const Scene scene = withTreatmentDefaults(input);
   Setup s = buildSetup(scene);
   // the reference is checked against the initial state as a run would
   s.stepper->refreshGeometry();
@@ -366,8 +368,9 @@ std::string checkSceneSetup(const Scene& scene) {
   return s.description;
 }
 
-RunSummary runScene(const Scene& scene, const RunOptions& options) {
+RunSummary runScene(const Scene& input, const RunOptions& options) {
   const auto wallStart = Clock::now();
+  const Scene scene = withTreatmentDefaults(input);
   Setup setup = buildSetup(scene);
   IsphStepper& stepper = *setup.stepper;
   stepper.refreshGeometry();

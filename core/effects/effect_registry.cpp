@@ -5,6 +5,8 @@
 #include "core/effects/viscosity.hpp"
 #include "core/lattice_calibration.hpp"
 
+#include <stdexcept>
+
 namespace fipsph {
 
 std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kernel& kernel,
@@ -22,6 +24,11 @@ std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kern
       rho.push_back(f.density);
     }
     const double cK = calibrateOnLattice(kernel, LaplacianType::Morris, scene.d).cK;
+    // auto is the treatment's to resolve (withTreatmentDefaults, strategies/registry.hpp)
+    if (e.viscosity->phases == ViscositySpec::Phases::Auto && scene.fluids.size() > 1)
+      throw std::logic_error(
+          "effects.viscosity.phases = auto reached the run unresolved: pass the scene through "
+          "withTreatmentDefaults (strategies/registry.hpp) first");
     const bool acrossPhases = e.viscosity->phases != ViscositySpec::Phases::Within;
     effects.push_back(std::make_unique<Viscosity>(std::move(mu), std::move(rho), cK, acrossPhases));
   }

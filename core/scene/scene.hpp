@@ -84,8 +84,9 @@ struct CentralForceSpec {
 // laminar viscosity, Morris form, from each fluid's mu
 struct ViscositySpec {
   // Which neighbours a particle's viscous sum runs over: its own phase only, or every fluid.
-  // Auto resolves by the interface treatment when the scene is read: within for fip (its
-  // phases meet through the pressure only, docs/method.md section 11), across otherwise.
+  // Auto is resolved by the interface treatment when a run is set up (withTreatmentDefaults,
+  // strategies/registry.hpp): within for fip (its phases meet through the pressure only,
+  // docs/method.md section 11), across otherwise.
   enum class Phases { Auto, Within, Across };
   Phases phases = Phases::Auto;
 };

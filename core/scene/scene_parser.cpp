@@ -153,10 +153,6 @@ Scene parseScene(const YAML::Node& rootNode, IssueLog& log) {
   const BlockRead scheme = optionalBlock(root, "scheme", scene.scheme, schemeBlock(), marks);
   marks.hOverDOk = scheme.ok("scheme") && scheme.ok("h_over_d");
   optionalBlock(root, "interface", scene.interface, interfaceBlock(), marks);
-  // the viscous coupling FIP implies (its phases meet through the pressure only)
-  if (scene.effects.viscosity && scene.effects.viscosity->phases == ViscositySpec::Phases::Auto)
-    scene.effects.viscosity->phases =
-        scene.interface.model == "fip" ? ViscositySpec::Phases::Within : ViscositySpec::Phases::Across;
   optionalBlock(root, "solver", scene.solver, solverBlock(), marks);
   optionalBlock(root, "time", scene.time, timeBlock(), marks);
   optionalBlock(root, "gauge", scene.gauge, gaugeBlock(), marks);

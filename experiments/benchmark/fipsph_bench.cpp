@@ -39,6 +39,7 @@
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "solvers/pressure_solver.hpp"
+#include "strategies/registry.hpp"
 #include "strategies/run_parts.hpp"
 
 #ifndef FIPSPH_SOURCE_DIR
@@ -168,7 +169,7 @@ Scene caseScene(const Options& o, long n) {
   }
   set.push_back("output.every=0");
   for (const auto& s : o.overrides) set.push_back(s);
-  return loadScene(file, set);
+  return withTreatmentDefaults(loadScene(file, set));
 }
 
 std::unique_ptr<IsphStepper> makeStepper(const Scene& scene) {

@@ -6,7 +6,9 @@
 #include <string>
 
 #include "core/scene/scene_parser.hpp"
+#include "core/isph_stepper.hpp"
 #include "strategies/registry.hpp"
+#include "strategies/run_parts.hpp"
 #include "tests/support/generated_docs.hpp"
 
 using namespace fipsph;
@@ -72,4 +74,21 @@ TEST_CASE("a bad model option names where it was written, the value and the allo
   CHECK_THAT(modelError(n), Catch::Contains("interface.options.stiffness = -2: must be a finite number > 0"));
   const Scene single = loadSceneFromText(kScene, "t.yaml", {"interface.model=single_phase", "interface.options={row: flux_balance}"});
   CHECK_THAT(modelError(single), Catch::Contains("unknown option of interface.model = single_phase; allowed: none"));
+}
+
+TEST_CASE("effects.viscosity.phases auto follows the run's treatment, also when an ablation switches it", "[model_options]") {
+  using Phases = ViscositySpec::Phases;
+  const Scene fip = loadSceneFromText(kScene + "effects: {viscosity: {}}\n", "t.yaml", {"interface.options={}"});
+  REQUIRE(fip.effects.viscosity->phases == Phases::Auto);
+  CHECK(withTreatmentDefaults(fip).effects.viscosity->phases == Phases::Within);
+  // what an ablation does: the same parsed scene, another model
+  Scene plain = fip;
+  plain.interface.model = "plain_multiphase";
+  plain.interface.options = {};
+  CHECK(withTreatmentDefaults(plain).effects.viscosity->phases == Phases::Across);
+  // written values are kept
+  const Scene across = loadSceneFromText(kScene + "effects: {viscosity: {phases: across}}\n", "t.yaml", {"interface.options={}"});
+  CHECK(withTreatmentDefaults(across).effects.viscosity->phases == Phases::Across);
+  // a stepper built from an unresolved scene refuses, instead of guessing
+  CHECK_THROWS_WITH(IsphStepper(plain, buildRunParts(plain)), Catch::Contains("withTreatmentDefaults"));
 }

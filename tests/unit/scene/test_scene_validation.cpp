@@ -261,9 +261,9 @@ TEST_CASE("scene: issue-9 fields (bounded DS, time-step controls, gauge) report 
               "must be a point [x, y] of two finite numbers [m]");
 }
 
-TEST_CASE("scene: effects.viscosity.phases resolves auto by the treatment and names bad values", "[scene]") {
-  // the viscous coupling is the viscosity effect's option; auto follows the treatment's rule
-  // (FIP: phases meet through the pressure only)
+TEST_CASE("scene: effects.viscosity.phases is read as written (auto kept for the treatment) and names bad values", "[scene]") {
+  // the viscous coupling is the viscosity effect's option; auto is resolved by the treatment
+  // when the run is set up (tests/unit/test_model_options.cpp)
   const std::string two =
       kHead + "fluids:\n  - {name: water, density: 1000, " + kRect +
       "}\n  - {name: air, density: 1, region: {rectangle: {min: [0, 0.5], max: [0.5, 1]}}}\n";
@@ -272,8 +272,8 @@ TEST_CASE("scene: effects.viscosity.phases resolves auto by the treatment and na
     const std::string text = two + "effects: {viscosity: {" + value + "}}\ninterface: {model: " + model + "}\n";
     return fipsph::loadSceneFromText(text, "t.yaml", {}).effects.viscosity->phases;
   };
-  CHECK(phases("fip", "") == Phases::Within);
-  CHECK(phases("plain_multiphase", "") == Phases::Across);
+  CHECK(phases("fip", "") == Phases::Auto);
+  CHECK(phases("plain_multiphase", "") == Phases::Auto);
   CHECK(phases("fip", "phases: across") == Phases::Across);
   CHECK(phases("plain_multiphase", "phases: within") == Phases::Within);
   const std::string e = errorText(two + "effects: {viscosity: {phases: sideways}}\n");
