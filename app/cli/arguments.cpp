@@ -13,9 +13,9 @@ namespace {
 const char* kProgramUsage = R"(fipsph: incompressible SPH (ISPH) multiphase testbed with the Fluid Interphase Particle scheme
 
 Usage:
-  fipsph run [SCENE] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+  fipsph run [SCENE] [--set KEY=VALUE ...] [--out DIR] [--force] [--quiet]
   fipsph validate SCENE [--set KEY=VALUE ...]
-  fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+  fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--force] [--quiet]
   fipsph growth SCENE [--iterations N] [--amplitude A] [--rest-positions] [--set KEY=VALUE ...] [--out DIR]
   fipsph --help | --version
   fipsph run --help | fipsph validate --help | fipsph ablate --help | fipsph growth --help
@@ -30,7 +30,7 @@ Exit codes: 0 success, 1 scene or setup error, 2 usage error, 3 the run broke.
 Scene files: docs/scene-reference.md.
 )";
 
-const char* kRunUsage = R"(Usage: fipsph run [SCENE] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+const char* kRunUsage = R"(Usage: fipsph run [SCENE] [--set KEY=VALUE ...] [--out DIR] [--force] [--quiet]
 
 Runs SCENE (a YAML scene file; without it the built-in single-phase dam break after
 Martin & Moyce) and prints a summary: steps, wall time per stage, particle-steps per
@@ -40,8 +40,13 @@ Options:
   --set KEY=VALUE   override a scene field before validation, e.g. --set time.end=0.2,
                     --set fluids.0.density=998, --set solver.preconditioner=riluk
                     (repeatable; VALUE is YAML: 1.5, true, [0, -9.81], {g: [0, -1]})
-  --out DIR         output directory (default runs/<scene name>); it is replaced only
-                    when the run finishes: a scene error or a failed setup leaves it as it was
+  --out DIR         output directory (default runs/<scene name>); written only when the
+                    run finishes (a scene error or a failed setup leaves it as it was). It
+                    must be new, empty or an earlier run folder (its manifest.yaml): the
+                    files the earlier run wrote are replaced, any other file in it is kept.
+                    The current folder, the home folder and a project root are refused.
+  --force           write into a non-empty DIR that is not a run folder, adding this run's
+                    files and deleting or overwriting nothing (a name that is taken fails)
   --quiet, -q       no progress lines on stderr
   --help, -h        this text
 
@@ -63,7 +68,7 @@ Options:
 Exit codes: 0 valid, 1 invalid, 2 usage error.
 )";
 
-const char* kAblateUsage = R"(Usage: fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--quiet]
+const char* kAblateUsage = R"(Usage: fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--force] [--quiet]
 
 Runs SCENE once per interface treatment from identical initial particles (single_phase
 simulates only the densest fluid) and writes DIR/<treatment>/ (each a full run output),
@@ -76,8 +81,14 @@ Options:
   --models A,B,...  treatments to compare (default single_phase,plain_multiphase,fip); a
                     treatment's options follow a colon, joined by '+', e.g.
                     --models fip:row=flux_continuity,fip:row=split_source,plain_multiphase:interface_coefficient=interface_aware
+                    A name alone is the treatment with its defaults, except the scene's own
+                    model, which keeps the scene's interface.options (the table says so);
+                    each name at most once
   --set KEY=VALUE   override a scene field (repeatable), as for `fipsph run`
-  --out DIR         output directory (default runs/<scene name>-ablation)
+  --out DIR         output directory (default runs/<scene name>-ablation): new, empty, or an
+                    earlier ablation folder (its ablation.csv); DIR/<treatment>/ as for run --out
+  --force           write into a non-empty DIR that is not an ablation folder (nothing in it
+                    is deleted or overwritten)
   --quiet, -q       no progress lines on stderr
   --help, -h        this text
 
@@ -188,6 +199,8 @@ Arguments parseArguments(const std::vector<std::string>& args) {
       out.restPositions = true;
     } else if (out.command != Command::Validate && (a == "--quiet" || a == "-q")) {
       out.quiet = true;
+    } else if ((out.command == Command::Run || out.command == Command::Ablate) && a == "--force") {
+      out.force = true;
     } else if (out.command == Command::Ablate && optionValue(args, i, "--models", topic, value)) {
       std::size_t start = 0;
       while (start <= value.size()) {
@@ -195,6 +208,10 @@ Arguments parseArguments(const std::vector<std::string>& args) {
         const std::string name = value.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         if (name.empty())
           throw UsageError(fmt::format("--models '{}': empty treatment name (e.g. --models plain_multiphase,fip)", value), topic);
+        for (const std::string& earlier : out.models)
+          if (earlier == name)
+            throw UsageError(fmt::format("--models '{}': {} is named twice (its two runs would share the "
+                                         "folder DIR/{})", value, name, name), topic);
         out.models.push_back(name);
         if (comma == std::string::npos) break;
         start = comma + 1;

@@ -16,6 +16,7 @@ struct Arguments {
   std::vector<std::string> overrides;   // --set key=value, in order
   std::string outDir;                   // empty: runs/<scene name>
   bool quiet = false;
+  bool force = false;                   // --force: write into a non-empty folder that is not a run folder
   std::vector<std::string> models;      // ablate --models a,b,c (empty: all three)
   int iterations = 30;                  // growth --iterations N
   double amplitude = 1e-6;              // growth --amplitude A

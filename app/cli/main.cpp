@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "app/cli/arguments.hpp"
 #include "app/run/ablation.hpp"
 #include "app/run/growth.hpp"
+#include "app/run/interrupt.hpp"
 #include "app/run/run.hpp"
 #include "core/scene/builtin_scenes.hpp"
 #include "core/scene/scene_parser.hpp"
@@ -49,8 +51,19 @@ int sceneError(const SceneError& e, const std::string& source) {
   return kSceneError;
 }
 
+// Text for stdout. A closed stdout (`| head`) loses the text, never the run: SIGPIPE is ignored
+// (app/run/interrupt.hpp) and a failed write is not an error of the run.
+void printOut(const std::string& text) {
+  (void)std::fwrite(text.data(), 1, text.size(), stdout);
+  (void)std::fflush(stdout);
+}
+
 int runtimeError(const std::exception& e) {
-  fmt::print(stderr, "fipsph: error: {}\n", e.what());
+  if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr)
+    fmt::print(stderr, "fipsph: error: out of memory (std::bad_alloc): the scene needs more memory than this "
+                       "machine has; use a coarser resolution or smaller fluid regions\n");
+  else
+    fmt::print(stderr, "fipsph: error: {}\n", e.what());
   return kSceneError;
 }
 
@@ -75,6 +88,7 @@ int run(const cli::Arguments& args, const std::vector<std::string>& commandLine)
                                        : args.outDir;
   options.progress = !args.quiet;
   options.commandLine = commandLine;
+  options.force = args.force;
   RunSummary summary;
   try {
     summary = runScene(scene, options);
@@ -83,9 +97,15 @@ int run(const cli::Arguments& args, const std::vector<std::string>& commandLine)
   } catch (const std::exception& e) {
     return runtimeError(e);
   }
-  fmt::print("{}", formatSummary(summary));
-  std::fflush(stdout);
-  if (!summary.completed) {
+  printOut(formatSummary(summary));
+  if (summary.interruptedBy != 0) {
+    fmt::print(stderr,
+               "fipsph: interrupted by {} at t = {} s (step {}); its frames, diagnostics.csv and manifest "
+               "(status: interrupted) are in {}\n",
+               signalName(summary.interruptedBy), summary.simulatedTime, summary.steps, summary.outDir);
+    return 128 + summary.interruptedBy;
+  }
+  if (!summary.breakReason.empty()) {
     fmt::print(stderr, "fipsph: the run broke: {}\n", summary.breakReason);
     return kRunBroke;
   }
@@ -106,7 +126,7 @@ int validate(const cli::Arguments& args) {
   // The description as YAML comments, so that stdout stays a scene file.
   std::string comment = "# ";
   for (const char c : description) comment += c == '\n' ? std::string("\n# ") : std::string(1, c);
-  fmt::print("{}\n# What a run would build:\n{}\n", toYaml(withTreatmentDefaults(scene)), comment);
+  printOut(fmt::format("{}\n# What a run would build:\n{}\n", toYaml(withTreatmentDefaults(scene)), comment));
   fmt::print(stderr, "fipsph: scene {} is valid\n", args.scenePath);
   return kOk;
 }
@@ -126,14 +146,14 @@ int ablate(const cli::Arguments& args, const std::vector<std::string>& commandLi
                        : args.outDir;
   options.progress = !args.quiet;
   options.commandLine = commandLine;
+  options.force = args.force;
   std::vector<AblationRow> rows;
   try {
     rows = runAblation(scene, options);
   } catch (const std::exception& e) {
     return runtimeError(e);
   }
-  fmt::print("{}", ablationMarkdown(scene, rows));
-  std::fflush(stdout);
+  printOut(ablationMarkdown(scene, rows));
   // The figure, from the runs' own output, with Debian's matplotlib when it is installed.
 #ifdef FIPSPH_SOURCE_DIR
   const std::filesystem::path script =
@@ -142,13 +162,20 @@ int ablate(const cli::Arguments& args, const std::vector<std::string>& commandLi
   if (std::filesystem::exists("/usr/bin/python3", ec) && std::filesystem::exists(script, ec)) {
     const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' > /dev/null 2>&1", script.string(), options.outDir);
     if (std::system(cmd.c_str()) == 0)
-      fmt::print("figure: {}/ablation.png\n", options.outDir);
+      printOut(fmt::format("figure: {}/ablation.png\n", options.outDir));
     else
       fmt::print(stderr, "fipsph: note: the figure was not made ({} failed)\n", script.string());
   }
 #endif
   bool allRan = true;
-  for (const AblationRow& r : rows) allRan = allRan && r.ran;
+  for (const AblationRow& r : rows) {
+    allRan = allRan && r.ran;
+    if (r.ran && r.summary.interruptedBy != 0) {
+      fmt::print(stderr, "fipsph: interrupted by {} during {} at t = {} s; the treatments after it did not run\n",
+                 signalName(r.summary.interruptedBy), r.model, r.summary.simulatedTime);
+      return 128 + r.summary.interruptedBy;
+    }
+  }
   return allRan ? kOk : kSceneError;
 }
 
@@ -167,7 +194,7 @@ int growth(const cli::Arguments& args) {
                                        : args.outDir;
   try {
     const GrowthResult r = measureGrowth(scene, options);
-    fmt::print("{}output: {}\n", formatGrowth(scene, r), options.outDir);
+    printOut(fmt::format("{}output: {}\n", formatGrowth(scene, r), options.outDir));
   } catch (const std::exception& e) {
     return runtimeError(e);
   }
@@ -175,9 +202,9 @@ int growth(const cli::Arguments& args) {
 }
 
 int version() {
-  fmt::print("fipsph {} (git {})\n", FIPSPH_VERSION, FIPSPH_GIT_REVISION);
+  printOut(fmt::format("fipsph {} (git {})\n", FIPSPH_VERSION, FIPSPH_GIT_REVISION));
   try {
-    fmt::print("{}\n", solverLibraryVersions());
+    printOut(fmt::format("{}\n", solverLibraryVersions()));
   } catch (const std::exception&) {
   }
   return kOk;
@@ -188,6 +215,17 @@ int version() {
 int main(int argc, char** argv) {
   const std::vector<std::string> commandLine(argv, argv + argc);
   const std::vector<std::string> args(commandLine.begin() + (argc > 0 ? 1 : 0), commandLine.end());
+  installInterruptHandlers();
+  // Started by mpirun with several ranks: each rank would run the whole scene into the same
+  // folder. Until the program decomposes a run over ranks, it refuses.
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MV2_COMM_WORLD_SIZE"})
+    if (const char* n = std::getenv(var); n != nullptr && std::atoi(n) > 1) {
+      fmt::print(stderr,
+                 "fipsph: started on {} MPI ranks ({}={}): a run uses one process today (the PPE solver "
+                 "included); run it without mpirun, or with -np 1\n",
+                 n, var, n);
+      return kUsageError;
+    }
   try {
     cli::Arguments parsed;
     try {
@@ -208,7 +246,7 @@ int main(int argc, char** argv) {
     }
     switch (parsed.command) {
       case cli::Command::Help:
-        fmt::print("{}", cli::usage(parsed.helpTopic));
+        printOut(cli::usage(parsed.helpTopic));
         return kOk;
       case cli::Command::Version:
         return version();

@@ -128,6 +128,8 @@ std::string_view toString(RunStatus status) {
     case RunStatus::Completed: return "completed";
     case RunStatus::Broke: return "broke";
     case RunStatus::Failed: return "failed";
+    case RunStatus::Interrupted: return "interrupted";
+    case RunStatus::Stopped: return "stopped";
   }
   return "unknown";
 }

@@ -18,9 +18,10 @@
 
 namespace fipsph::io {
 
-enum class RunStatus { Running, Completed, Broke, Failed };
+enum class RunStatus { Running, Completed, Broke, Failed, Interrupted, Stopped };
 
-// "running", "completed", "broke", "failed"
+// "running", "completed", "broke", "failed", "interrupted" (a signal stopped it after a step),
+// "stopped" (time.max_steps reached before time.end)
 [[nodiscard]] std::string_view toString(RunStatus status);
 
 // One free summary value: text, a number, or a count.

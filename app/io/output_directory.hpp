@@ -11,19 +11,49 @@
 //
 // Staging directories of runs that were killed (SIGKILL, power loss) stay behind as
 // `<final>.partial-<pid>`; they are never read and may be deleted by hand.
+//
+// What may be replaced (docs/output.md, "run folders"): a final directory that does not exist
+// or is empty; or a fipsph run folder (its manifest.yaml says so), whose files the program
+// wrote (listed in its `.fipsph-outputs`) are replaced while every other file in it (a user's
+// notes, figures) is carried over into the new output. A non-empty folder that is not a run
+// folder is refused unless `force`: then the run's files are added to it and nothing in it is
+// deleted or overwritten (a name the run writes that is taken fails the publish, and the new
+// output is left in staging). The current folder, the home folder, a filesystem root and a
+// project root (a folder with .git or CMakeLists.txt) are always refused. A symbolic link
+// names its target.
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace fipsph::io {
+
+// The file a run folder lists the entries the program wrote in (one name per line).
+inline constexpr const char* kOutputsLedger = ".fipsph-outputs";
+
+// Is `dir` a fipsph run folder (a manifest.yaml that fipsph wrote)?
+[[nodiscard]] bool isRunFolder(const std::filesystem::path& dir);
+
+// The folder `given` names, resolved (absolute, symbolic links followed). Throws
+// std::invalid_argument naming it for the folders never written to: the current folder, the
+// home folder, a filesystem root, a project root (.git or CMakeLists.txt inside).
+[[nodiscard]] std::filesystem::path resolveOutputFolder(const std::filesystem::path& given);
+
+// The folder a run with `--out given` would publish to, after every check the constructor makes
+// (resolveOutputFolder; not a file; empty, a run folder, or `force`). Throws as the constructor
+// does; creates nothing. A run calls it before it builds anything, so a refused folder costs
+// no set-up time.
+std::filesystem::path checkOutputTarget(const std::filesystem::path& given, bool force);
 
 class OutputDirectory {
  public:
   // Creates the staging directory (and the final directory's missing parents). Throws
   // std::runtime_error naming the path if the final path exists and is not a directory, if
   // the parent cannot be created or written, or if this process already stages `finalDir`.
-  explicit OutputDirectory(std::filesystem::path finalDir);
+  // With `force`, a non-empty folder that is not a run folder is written into (see above).
+  explicit OutputDirectory(std::filesystem::path finalDir, bool force = false);
   ~OutputDirectory();  // discard() unless published or discarded
 
   OutputDirectory(const OutputDirectory&) = delete;
@@ -53,11 +83,13 @@ class OutputDirectory {
 
  private:
   void release() noexcept;  // forget the claim on staging_ (this process's registry)
+  void publishInto();       // force into a folder that is not a run folder: add, never delete
 
   std::filesystem::path final_;    // absolute, normalised
   std::filesystem::path staging_;  // <final>.partial-<pid>
   bool open_ = false;
   bool published_ = false;
+  bool force_ = false;
 };
 
 }  // namespace fipsph::io

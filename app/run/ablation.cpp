@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "app/io/atomic_file.hpp"
+#include "app/io/output_directory.hpp"
 
 namespace fipsph {
 
@@ -35,10 +36,34 @@ double valueOf(const std::vector<std::pair<std::string, double>>& list, const st
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// The ablation folder may be new, empty or an earlier ablation's (its ablation.csv); with
+// --force a non-empty other folder, unless a file the ablation writes is there.
+void checkAblationFolder(const AblationOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path dir = io::resolveOutputFolder(options.outDir);
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec) || fs::is_empty(dir, ec) || fs::exists(dir / "ablation.csv", ec)) return;
+  if (!options.force)
+    throw std::runtime_error(fmt::format(
+        "ablation folder '{}' is not empty and is not an ablation folder (no ablation.csv): give --out a "
+        "new or empty folder, or add --force to write the ablation into it (nothing in it is deleted or "
+        "overwritten)",
+        dir.string()));
+  for (const char* name : {"ablation.md", "ablation.png"})
+    if (fs::exists(dir / name, ec))
+      throw std::runtime_error(fmt::format("ablation folder '{}' (--force): it already has {}, which the "
+                                           "ablation writes; nothing was changed", dir.string(), name));
+}
+
 }  // namespace
 
 std::vector<AblationRow> runAblation(const Scene& scene, const AblationOptions& options) {
   if (options.models.empty()) throw std::invalid_argument("ablate: --models names no treatment");
+  for (std::size_t i = 0; i < options.models.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.models[i] == options.models[j])
+        throw std::invalid_argument(fmt::format("ablate: treatment '{}' is named twice", options.models[i]));
+  checkAblationFolder(options);
   std::vector<AblationRow> rows;
   for (const std::string& spec : options.models) {
     AblationRow row;
@@ -71,13 +96,16 @@ std::vector<AblationRow> runAblation(const Scene& scene, const AblationOptions& 
     ro.outDir = (std::filesystem::path(options.outDir) / dirName).string();
     ro.progress = options.progress;
     ro.commandLine = options.commandLine;
+    ro.force = options.force;
     try {
       row.summary = runScene(s, ro);
       row.ran = true;
     } catch (const std::exception& e) {
       row.error = e.what();
     }
+    const bool interrupted = row.ran && row.summary.interruptedBy != 0;
     rows.push_back(std::move(row));
+    if (interrupted) break;  // a signal stops the ablation, not only this treatment
   }
   const std::filesystem::path dir(options.outDir);
   std::filesystem::create_directories(dir);
@@ -101,14 +129,22 @@ std::string ablationMarkdown(const Scene& scene, const std::vector<AblationRow>&
       t += fmt::format("| {} | not run: {} |\n", r.model, r.error);
       continue;
     }
-    t += fmt::format("| {} | {} | {} | {} |", r.model, r.summary.completed ? "completed" : "broke",
+    t += fmt::format("| {} | {} | {} | {} |", r.model,
+                     r.summary.interruptedBy      ? "interrupted"
+                     : r.summary.stoppedAtMaxSteps ? "stopped at max_steps"
+                     : r.summary.completed         ? "completed"
+                                                   : "broke",
                      r.summary.steps, number(r.summary.simulatedTime));
     for (const auto& k : errorKeys) t += fmt::format(" {} |", number(valueOf(r.summary.errors, k)));
     for (const auto& k : statKeys) t += fmt::format(" {} |", number(valueOf(r.summary.statistics, k)));
     t += "\n";
   }
   for (const AblationRow& r : rows)
-    if (r.ran && !r.summary.completed) t += fmt::format("\n{}: {}\n", r.model, r.summary.breakReason);
+    if (r.ran && !r.summary.breakReason.empty()) t += fmt::format("\n{}: {}\n", r.model, r.summary.breakReason);
+  if (!scene.interface.options.empty())
+    for (const AblationRow& r : rows)
+      if (r.model == scene.interface.model)
+        t += fmt::format("\n{} ran with the scene's interface.options (the scene's own model keeps them).\n", r.model);
   return t;
 }
 

@@ -16,6 +16,7 @@ struct AblationOptions {
   std::string outDir;                    // DIR/<model>/ per run, DIR/ablation.{csv,md}
   bool progress = true;
   std::vector<std::string> commandLine;
+  bool force = false;  // write into a non-empty DIR that is not an ablation folder
 };
 
 struct AblationRow {

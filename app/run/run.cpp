@@ -25,6 +25,7 @@
 #include "core/isph_stepper.hpp"
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
+#include "app/run/interrupt.hpp"
 #include "strategies/registry.hpp"
 #include "strategies/run_parts.hpp"
 
@@ -302,25 +303,26 @@ class DiagnosticsTable {
   std::vector<double> refValues_, rhoAvg_;  // scratch, reused every row
 };
 
-// When frames are written: every output.every of simulated time (0: the first and last only),
-// and always at the end.
+// When frames are written: at the first step at or after each k * output.every of simulated
+// time (0: the first and last only), and always at the end. Integer-indexed, so a tiny `every`
+// costs one comparison per step, never a loop, and a step writes at most one frame.
 class FrameSchedule {
  public:
   explicit FrameSchedule(const Scene& scene)
       : every_(scene.output.every > 0.0 ? scene.output.every : scene.time.end),
         end_(scene.time.end),
-        eps_(1e-12 * std::max(1.0, scene.time.end)),
-        next_(every_) {}
+        eps_(1e-12 * std::max(1.0, scene.time.end)) {}
   [[nodiscard]] double tolerance() const { return eps_; }
-  // Is a frame due at time t? If so, the schedule moves past t.
+  // Is a frame due at time t? If so, the schedule moves to the first frame time after t.
   bool due(double t) {
-    if (!(t >= next_ - eps_ || t >= end_ - eps_)) return false;
-    while (next_ <= t + eps_) next_ += every_;
+    if (!(t >= next_ * every_ - eps_ || t >= end_ - eps_)) return false;
+    next_ = std::floor((t + eps_) / every_) + 1.0;
     return true;
   }
 
  private:
-  double every_, end_, eps_, next_;  // [s]
+  double every_, end_, eps_;  // [s]
+  double next_ = 1.0;         // index of the next frame time, next_ * every_
 };
 
 // The state after the last step that passed the guard, written if the next one breaks (copy
@@ -370,6 +372,9 @@ std::string checkSceneSetup(const Scene& input) {
 
 RunSummary runScene(const Scene& input, const RunOptions& options) {
   const auto wallStart = Clock::now();
+  const auto startTime = std::chrono::system_clock::now();  // the manifest's start_time
+  const std::string outDir = options.outDir.empty() ? "runs/" + input.name : options.outDir;
+  (void)io::checkOutputTarget(outDir, options.force);  // refuse a folder before building anything
   const Scene scene = withTreatmentDefaults(input);
   Setup setup = buildSetup(scene);
   IsphStepper& stepper = *setup.stepper;
@@ -380,8 +385,9 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
 
   // Nothing has been written before this point: a scene that fails to set up leaves any
   // earlier output untouched.
-  io::OutputDirectory out(options.outDir.empty() ? "runs/" + scene.name : options.outDir);
+  io::OutputDirectory out(outDir, options.force);
   io::RunManifest manifest;
+  manifest.startTime = startTime;
   manifest.sceneYaml = toYaml(scene);
   manifest.libraryVersions = solverLibraryVersions();
   manifest.commandLine = options.commandLine;
@@ -403,6 +409,7 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
   LastGoodState lastGood;
   lastGood.keep(stepper);
   RunStatistics statistics;
+  bool frameWritten = true;  // the initial frame
   while (stepper.time() < scene.time.end - schedule.tolerance() && stepper.steps() < scene.time.maxSteps) {
     const StepReport rep = stepper.step();
     StepDiagnostics diag;
@@ -419,11 +426,20 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
       auto t = stepper.timer().scope(Stage::Diagnostics);
       lastGood.keep(stepper);
     }
-    if (schedule.due(stepper.time())) {
+    frameWritten = schedule.due(stepper.time());
+    if (frameWritten) {
       auto t = stepper.timer().scope(Stage::Output);
       frames.write(stepper);
     }
     if (options.progress && scene.output.progressSeconds > 0.0) progress.maybePrint(stepper, rep);
+    if (interruptSignal() != 0) break;  // SIGINT/TERM/HUP: stop after this step (app/run/interrupt.hpp)
+  }
+  const int interrupted = breakReason.empty() ? interruptSignal() : 0;
+  const bool stopped = breakReason.empty() && !interrupted && stepper.time() < scene.time.end - schedule.tolerance();
+  if ((interrupted || stopped) && !frameWritten) {
+    // the state the run stopped at is its last frame
+    auto t = stepper.timer().scope(Stage::Output);
+    frames.write(stepper);
   }
   if (!breakReason.empty()) {
     // keep the failing state as the last frame: it shows where and how the run broke
@@ -437,7 +453,22 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
   RunSummary summary = summarise(stepper, *reference, statistics, breakReason, wallStart);
   summary.outDir = out.finalPath().string();
   summary.referenceName = scene.reference.type;
-  manifest.finish(summary.completed ? io::RunStatus::Completed : io::RunStatus::Broke, breakReason);
+  summary.interruptedBy = interrupted;
+  summary.stoppedAtMaxSteps = stopped;
+  if (interrupted) {
+    summary.completed = false;
+    manifest.finish(io::RunStatus::Interrupted,
+                    fmt::format("interrupted by {} at t = {} s (step {}) of time.end = {} s", signalName(interrupted),
+                                stepper.time(), stepper.steps(), scene.time.end));
+  } else if (stopped) {
+    manifest.finish(io::RunStatus::Stopped,
+                    fmt::format("stopped at time.max_steps = {}, t = {} s of time.end = {} s", scene.time.maxSteps,
+                                stepper.time(), scene.time.end));
+  } else {
+    manifest.finish(summary.completed ? io::RunStatus::Completed : io::RunStatus::Broke, breakReason);
+  }
+  // one wall time: the manifest's end_time - start_time (the whole run, set-up included)
+  summary.wallSeconds = std::chrono::duration<double>(*manifest.endTime - manifest.startTime).count();
   addToManifest(manifest, summary);
   io::writeManifest(out.path("manifest.yaml"), manifest);
   out.publish();
@@ -447,8 +478,12 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
 std::string formatSummary(const RunSummary& s) {
   std::string text;
   text += fmt::format("{}: {} steps, simulated {:.4f} s in {:.2f} s wall\n",
-                      s.completed ? "completed" : "BROKE", s.steps, s.simulatedTime, s.wallSeconds);
-  if (!s.completed) text += fmt::format("  {}\n", s.breakReason);
+                      s.interruptedBy   ? fmt::format("INTERRUPTED by {}", signalName(s.interruptedBy))
+                      : s.stoppedAtMaxSteps ? std::string("stopped at time.max_steps")
+                      : s.completed         ? std::string("completed")
+                                            : std::string("BROKE"),
+                      s.steps, s.simulatedTime, s.wallSeconds);
+  if (!s.breakReason.empty()) text += fmt::format("  {}\n", s.breakReason);
   text += fmt::format("  {} particles ({} fluid), {:.3g} particle-steps/s (fluid particles x steps / loop time)\n",
                       s.particles, s.fluidParticles, s.particleStepsPerSecond);
   double total = 0.0;

@@ -13,6 +13,7 @@ struct RunOptions {
   std::string outDir;                    // final output directory (created or replaced on success)
   bool progress = true;                  // print progress lines to stderr
   std::vector<std::string> commandLine;  // recorded in the manifest
+  bool force = false;                    // write into a non-empty folder that is not a run folder
 };
 
 struct StageTime {
@@ -21,8 +22,10 @@ struct StageTime {
 };
 
 struct RunSummary {
-  bool completed = false;        // false: the run broke (see breakReason)
+  bool completed = false;        // false: the run broke (see breakReason) or was stopped
   std::string breakReason;       // "broke at t = ..., step ..., because ..."
+  int interruptedBy = 0;         // the signal that stopped the run after a step (0: none)
+  bool stoppedAtMaxSteps = false;  // time.max_steps reached before time.end
   std::int64_t steps = 0;
   double simulatedTime = 0.0;    // [s]
   double wallSeconds = 0.0;      // [s]

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <optional>
 #include <set>
 
@@ -92,6 +94,47 @@ class NonFiniteReport {
   std::set<std::string> reported_;
 };
 
+// Bytes a run needs per particle, measured: the dam break at 86,018 particles peaks at 343 MiB
+// resident (4.2 KB a particle with the neighbour lists, the PPE matrix and the preconditioner);
+// 4 KiB is the estimate, so a scene is refused only when even that cannot fit.
+constexpr double kBytesPerParticle = 4096.0;
+
+// Memory available to a new process [bytes]: MemAvailable of /proc/meminfo; +inf if unknown.
+double availableMemory() {
+  std::ifstream in("/proc/meminfo");
+  for (std::string key; in >> key;) {
+    double kb = 0.0;
+    std::string unit;
+    in >> kb >> unit;
+    if (key == "MemAvailable:") return kb * 1024.0;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// An upper estimate of the particle count (fluid bounding boxes and wall layers / d^2), checked
+// against the memory available before any particle is generated, so that a resolution that
+// cannot fit is an error naming `resolution`, not a bad_alloc minutes later.
+bool fitsInMemory(const Scene& scene, const std::vector<Point>& lo, const std::vector<Point>& hi, double hOverD,
+                  const SceneMarks& marks, IssueLog& log) {
+  const double d = scene.d;
+  double count = 0.0;
+  for (std::size_t f = 0; f < lo.size(); ++f) count += (hi[f].x - lo[f].x) / d * ((hi[f].y - lo[f].y) / d);
+  for (const WallSpec& w : scene.walls) {
+    Point l, h;
+    wallParticleBounds(w, d, hOverD, l, h);
+    count += 2.0 * ((h.x - l.x) / d + (h.y - l.y) / d) * (2.0 * hOverD + 1.0);
+  }
+  const double need = count * kBytesPerParticle, have = availableMemory();
+  if (need <= have) return true;
+  log.add(marks.resolution, "resolution", fmt::format("{}", d),
+          fmt::format("gives up to {:.3g} particles (the fluid regions' bounding boxes and the walls / d^2), "
+                      "about {:.3g} GiB at {} KiB a particle; {:.3g} GiB of memory is available: use a coarser "
+                      "resolution or smaller regions",
+                      count, need / 1073741824.0, kBytesPerParticle / 1024.0, have / 1073741824.0),
+          {"resolution"});
+  return false;
+}
+
 }  // namespace
 
 int resolvedWallLayers(const WallSpec& wall, double hOverD) {
@@ -137,6 +180,7 @@ void resolveAndCheckLattice(Scene& scene, const SceneMarks& marks, IssueLog& log
     scene.domainMin = {blo.x - mx, blo.y - my};
     scene.domainMax = {bhi.x + mx, bhi.y + my};
   }
+  if (allFluidsOk && marks.wallsOk && !fitsInMemory(scene, lo, hi, hOverD, marks, log)) return;
   const bool domainOk = !marks.domainGiven || marks.domainOk;
   const std::string domainText = fmt::format("domain {} .. {}", pt(scene.domainMin), pt(scene.domainMax));
 

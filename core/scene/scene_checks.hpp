@@ -16,6 +16,7 @@ namespace fipsph::scene_detail {
 struct SceneMarks {
   YAML::Mark root;
   bool dOk = false;
+  YAML::Mark resolution;
   bool hOverDOk = false;
   bool domainGiven = false;
   bool domainOk = false;

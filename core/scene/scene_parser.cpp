@@ -27,6 +27,27 @@ namespace {
 using namespace scene_detail;
 
 constexpr std::size_t kMaxFluids = 255;  // phase ids are 8-bit
+// A scene is a few kilobytes; these bound what a mistaken or hostile file can cost (memory and
+// time) before it is refused: its size, and the YAML nodes it expands to (an alias is expanded
+// where it is used, so nested aliases multiply).
+constexpr std::size_t kMaxSceneBytes = 1u << 20;  // 1 MiB
+constexpr std::size_t kMaxSceneNodes = 100000;
+
+// Counts the nodes of the tree, aliases expanded, stopping past `budget`.
+std::size_t countNodes(const YAML::Node& node, std::size_t budget, int depth = 0) {
+  if (depth > 64) return budget + 1;  // deeper than any scene: refused like a blow-up
+  std::size_t n = 1;
+  if (node.IsMap() || node.IsSequence())
+    for (auto it = node.begin(); it != node.end() && n <= budget; ++it) {
+      if (node.IsMap()) {
+        n += countNodes(it->first, budget - n, depth + 1);
+        if (n <= budget) n += countNodes(it->second, budget - n, depth + 1);
+      } else {
+        n += countNodes(*it, budget - n, depth + 1);
+      }
+    }
+  return n;
+}
 
 // A block that may be left out: read with its declaration when the file has it.
 template <class B>
@@ -140,6 +161,7 @@ Scene parseScene(const YAML::Node& rootNode, IssueLog& log) {
   MapNode root(log, rootNode, "", rootNode.Mark());
   const BlockRead top = readBlock(root, scene, topLevelBlock(), marks.expressions);
   marks.dOk = top.ok("resolution");
+  marks.resolution = top.mark("resolution");
   marks.domainGiven = top.present("domain");
   marks.domain = top.mark("domain");
   marks.domainOk = marks.domainGiven && top.ok("domain") && top.ok("domain.min") && top.ok("domain.max");
@@ -156,11 +178,16 @@ Scene parseScene(const YAML::Node& rootNode, IssueLog& log) {
   optionalBlock(root, "solver", scene.solver, solverBlock(), marks);
   optionalBlock(root, "time", scene.time, timeBlock(), marks);
   optionalBlock(root, "gauge", scene.gauge, gaugeBlock(), marks);
-  optionalBlock(root, "output", scene.output, outputBlock(), marks);
+  const BlockRead output = optionalBlock(root, "output", scene.output, outputBlock(), marks);
   const BlockRead reference = optionalBlock(root, "reference", scene.reference, referenceBlock(), marks);
   marks.probeGiven = reference.present("probe");
   marks.probe = reference.mark("probe");
   optionalBlock(root, "guard", scene.guard, guardBlock(), marks);
+  // a frame interval below the shortest step a run can take would ask for frames no step reaches
+  if (scene.output.every > 0.0 && scene.output.every < scene.time.dtMin)
+    log.add(output.mark("every"), "output.every", fmt::format("{}", scene.output.every),
+            fmt::format("must be 0 (first and last frame only) or >= time.dt_min = {} [s]", scene.time.dtMin),
+            {"time.dt_min"});
   root.finish();
   resolveAndCheckLattice(scene, marks, log);
   return scene;
@@ -171,9 +198,23 @@ Scene parseScene(const YAML::Node& rootNode, IssueLog& log) {
 Scene loadSceneFromText(const std::string& text, const std::string& sourceName,
                         const std::vector<std::string>& overrides) {
   IssueLog log(sourceName);
+  if (text.size() > kMaxSceneBytes) {
+    log.add(YAML::Mark::null_mark(), "", "",
+            fmt::format("the scene is larger than {} bytes (1 MiB), the most a scene file may be: is "
+                        "this the scene file?", kMaxSceneBytes));
+    throw SceneError(std::move(log.issues()));
+  }
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      // a second document would be ignored silently: a pasted scene, or a stray '---'
+      log.add(documents[1].Mark(), "", "",
+              fmt::format("the file holds {} YAML documents (separated by '---'); a scene is one",
+                          documents.size()));
+      throw SceneError(std::move(log.issues()));
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::ParserException& e) {
     log.add(e.mark, "", "", "YAML syntax error: " + e.msg);
     throw SceneError(std::move(log.issues()));
@@ -186,6 +227,13 @@ Scene loadSceneFromText(const std::string& text, const std::string& sourceName,
   if (!root.IsMap()) {
     log.add(root.Mark(), "", displayValue(root),
             "the top level of a scene must be a map (name: ..., resolution: ..., fluids: ...)");
+    throw SceneError(std::move(log.issues()));
+  }
+  if (countNodes(root, kMaxSceneNodes) > kMaxSceneNodes) {
+    log.add(YAML::Mark::null_mark(), "", "",
+            fmt::format("the scene expands to more than {} YAML nodes (or nests deeper than 64 levels): "
+                        "nested aliases (*name) multiply; a scene needs a few hundred",
+                        kMaxSceneNodes));
     throw SceneError(std::move(log.issues()));
   }
   log.setOverrides(applyOverrides(root, overrides, log));
@@ -224,9 +272,11 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& overrid
     issue.message = fmt::format("cannot read the scene file: {}", std::strerror(errno));
     throw SceneError({issue});
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return loadSceneFromText(text.str(), path, overrides);
+  // at most one byte past the limit: /dev/zero or a huge file is refused without reading it all
+  std::string text(kMaxSceneBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return loadSceneFromText(text, path, overrides);
 }
 
 }  // namespace fipsph

@@ -1,6 +1,7 @@
 // Typed, checked reading of a yaml-cpp tree (see yaml_reader.hpp).
 #include "core/scene/yaml_reader.hpp"
 
+#include <cstdint>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -288,10 +289,42 @@ bool readPoint(IssueLog& log, const YAML::Node& node, const std::string& path,
   return ok;
 }
 
+namespace {
+// Well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF): strings go
+// into the manifest and the VTU files, whose readers reject anything else.
+bool isUtf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) { ++i; continue; }
+    if ((c >> 5) == 0x6) { n = 1; cp = c & 0x1f; }
+    else if ((c >> 4) == 0xe) { n = 2; cp = c & 0x0f; }
+    else if ((c >> 3) == 0x1e) { n = 3; cp = c & 0x07; }
+    else return false;
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return false;
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d >> 6) != 0x2) return false;
+      cp = (cp << 6) | (d & 0x3f);
+    }
+    const std::uint32_t least[4] = {0, 0x80, 0x800, 0x10000};
+    if (cp < least[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    i += n + 1;
+  }
+  return true;
+}
+}  // namespace
+
 bool readString(IssueLog& log, const YAML::Node& node, const std::string& path,
                 const YAML::Mark& where, std::string& out) {
   if (!node.IsScalar()) {
     log.add(markOr(node, where), path, displayValue(node), "must be a string");
+    return false;
+  }
+  if (!isUtf8(node.Scalar())) {
+    log.add(markOr(node, where), path, "", "is not valid UTF-8 text (save the scene file as UTF-8)");
     return false;
   }
   out = node.Scalar();

@@ -3,9 +3,9 @@
 # that a failing run leaves an existing output directory untouched. Label: unit.
 set(FIPSPH_CLI_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 
-# fipsph_cli_test(<name> <exit code> <regex or ""> [MARKER] [REJECT <regex>] ARGS <arg>...)
+# fipsph_cli_test(<name> <exit code> <regex or ""> [MARKER | FOREIGN] [REJECT <regex>] ARGS <arg>...)
 function(fipsph_cli_test name rc expect)
-  cmake_parse_arguments(T "MARKER" "REJECT" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "MARKER;FOREIGN" "REJECT" "ARGS" ${ARGN})
   string(REPLACE ";" "@@" joined "${T_ARGS}")
   set(defs -DFIPSPH=$<TARGET_FILE:fipsph> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cases/${name}
            -DEXPECT_RC=${rc} "-DARGS=${joined}")
@@ -17,6 +17,9 @@ function(fipsph_cli_test name rc expect)
   endif()
   if(T_MARKER)
     list(APPEND defs -DMARKER=ON)
+  endif()
+  if(T_FOREIGN)
+    list(APPEND defs -DFOREIGN=ON)
   endif()
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_case.cmake)
@@ -82,3 +85,39 @@ fipsph_cli_test(growth_single_phase_stable 0 "factor per step 0\\.9[0-9]+ .*the 
                 ARGS growth ${valid} --iterations 20 --out growth)
 fipsph_cli_test(growth_rest_positions 0 "at rest \\(velocities only, rest positions\\).*the rest state is stable"
                 ARGS growth ${valid} --iterations 20 --rest-positions --out growth)
+
+# Output folders (docs/output.md, "run folders"): a run never replaces a folder it did not make.
+fipsph_cli_test(run_out_foreign_refused 1 "'[^']*/out' is not empty and is not a fipsph run folder.*--force" FOREIGN
+                ARGS run ${valid} --set time.end=0.002 --out out --quiet)
+fipsph_cli_test(run_out_current_folder_refused 1 "--out '\\.': '[^']*', the current folder, is never used as an output folder"
+                ARGS run ${valid} --set time.end=0.002 --out . --quiet)
+fipsph_cli_test(ablate_model_twice 2 "--models 'fip,plain_multiphase,fip': fip is named twice"
+                ARGS ablate ${valid} --models fip,plain_multiphase,fip)
+
+# A frame interval below time.dt_min is refused; one just above it writes one frame per step
+# at most (the schedule is integer-indexed: it never loops).
+fipsph_cli_test(output_every_below_dt_min 1 "--set output.every=1e-300: must be 0 \\(first and last frame only\\) or >= time.dt_min"
+                ARGS validate ${valid} --set output.every=1e-300)
+fipsph_cli_test(output_every_tiny_one_frame_per_step 0 "completed: ([0-9]+) steps"
+                ARGS run ${valid} --set output.every=1e-9 --set time.end=0.05 --out frames_run --quiet)
+set_tests_properties(cli.output_every_tiny_one_frame_per_step PROPERTIES TIMEOUT 60)
+
+# Interrupted runs: SIGINT/SIGTERM/SIGHUP stop the run after a step with status interrupted.
+foreach(sig_rc INT:130 TERM:143 HUP:129)
+  string(REPLACE ":" ";" pair ${sig_rc})
+  list(GET pair 0 sig)
+  list(GET pair 1 rc)
+  add_test(NAME cli.interrupt_${sig}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_case.sh $<TARGET_FILE:fipsph>
+                   ${CMAKE_CURRENT_BINARY_DIR}/cases/interrupt_${sig} ${sig} ${rc})
+  set_tests_properties(cli.interrupt_${sig} PROPERTIES LABELS unit TIMEOUT 60)
+endforeach()
+
+# Several MPI ranks are refused until a run is decomposed over them (each would run the whole
+# scene into the same folder); a stop at time.max_steps is recorded as stopped, not completed.
+add_test(NAME cli.mpi_ranks_refused
+         COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=2 $<TARGET_FILE:fipsph> validate ${valid})
+set_tests_properties(cli.mpi_ranks_refused PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "started on 2 MPI ranks \\(OMPI_COMM_WORLD_SIZE=2\\)")
+fipsph_cli_test(max_steps_is_stopped 0 "stopped at time.max_steps: 2 steps"
+                ARGS run ${valid} --set time.end=1 --set time.max_steps=2 --out stopped --quiet)

@@ -2,18 +2,23 @@
 #
 #   cmake -DFIPSPH=<exe> -DWORK=<dir> -DARGS=<args joined by @@> -DEXPECT_RC=<n>
 #         [-DEXPECT=<regex on stdout+stderr>] [-DREJECT=<regex that must not match>]
-#         [-DMARKER=ON] -P run_cli_case.cmake
+#         [-DMARKER=ON | -DFOREIGN=ON] -P run_cli_case.cmake
 #
-# With MARKER=ON, WORK/out holds a marker file before the run; afterwards it must still be
-# the only entry, with the same content, and no WORK/out.partial-* staging directory may be
-# left behind (a failed run must not touch a previous output directory).
+# With MARKER=ON, WORK/out is an earlier run folder (a fipsph manifest.yaml and a marker file);
+# with FOREIGN=ON, a folder that is not one (the marker file only). Afterwards it must hold
+# exactly that, unchanged, and no WORK/out.partial-* staging directory may be left behind (a
+# failed or refused run must not touch an existing folder).
 cmake_minimum_required(VERSION 3.20)
 
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(marker_text "output of an earlier run")
-if(MARKER)
+set(manifest_text "# fipsph run manifest: written when the run starts, rewritten when it ends\nstatus: completed\n")
+if(MARKER OR FOREIGN)
   file(WRITE "${WORK}/out/marker.txt" "${marker_text}")
+endif()
+if(MARKER)
+  file(WRITE "${WORK}/out/manifest.yaml" "${manifest_text}")
 endif()
 
 string(REPLACE "@@" ";" args "${ARGS}")
@@ -32,9 +37,14 @@ endif()
 if(DEFINED REJECT AND all MATCHES "${REJECT}")
   message(FATAL_ERROR "fipsph ${shown}: output matches '${REJECT}' but must not\nstdout:\n${out}\nstderr:\n${err}")
 endif()
-if(MARKER)
+if(MARKER OR FOREIGN)
   file(GLOB entries RELATIVE "${WORK}/out" "${WORK}/out/*")
-  if(NOT entries STREQUAL "marker.txt")
+  list(SORT entries)
+  set(expected "marker.txt")
+  if(MARKER)
+    set(expected "manifest.yaml;marker.txt")
+  endif()
+  if(NOT entries STREQUAL expected)
     message(FATAL_ERROR "fipsph ${shown}: ${WORK}/out changed, it now holds: ${entries}")
   endif()
   file(READ "${WORK}/out/marker.txt" now)

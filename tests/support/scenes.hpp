@@ -1,6 +1,8 @@
 // Test helpers: small scenes built in code.
 #pragma once
 
+#include <string>
+
 #include "core/scene/scene.hpp"
 
 namespace fipsph::testing {
@@ -32,5 +34,13 @@ inline Scene waterTank(double d, double w, double h, double headroom = 0.1) {
   s.time.end = 1.0;
   return s;
 }
+
+// The smallest valid scene file (one fluid on a 10 x 10 lattice, no walls, no effects), for
+// tests that append or --set the fields they are about.
+inline const std::string kOneFluidScene = R"(name: t
+resolution: 0.05
+fluids:
+  - {name: water, density: 1000, region: {rectangle: {min: [0, 0], max: [0.5, 0.5]}}}
+)";
 
 }  // namespace fipsph::testing

@@ -9,17 +9,14 @@
 #include "app/references/reference.hpp"
 #include "app/run/run.hpp"
 #include "core/scene/scene_parser.hpp"
+#include "tests/support/scenes.hpp"
 #include "tests/support/generated_docs.hpp"
 
 using namespace fipsph;
 
 namespace {
 
-const std::string kScene = R"(name: t
-resolution: 0.05
-fluids:
-  - {name: water, density: 1000, region: {rectangle: {min: [0, 0], max: [0.5, 0.5]}}}
-effects:
+const std::string kScene = testing::kOneFluidScene + R"(effects:
   gravity: {}
 reference:
   type: colagrossi

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,8 @@ using namespace fipsph::io::test;
 namespace fs = std::filesystem;
 
 namespace {
+
+const char* kManifest = "# fipsph run manifest: written when the run starts, rewritten when it ends\nstatus: completed\n";
 
 // Only the entries of `dir` (not recursive), as names.
 std::vector<std::string> entries(const fs::path& dir) {
@@ -66,6 +69,7 @@ TEST_CASE("OutputDirectory: an exception before publish leaves the old output un
   const auto root = freshDir("outdir_exception");
   const auto final = root / "run";
   fs::create_directories(final);
+  writeText(final / "manifest.yaml", kManifest);
   writeText(final / "marker.txt", "earlier run");
 
   fs::path staging;
@@ -80,29 +84,37 @@ TEST_CASE("OutputDirectory: an exception before publish leaves the old output un
   }
   CHECK_FALSE(fs::exists(staging));
   CHECK(entries(root) == std::vector<std::string>{"run"});
-  CHECK(entries(final) == std::vector<std::string>{"marker.txt"});
+  CHECK(entries(final) == (std::vector<std::string>{"manifest.yaml", "marker.txt"}));
   CHECK(readFile(final / "marker.txt") == "earlier run");
 }
 
-TEST_CASE("OutputDirectory: publish replaces the old content", "[io][outdir]") {
+TEST_CASE("OutputDirectory: publish replaces what the earlier run wrote and keeps the user's files", "[io][outdir]") {
   const auto root = freshDir("outdir_replace");
   const auto final = root / "run";
   fs::create_directories(final / "frames");
-  writeText(final / "marker.txt", "earlier run");
+  writeText(final / "manifest.yaml", kManifest);
+  writeText(final / "diagnostics.csv", "old");
   writeText(final / "frames" / "old.vtu", "old");
+  writeText(final / ".fipsph-outputs", "manifest.yaml\ndiagnostics.csv\nframes\n");
+  writeText(final / "notes.txt", "the user's");  // not written by the earlier run
+  fs::create_directories(final / "figures");
+  writeText(final / "figures" / "a.png", "png");
 
   OutputDirectory out(final);
   CHECK(out.stagingPath() == root / fmt::format("run.partial-{}", ::getpid()));
   writeText(out.path("frames/new.vtu"), "new");
-  writeText(out.path("manifest.yaml"), "status: completed\n");
+  writeText(out.path("manifest.yaml"), kManifest);
   // Until publish the old output is what readers see.
-  CHECK(readFile(final / "marker.txt") == "earlier run");
+  CHECK(readFile(final / "diagnostics.csv") == "old");
   out.publish();
 
   CHECK(out.isPublished());
   CHECK_FALSE(out.isOpen());
   CHECK(entries(root) == std::vector<std::string>{"run"});  // staging and the old one are gone
-  CHECK(entries(final) == (std::vector<std::string>{"frames", "manifest.yaml"}));
+  CHECK(entries(final) == (std::vector<std::string>{".fipsph-outputs", "figures", "frames", "manifest.yaml", "notes.txt"}));
+  CHECK(readFile(final / "notes.txt") == "the user's");
+  CHECK(readFile(final / "figures" / "a.png") == "png");
+  CHECK(readFile(final / ".fipsph-outputs") == "frames\nmanifest.yaml\n");
   CHECK(entries(final / "frames") == std::vector<std::string>{"new.vtu"});
   CHECK(readFile(final / "frames" / "new.vtu") == "new");
   CHECK_THROWS_AS(out.publish(), std::logic_error);
@@ -169,4 +181,64 @@ TEST_CASE("OutputDirectory: unusable paths give errors naming the path", "[io][o
   CHECK_THROWS_AS(out.path("/etc/passwd"), std::invalid_argument);
   CHECK_THROWS_AS(out.path(""), std::invalid_argument);
   CHECK(out.path("a/../b.txt") == out.stagingPath() / "b.txt");
+}
+
+TEST_CASE("OutputDirectory: a non-empty folder that is not a run folder is refused, --force adds to it",
+          "[io][outdir]") {
+  const auto root = freshDir("outdir_foreign");
+  const auto final = root / "project";
+  fs::create_directories(final);
+  writeText(final / "scene.yaml", "mine");
+  writeText(final / "manifest.yaml", "apiVersion: v1\n");  // someone else's manifest
+  CHECK_THROWS_WITH(OutputDirectory(final), Catch::Contains("is not empty and is not a fipsph run folder") &&
+                                                Catch::Contains("--force"));
+  CHECK(entries(final) == (std::vector<std::string>{"manifest.yaml", "scene.yaml"}));
+  {
+    // --force: the run's files are added, nothing there is touched; a taken name fails the publish
+    OutputDirectory out(final, true);
+    writeText(out.path("diagnostics.csv"), "t\n");
+    writeText(out.path("frames/a.vtu"), "a");
+    out.publish();
+  }
+  CHECK(entries(final) == (std::vector<std::string>{".fipsph-outputs", "diagnostics.csv", "frames", "manifest.yaml", "scene.yaml"}));
+  CHECK(readFile(final / "scene.yaml") == "mine");
+  CHECK(readFile(final / "manifest.yaml") == "apiVersion: v1\n");
+  {
+    OutputDirectory out(final, true);
+    writeText(out.path("manifest.yaml"), kManifest);
+    CHECK_THROWS_WITH(out.publish(), Catch::Contains("already has 'manifest.yaml'") && Catch::Contains("kept in"));
+  }
+  CHECK(readFile(final / "manifest.yaml") == "apiVersion: v1\n");
+}
+
+TEST_CASE("OutputDirectory: the current folder, the home folder and a project root are refused", "[io][outdir]") {
+  const auto root = freshDir("outdir_special");
+  const auto project = root / "checkout";
+  fs::create_directories(project);
+  writeText(project / "CMakeLists.txt", "project(x)\n");
+  CHECK_THROWS_WITH(OutputDirectory(project), Catch::Contains("a project root"));
+  const fs::path before = fs::current_path();
+  fs::current_path(root);
+  CHECK_THROWS_WITH(OutputDirectory("."), Catch::Contains("the current folder"));
+  CHECK_THROWS_WITH(OutputDirectory("checkout/.."), Catch::Contains("the current folder"));
+  fs::current_path(before);
+  const char* home = std::getenv("HOME");
+  if (home != nullptr && fs::is_directory(home))
+    CHECK_THROWS_WITH(OutputDirectory(home), Catch::Contains("the home folder"));
+  CHECK(entries(project) == std::vector<std::string>{"CMakeLists.txt"});
+}
+
+TEST_CASE("OutputDirectory: a symbolic link names its target, which receives the output", "[io][outdir]") {
+  const auto root = freshDir("outdir_symlink");
+  fs::create_directories(root / "real");
+  fs::create_directory_symlink(root / "real", root / "link");
+  {
+    OutputDirectory out(root / "link");
+    CHECK(out.finalPath() == root / "real");
+    writeText(out.path("manifest.yaml"), kManifest);
+    out.publish();
+  }
+  CHECK(fs::is_symlink(root / "link"));
+  CHECK(readFile(root / "link" / "manifest.yaml") == kManifest);
+  CHECK(readFile(root / "real" / "manifest.yaml") == kManifest);
 }

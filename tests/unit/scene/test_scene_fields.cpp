@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/scene/scene_parser.hpp"
+#include "tests/support/scenes.hpp"
 #include "core/scene/scene_schema.hpp"
 #include "tests/support/generated_docs.hpp"
 #include "tests/unit/scene/scene_test_util.hpp"
@@ -15,11 +16,7 @@ using namespace fipsph::scene_detail;
 
 namespace {
 
-const std::string kScene = R"(name: t
-resolution: 0.05
-fluids:
-  - {name: water, density: 1000, region: {rectangle: {min: [0, 0], max: [0.5, 0.5]}}}
-)";
+const std::string& kScene = testing::kOneFluidScene;
 
 // For each number field of `block` with a finite lower bound: --set it far below the bound and
 // expect the message to carry the declaration's `allowed` text. Returns the fields tried.

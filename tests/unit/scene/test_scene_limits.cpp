@@ -1,0 +1,57 @@
+// Small inputs cannot cost unbounded memory or time: a scene is at most 1 MiB, expands to at
+// most 100,000 YAML nodes (nested aliases multiply), and a resolution whose particles cannot fit
+// in the available memory is refused naming `resolution` before anything is allocated.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <string>
+
+#include "core/scene/scene_parser.hpp"
+#include "tests/support/scenes.hpp"
+#include "tests/unit/scene/scene_test_util.hpp"
+
+using namespace fipsph;
+
+namespace {
+const std::string& kScene = testing::kOneFluidScene;
+}  // namespace
+
+TEST_CASE("a scene larger than 1 MiB is refused without being parsed", "[scene][limits]") {
+  const std::string big = kScene + "description: \"" + std::string(1u << 20, 'x') + "\"\n";
+  CHECK_THAT(test::errorText(big), Catch::Contains("larger than 1048576 bytes (1 MiB)"));
+  CHECK_THAT(test::errorText(std::string(2u << 20, '\0')), Catch::Contains("larger than 1048576 bytes"));
+}
+
+TEST_CASE("nested aliases that expand past 100,000 nodes are refused quickly", "[scene][limits]") {
+  std::string s = kScene + "solver:\n  belos:\n    a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i <= 8; ++i) {  // 10^9 nodes once expanded
+    s += "    a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) s += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    s += "]\n";
+  }
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_THAT(test::errorText(s), Catch::Contains("expands to more than 100000 YAML nodes"));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 5.0);
+  // three levels (1,000 nodes) are fine
+  std::string small = kScene + "solver:\n  preconditioner_params:\n    a0: &a0 {x: 1.0}\n    a1: {b: *a0, c: *a0}\n";
+  CHECK_NOTHROW(loadSceneFromText(small, "t.yaml"));
+}
+
+TEST_CASE("a resolution whose particles cannot fit in memory is refused naming it", "[scene][limits]") {
+  // 0.5 m x 0.5 m at d = 1e-5 m: 2.5e9 particles, 10 TB at 4 KiB each
+  const std::string e = test::errorText(kScene, {"resolution=1e-5"});
+  CHECK_THAT(e, Catch::Contains("--set resolution=1e-5: gives up to 2.5e+09 particles") &&
+                    Catch::Contains("GiB of memory is available"));
+}
+
+TEST_CASE("a second YAML document in the scene file is refused, not ignored", "[scene][limits]") {
+  CHECK_THAT(test::errorText(kScene + "---\nname: other\n"), Catch::Contains("bad.yaml:6:1: the file holds 2 YAML documents"));
+}
+
+TEST_CASE("strings that are not UTF-8 are refused where they were written", "[scene][limits]") {
+  CHECK_THAT(test::errorText(kScene + "description: \"caf\xe9\"\n"),
+             Catch::Contains("bad.yaml:5:14: field 'description': is not valid UTF-8 text"));
+  CHECK_THAT(test::errorText(kScene + "description: \"\xed\xa0\x80\"\n"), Catch::Contains("not valid UTF-8"));  // a surrogate
+  CHECK_THAT(test::errorText(kScene + "description: \"\xc0\xaf\"\n"), Catch::Contains("not valid UTF-8"));      // overlong '/'
+  CHECK(loadSceneFromText(kScene + "description: \"caf\xc3\xa9, \xe2\x88\x87p\"\n", "t.yaml").description == "caf\xc3\xa9, \xe2\x88\x87p");
+}
