@@ -25,6 +25,14 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # Warnings apply to the project's own code only; Trilinos headers are included as SYSTEM.
 set(FIPSPH_WARNINGS -Wall -Wextra)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for the project's code (Trilinos is not
+# rebuilt). The test command builds the scene and I/O tests this way too (quickstart.sh).
+option(FIPSPH_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(FIPSPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Git revision for the run manifest.
 execute_process(COMMAND git rev-parse --short=12 HEAD
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # fipsph quick start: install what is missing (Debian 12 packages only), build (Release), then
 #   ./quickstart.sh run [fipsph run options]   run the built-in default scene (dam break)
-#   ./quickstart.sh test [ctest options]       run the whole test suite
+#   ./quickstart.sh test [ctest options]       run the whole test suite, then the scene-reader and
+#                                              I/O tests (the fuzz test among them) again, built
+#                                              with AddressSanitizer + UBSan (build-sanitize/)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -31,6 +33,18 @@ what="${1:-run}"
 [ $# -gt 0 ] && shift
 case "$what" in
   run)  exec ./build/fipsph run --out runs/dam_break "$@" ;;
-  test) exec ctest --test-dir build --output-on-failure -j "$jobs" "$@" ;;
+  test)
+    ctest --test-dir build --output-on-failure -j "$jobs" "$@"
+    # The code that reads untrusted input (scene files, --set) under the sanitizers. The other
+    # tests link Trilinos, whose MPI start-up the leak checker reports: run them sanitized by hand
+    # with ASAN_OPTIONS=detect_leaks=0 (docs/testing.md).
+    # build type "Sanitize": no -O flags (-O0), the fastest to compile of the sanitized builds
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize -DFIPSPH_SANITIZE=ON > build-sanitize.log 2>&1 \
+      || { cat build-sanitize.log; exit 1; }
+    cmake --build build-sanitize -j "$jobs" --target scene_tests io_tests >> build-sanitize.log 2>&1 \
+      || { tail -50 build-sanitize.log; exit 1; }
+    UBSAN_OPTIONS=print_stacktrace=1 ./build-sanitize/tests/scene_tests
+    UBSAN_OPTIONS=print_stacktrace=1 ./build-sanitize/tests/io_tests
+    ;;
   *)    echo "usage: ./quickstart.sh run|test [options]" >&2; exit 2 ;;
 esac

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "solvers/closest_name.hpp"
 #include "solvers/direct/eigen_direct_solver.hpp"
 #include "solvers/fallback_solver.hpp"
 #include "solvers/solver_names.hpp"
@@ -24,14 +25,32 @@ std::string lower(std::string s) {
   return s;
 }
 
+// What is wrong with `name` for `field` ("" if it is one of `allowed`, ignoring case): the
+// value, where it was written, the allowed names and the closest one.
+std::string mismatch(const std::string& name, const std::vector<std::string>& allowed, const char* field,
+                     const std::string& where = {}) {
+  const std::string key = lower(name);
+  std::vector<std::string> lowered;
+  for (const auto& a : allowed) {
+    if (lower(a) == key) return {};
+    lowered.push_back(lower(a));
+  }
+  std::string near = closestName(key, lowered);
+  for (const auto& a : allowed)
+    if (lower(a) == near) near = a;
+  return fmt::format("{}{}: unknown value '{}'; allowed (any case): {}{}", where.empty() ? "" : where + ": ", field,
+                     name, fmt::join(allowed, ", "), near.empty() ? "" : " (did you mean '" + near + "'?)");
+}
+
 // The entry of `allowed` equal to `name` ignoring case, or an invalid_argument naming `field`.
 std::string match(const std::string& name, const std::vector<std::string>& allowed,
                   const char* field) {
+  if (const std::string problem = mismatch(name, allowed, field); !problem.empty())
+    throw std::invalid_argument(problem);
   const std::string key = lower(name);
   for (const auto& a : allowed)
     if (lower(a) == key) return a;
-  throw std::invalid_argument(fmt::format("{}: unknown value '{}'; allowed (any case): {}",
-                                          field, name, fmt::join(allowed, ", ")));
+  return name;
 }
 
 void checkNumbers(const SolverSpec& spec) {
@@ -78,6 +97,13 @@ std::string canonicalOnFailure(const std::string& name) {
 }
 
 std::unique_ptr<PressureSolver> makePressureSolver(const SolverSpec& spec) {
+  // both names at once, each with where it was written and a suggestion
+  std::string problems;
+  for (const std::string& p : {mismatch(spec.method, solverMethodNames(), "solver.method", spec.methodWhere),
+                               mismatch(spec.preconditioner, preconditionerNames(), "solver.preconditioner",
+                                        spec.preconditionerWhere)})
+    if (!p.empty()) problems += (problems.empty() ? "" : "\n") + p;
+  if (!problems.empty()) throw std::invalid_argument(problems);
   SolverSpec primary = spec;
   primary.method = canonicalMethod(spec.method);
   primary.preconditioner = canonicalPreconditioner(spec.preconditioner);

@@ -34,6 +34,8 @@ struct SolverSpec {
   std::string onFailure = "error";
   std::string fallbackMethod = "GMRES";
   std::string fallbackPreconditioner = "muelu";
+  // where the scene wrote method and preconditioner ("file:line:col", "--set ..."), for messages
+  std::string methodWhere, preconditionerWhere;
 };
 
 struct SolveStats {

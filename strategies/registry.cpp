@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
-#include "core/scene/scene_parser.hpp"
+#include "solvers/closest_name.hpp"
 #include "strategies/fip_model.hpp"
 #include "strategies/plain_multiphase_model.hpp"
 #include "strategies/single_phase_model.hpp"

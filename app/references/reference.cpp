@@ -9,7 +9,7 @@
 #include "app/references/hydrostatic_reference.hpp"
 #include "app/references/liquid_front_reference.hpp"
 #include "app/references/martin_moyce_reference.hpp"
-#include "core/scene/scene_parser.hpp"
+#include "solvers/closest_name.hpp"
 
 namespace fipsph {
 

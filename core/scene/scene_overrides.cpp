@@ -85,14 +85,17 @@ std::vector<OverrideRecord> applyOverrides(YAML::Node& root, const std::vector<s
       std::string childPath;
       if (cur.IsSequence()) {
         if (!isIndex(seg)) {
+          // a negative index ("fluids.-1") is meant as an index: replace it, do not insert one
+          const bool negative = seg.size() > 1 && seg[0] == '-' && isIndex(seg.substr(1));
           std::string example;
           for (std::size_t k = 0; k < segments.size(); ++k) {
-            if (k == s) example += ".0";
-            example += (k == 0 ? "" : ".") + segments[k];
+            if (k == s && !negative) example += ".0";
+            example += (k == 0 ? "" : ".") + (k == s && negative ? std::string("0") : segments[k]);
           }
-          log.addOverrideIssue(arg, fmt::format("'{}' is a list: select an entry by index, "
+          log.addOverrideIssue(arg, fmt::format("'{}' is a list: select an entry by index{}, "
                                                 "e.g. --set {}=...",
-                                                path, example));
+                                                path, negative ? " from 0 (negative indices are not read)" : "",
+                                                example));
           failed = true;
           break;
         }

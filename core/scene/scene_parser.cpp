@@ -253,10 +253,6 @@ Scene loadSceneFromText(const std::string& text, const std::string& sourceName,
   return scene;
 }
 
-std::string closestName(const std::string& word, const std::vector<std::string>& candidates) {
-  return scene_detail::closestMatch(word, candidates);
-}
-
 Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {

@@ -50,10 +50,6 @@ Scene loadSceneFromText(const std::string& text, const std::string& sourceName,
 // loadSceneFromText parses back to an equal Scene (sourceFile aside).
 std::string toYaml(const Scene& scene);
 
-// The closest of `candidates` to `word` within a small edit distance, or "" (for "did you mean"
-// in messages about names checked after parsing, such as interface.model and reference.type).
-std::string closestName(const std::string& word, const std::vector<std::string>& candidates);
-
 // The field tables of docs/scene-reference.md, generated from the field declarations
 // (core/scene/scene_schema.cpp): {section, markdown table}, in the page's order. The page
 // carries each between "<!-- generated: scene fields: SECTION -->" and

@@ -158,14 +158,17 @@ Field<B> text(std::string key, std::string B::*m, std::string doc) {
   return f;
 }
 
-// A string that must name something (a solver method): checked where it is used.
+// A string that must name something (a solver method): checked where it is used, which names
+// where the scene wrote it when `where` is given.
 template <class B>
-Field<B> nonEmpty(std::string key, std::string B::*m, std::string what, std::string doc) {
+Field<B> nonEmpty(std::string key, std::string B::*m, std::string what, std::string doc,
+                  std::string B::*where = nullptr) {
   Field<B> f = field<B>(std::move(key), "string", "", "non-empty", std::move(doc));
-  f.read = [m, what](MapNode& n, const std::string& k, B& b, FieldReadContext&) {
+  f.read = [m, what, where](MapNode& n, const std::string& k, B& b, FieldReadContext&) {
     std::string s = b.*m;
     if (!n.string(k, s)) return false;
     if (!n.has(k)) return true;
+    if (where != nullptr) b.*where = n.log().where(n.markOf(k), n.childPath(k));
     if (s.empty()) {
       n.log().add(n.markOf(k), n.childPath(k), "\"\"", "must name " + what);
       return false;
@@ -549,9 +552,11 @@ const Block<SolverSpec>& solverBlock() {
       "solver",
       "",
       {nonEmpty("method", &S::method, "a Krylov method (e.g. CG, GMRES, BICGSTAB, direct)",
-                "CG, GMRES, BICGSTAB (Belos) or direct (Eigen's sparse LU); checked when the solver is built"),
+                "CG, GMRES, BICGSTAB (Belos) or direct (Eigen's sparse LU); checked when the solver is built",
+                &S::methodWhere),
        nonEmpty("preconditioner", &S::preconditioner, "a preconditioner (e.g. none, muelu)",
-                "none, jacobi, sgs, ilut, riluk, chebyshev (Ifpack2) or muelu; checked when the solver is built"),
+                "none, jacobi, sgs, ilut, riluk, chebyshev (Ifpack2) or muelu; checked when the solver is built",
+                &S::preconditionerWhere),
        number("tolerance", &S::tolerance, interval(0.0, true, 1.0, true, "-"),
               "relative residual ||b - A p|| / ||b|| the solve must reach"),
        integer("max_iterations", &S::maxIterations, atLeast(1), "Krylov iterations before the solve fails"),

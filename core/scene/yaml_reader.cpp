@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "solvers/closest_name.hpp"
+
 namespace fipsph::scene_detail {
 
 // ---------------------------------------------------------------------------- IssueLog
@@ -213,38 +215,8 @@ std::string displayValue(const YAML::Node& node) {
   return s;
 }
 
-namespace {
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + cost});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-}  // namespace
-
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (const auto& c : candidates) {
-    const std::size_t dist = editDistance(word, c);
-    if (dist < bestDistance) {
-      bestDistance = dist;
-      best = c;
-    }
-  }
-  if (best.empty() && word.size() >= 3)  // "wendland" for "wendland_c2"
-    for (const auto& c : candidates)
-      if (c.compare(0, word.size(), word) == 0) return c;
-  return best;
+  return closestName(word, candidates);
 }
 
 std::string joinNames(const std::vector<std::string>& names) {

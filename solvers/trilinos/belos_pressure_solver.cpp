@@ -66,6 +66,11 @@ class BelosPressureSolver final : public PressureSolver {
           fmt::format("solver.belos: Belos {} rejected the parameters: {}", spec.method,
                       e.what()));
     }
+    // Belos ignores a parameter it does not know: a typo would silently change nothing
+    if (const std::string problems = parameterProblems(spec.belos, *solver_->getValidParameters(), "solver.belos",
+                                                       "Belos " + spec.method);
+        !problems.empty())
+      throw std::invalid_argument("solver.belos: parameters Belos " + spec.method + " does not accept:" + problems);
   }
 
   SolveStats solve(const PressureSystem& system, std::span<double> solution) override {

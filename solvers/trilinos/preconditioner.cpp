@@ -5,6 +5,8 @@
 #include <utility>
 
 #include <Ifpack2_Factory.hpp>
+#include <Ifpack2_Parameters.hpp>
+#include <MueLu_MasterList.hpp>
 #include <fmt/format.h>
 
 #include "solvers/trilinos/muelu_setup.hpp"
@@ -18,6 +20,41 @@ std::string upper(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
 }
+
+// MueLu's per-level lists ("level 2") and user data are MueLu's to check.
+bool mueluOwnList(const std::string& key) { return key.rfind("level ", 0) == 0 || key == "user data"; }
+
+// The user's parameters against what Ifpack2 or MueLu accepts, before anything is built (so
+// `fipsph validate` reports them): an unknown name or a wrong type is an error, not a
+// silently ignored setting or a failure minutes into the run.
+void checkAgainstPackage(const std::string& name, const ParamList& user) {
+  if (user.empty()) return;
+  Teuchos::ParameterList ifpack2;
+  Ifpack2::getValidParameters(ifpack2);
+  std::string problems;
+  if (name != "muelu")
+    problems = parameterProblems(user, ifpack2, "solver.preconditioner_params", "Ifpack2");
+  else
+    problems = parameterProblems(user, *MueLu::MasterList::List(), "solver.preconditioner_params", "MueLu", mueluOwnList);
+  // the smoother's and the coarse solver's lists go to Ifpack2 when their type is an Ifpack2
+  // one (the defaults are); another type (KLU2, ...) has its own package's list
+  for (const auto& [typeKey, sublist] : {std::pair{"smoother: type", "smoother: params"},
+                                         std::pair{"coarse: type", "coarse: params"}}) {
+    const ParamEntry* type = user.find(typeKey);
+    const auto* typeName = type ? std::get_if<std::string>(&type->value.value) : nullptr;
+    const std::string t = typeName ? upper(*typeName) : "RELAXATION";
+    if (t != "RELAXATION" && t != "CHEBYSHEV" && t != "ILUT" && t != "RILUK") continue;
+    if (const ParamEntry* e = user.find(sublist))
+      if (const auto* list = std::get_if<ParamList>(&e->value.value))
+        if (name == "muelu")
+          problems += parameterProblems(*list, ifpack2, std::string("solver.preconditioner_params.") + sublist, "Ifpack2");
+  }
+  if (!problems.empty())
+    throw std::invalid_argument(fmt::format("solver.preconditioner_params: parameters {} does not accept:{}",
+                                            name == "muelu" ? "MueLu (and Ifpack2 for its smoother lists)" : "Ifpack2",
+                                            problems));
+}
+
 
 // MueLu smoothed aggregation, chosen after trilinos-notes pitfalls 1, 2 and 4:
 // - no KLU2 coarse solve (wrong on >= 2 ranks): Chebyshev on a coarse level of <= 100 rows;
@@ -94,6 +131,7 @@ Preconditioner::Preconditioner(const std::string& name, const ParamList& userPar
   } else {
     throw std::logic_error(fmt::format("tpetra::Preconditioner: unexpected name '{}'", name));
   }
+  checkAgainstPackage(name, userParams);
   applyParamList(userParams, params_, "solver.preconditioner_params");
   if (name == "muelu" && params_.isParameter("reuse: type")) {
     const auto* type = Teuchos::getParameterPtr<std::string>(params_, "reuse: type");

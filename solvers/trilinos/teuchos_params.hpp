@@ -16,4 +16,13 @@ namespace fipsph::tpetra {
 void applyParamList(const ParamList& list, Teuchos::ParameterList& target,
                     const std::string& field);
 
+// Checks the scene's pass-through `list` against what the package accepts (`valid`, its
+// valid-parameter list): every key it does not know, and every value of another type than the
+// package's (an integer is fine for a double), is reported at once, one line each with where
+// the scene wrote it and the closest valid name. Keys for which `skip` is true (MueLu's
+// "level N" lists) are left to the package. Returns the problems, one "\n  ..." line each ("" if
+// none), so that a caller checking several lists reports them all at once.
+std::string parameterProblems(const ParamList& list, const Teuchos::ParameterList& valid, const std::string& field,
+                              const std::string& package, bool (*skip)(const std::string& key) = nullptr);
+
 }  // namespace fipsph::tpetra

@@ -146,7 +146,7 @@ inline VtuFile parseVtu(const std::string& text) {
 template <class T>
 std::vector<T> decode(const std::string& payload) {
   std::vector<T> v(payload.size() / sizeof(T));
-  std::memcpy(v.data(), payload.data(), v.size() * sizeof(T));
+  if (!v.empty()) std::memcpy(v.data(), payload.data(), v.size() * sizeof(T));  // data() may be null when empty
   return v;
 }
 

@@ -84,6 +84,9 @@ TEST_CASE("scene: overrides (--set): errors name the override", "[scene]") {
     CHECK(errorText(kScene, {"time.end"}) == "--set time.end: expected key=value, e.g. --set time.end=0.5");
     CHECK(errorText(kScene, {"fluids.density=1"}).find("'fluids' is a list: select an entry by index, "
                                                        "e.g. --set fluids.0.density=...") != std::string::npos);
+    CHECK(errorText(kScene, {"fluids.-1.density=1"}).find("'fluids' is a list: select an entry by index from 0 "
+                                                          "(negative indices are not read), e.g. --set fluids.0.density=...") !=
+          std::string::npos);
     CHECK(errorText(kScene, {"fluids.5.density=1"}).find("index 5 is out of range: 'fluids' has 1 entry") !=
           std::string::npos);
     CHECK(errorText(kScene, {"name.first=x"}).find("'name' is a value, not a map") != std::string::npos);

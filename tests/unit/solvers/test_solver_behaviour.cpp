@@ -224,16 +224,12 @@ TEST_CASE("belos and preconditioner_params are passed through", "[solvers]") {
     s.maxIterations = 3000;
     solveAndCheck(*makePressureSolver(s), ref, p);
   }
-  SECTION("a wrongly typed parameter is a configuration error") {
+  SECTION("a wrongly typed parameter is refused when the solver is built, before any solve") {
+    // (so `fipsph validate` reports it; it used to surface in the first solve of the run)
     SolverSpec s = spec("CG", "jacobi");
     s.preconditionerParams.set("relaxation: sweeps", ParamValue{std::string("two")});
-    auto solver = makePressureSolver(s);
-    try {
-      solver->solve(ref.system, p);
-      FAIL("a string for relaxation: sweeps was accepted");
-    } catch (const std::invalid_argument& e) {
-      CHECK_THAT(std::string(e.what()), Contains("solver.preconditioner_params"));
-    }
+    CHECK_THROWS_WITH(makePressureSolver(s),
+                      Contains("solver.preconditioner_params.relaxation: sweeps: Ifpack2 takes an integer here"));
   }
 }
 

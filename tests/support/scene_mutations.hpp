@@ -1,13 +1,9 @@
-// Fuzz test of the scene reader: thousands of mutants of every example scene (deleted,
-// duplicated and swapped lines, values swapped for other types and extreme numbers, random
-// bytes, truncation, deep nesting, aliases), each read as `fipsph validate` reads it. Every one
-// must either be read, or be refused with a SceneError that names the file and, for all but
-// the file-level reasons, a line; nothing may crash, hang (each case is timed) or throw anything
-// else. A sample of the accepted ones goes through the set-up check too (checkSceneSetup),
-// which may refuse them with a message but must not crash.
-#include <catch2/catch.hpp>
+// Mutants of the example scenes for the fuzz tests (tests/unit/scene/test_scene_fuzz.cpp reads
+// them, tests/unit/test_setup_fuzz.cpp sets some up): deleted, duplicated and swapped lines,
+// values swapped for other types and extreme numbers, random bytes, truncation, deep nesting,
+// aliases, renamed keys. Deterministic for a given generator.
+#pragma once
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -15,15 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "app/run/run.hpp"
 #include "core/scene/builtin_scenes.hpp"
-#include "core/scene/scene_parser.hpp"
 
-using namespace fipsph;
+namespace fipsph::testing {
 
-namespace {
-
-std::vector<std::string> exampleScenes() {
+// Every example scene of the repository (experiments/, tests/cli/scenes/) and the built-in one.
+inline std::vector<std::string> exampleScenes() {
   std::vector<std::string> texts = {builtinDefaultSceneText()};
   const std::filesystem::path root(FIPSPH_SOURCE_DIR);
   for (const auto* dir : {"experiments", "tests/cli/scenes"})
@@ -37,21 +30,21 @@ std::vector<std::string> exampleScenes() {
   return texts;
 }
 
-std::vector<std::string> splitLines(const std::string& text) {
+inline std::vector<std::string> splitLines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   return lines;
 }
 
-std::string joinLines(const std::vector<std::string>& lines) {
+inline std::string joinLines(const std::vector<std::string>& lines) {
   std::string t;
   for (const auto& l : lines) t += l + "\n";
   return t;
 }
 
 // One random mutation of `text`.
-std::string mutate(const std::string& text, std::mt19937& rng) {
+inline std::string mutate(const std::string& text, std::mt19937& rng) {
   static const std::vector<std::string> values = {
       "-1", "0", "1e308", "-1e308", ".nan", ".inf", "-.inf", "\"text\"", "[1, 2]", "[]", "{a: 1}", "{}", "",
       "~", "true", "1e-300", "99999999999999999999", "0x10", "[1, [2, [3]]]", "*nosuch", "&a 1", "!!binary x",
@@ -106,63 +99,12 @@ std::string mutate(const std::string& text, std::mt19937& rng) {
   return joinLines(lines);
 }
 
-bool fileLevel(const std::string& message) {
+// Is this issue about the file as a whole (no line to name)?
+inline bool fileLevel(const std::string& message) {
   for (const char* m : {"the scene is empty", "larger than", "expands to more than", "YAML documents",
                         "the top level of a scene must be a map"})
     if (message.find(m) != std::string::npos) return true;
   return false;
 }
 
-}  // namespace
-
-TEST_CASE("fuzz: mutated scenes are read or refused with file:line, never crash or hang", "[scene][fuzz]") {
-  const std::vector<std::string> bases = exampleScenes();
-  REQUIRE(bases.size() >= 10);
-  std::mt19937 rng(20261216);
-  int accepted = 0, refused = 0, setUp = 0, cases = 0;
-  double slowest = 0.0;
-  for (const std::string& base : bases)
-    for (int k = 0; k < 250; ++k) {
-      std::string text = mutate(base, rng);
-      if (k % 3 == 0) text = mutate(text, rng);  // some get two mutations
-      ++cases;
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        const Scene s = loadSceneFromText(text, "fuzz.yaml");
-        ++accepted;
-        // a small sample through the set-up check (particles, model, solver), when it is small
-        const double area = (s.domainMax.x - s.domainMin.x) * (s.domainMax.y - s.domainMin.y);
-        if (accepted % 25 == 0 && area / (s.d * s.d) < 2e5) {
-          ++setUp;
-          try {
-            (void)checkSceneSetup(s);
-          } catch (const SceneError&) {
-          } catch (const std::invalid_argument& e) {
-            CHECK(std::string(e.what()).size() > 10);
-          } catch (const std::runtime_error& e) {
-            CHECK(std::string(e.what()).size() > 10);
-          }
-        }
-      } catch (const SceneError& e) {
-        ++refused;
-        bool located = false, allFileLevel = true;
-        for (const SceneIssue& issue : e.issues()) {
-          INFO(text << "\n--- " << issue.format());
-          CHECK(issue.file == "fuzz.yaml");
-          CHECK_FALSE(issue.message.empty());
-          located = located || issue.line > 0;
-          allFileLevel = allFileLevel && fileLevel(issue.message);
-        }
-        INFO(text << "\n--- " << e.what());
-        CHECK((located || allFileLevel));
-      }
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      slowest = std::max(slowest, seconds);
-      INFO(text);
-      CHECK(seconds < 10.0);
-    }
-  WARN("accepted " << accepted << ", refused " << refused << ", set up " << setUp << ", slowest " << slowest << " s");
-  CHECK(cases >= 3000);
-  CHECK(refused > cases / 4);   // most mutations break something
-  CHECK(accepted > cases / 20); // and some do not (a test that refused everything would prove little)
-}
+}  // namespace fipsph::testing
