@@ -39,7 +39,7 @@ double specialOrSmooth(std::size_t i) {
 template <class T>
 bool sameBytes(const std::vector<T>& got, const std::vector<T>& expected) {
   return got.size() == expected.size() &&
-         std::memcmp(got.data(), expected.data(), got.size() * sizeof(T)) == 0;
+         (got.empty() || std::memcmp(got.data(), expected.data(), got.size() * sizeof(T)) == 0);  // data() may be null
 }
 
 struct Frame {
