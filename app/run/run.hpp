@@ -22,7 +22,7 @@ struct StageTime {
 };
 
 struct RunSummary {
-  bool completed = false;        // false: the run broke (see breakReason) or was stopped
+  bool completed = false;        // ran to time.end or time.max_steps; false: it broke (breakReason) or was interrupted
   std::string breakReason;       // "broke at t = ..., step ..., because ..."
   int interruptedBy = 0;         // the signal that stopped the run after a step (0: none)
   bool stoppedAtMaxSteps = false;  // time.max_steps reached before time.end
