@@ -11,6 +11,7 @@
 #include "core/scene/scene_parser.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/generated_docs.hpp"
+#include "tests/support/setup_error.hpp"
 
 using namespace fipsph;
 
@@ -22,14 +23,7 @@ reference:
   type: colagrossi
 )";
 
-std::string setupError(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    (void)checkSceneSetup(loadSceneFromText(text, "t.yaml", overrides));
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::setupError;
 
 }  // namespace
 

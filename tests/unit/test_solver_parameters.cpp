@@ -11,19 +11,13 @@
 #include "app/run/run.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "tests/support/scenes.hpp"
+#include "tests/support/setup_error.hpp"
 
 using namespace fipsph;
 
 namespace {
-std::string setupError(const std::string& solverBlock) {
-  const Scene s = loadSceneFromText(testing::kOneFluidScene + solverBlock, "t.yaml");
-  try {
-    (void)checkSceneSetup(s);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+// the one-fluid scene with `solverBlock` appended, through the set-up check
+std::string setupError(const std::string& solverBlock) { return testing::setupError(testing::kOneFluidScene + solverBlock); }
 }  // namespace
 
 TEST_CASE("a Belos parameter Belos does not know is refused with where it was written", "[solver_params]") {
