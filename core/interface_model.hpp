@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/scene/scene.hpp"
+#include "core/state_archive.hpp"
 #include "core/step_context.hpp"
 #include "solvers/pressure_system.hpp"
 
@@ -83,6 +84,18 @@ class InterfaceModel {
   virtual void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const = 0;
 
   [[nodiscard]] virtual ModelReport report() const = 0;
+
+  // Checkpoints: what the treatment carries from one step to the next (FIP: its stable
+  // rows and their last pressures), under names beginning with `prefix`. A treatment that
+  // rebuilds everything every step keeps nothing.
+  virtual void saveState(StateArchive& archive, const std::string& prefix) const {
+    (void)archive;
+    (void)prefix;
+  }
+  virtual void restoreState(const StateArchive& archive, const std::string& prefix) {
+    (void)archive;
+    (void)prefix;
+  }
 };
 
 }  // namespace fipsph

@@ -105,6 +105,7 @@ void IsphStepper::chooseNextDt() {
   if (!std::isfinite(dt)) dt = scene_.time.courant * scene_.d;  // nothing moves, nothing pushes
   // land exactly on the end time without a sliver of a last step
   const double remaining = scene_.time.end - time_;
+  endShaped_ = remaining > 0.0 && dt > 0.5 * remaining;
   if (remaining > 0.0 && dt >= remaining) dt = remaining;
   else if (remaining > 0.0 && dt > 0.5 * remaining) dt = 0.5 * remaining;
   dt_ = dt;

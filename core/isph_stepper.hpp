@@ -30,6 +30,7 @@
 #include "core/scene/scene.hpp"
 #include "core/stabilisation.hpp"
 #include "core/stage_timer.hpp"
+#include "core/state_archive.hpp"
 #include "core/state_view.hpp"
 #include "core/step_context.hpp"
 #include "core/support_list.hpp"
@@ -117,6 +118,18 @@ class IsphStepper {
   void refreshGeometry();
   [[nodiscard]] StepContext context() const;
 
+  // Checkpoints (docs/output.md): everything the next step reads that the scene does not
+  // give: the particles in their order, time, step count, the dt limiter's memory, the
+  // neighbour list's reference positions, the reorder counter, the PPE layout counter, the
+  // closed-domain warm start, the treatment's and the solver's state, the stage times.
+  // restoreState expects a stepper freshly built from the same scene; it throws StateError
+  // naming the entry that does not fit. The next dt is chosen anew (time.end may have moved).
+  void saveState(StateArchive& archive) const;
+  void restoreState(const StateArchive& archive);
+  // The next step was shortened to land on time.end: a later time.end would have given
+  // another one, so a run continued to a later end must not start from this state.
+  [[nodiscard]] bool nextDtShapedByEnd() const { return endShaped_; }
+
  private:
   void chooseNextDt();
   // the stages of one step of length dt (advance), in order
@@ -190,6 +203,7 @@ class IsphStepper {
   double dt_ = 0.0;
   std::int64_t steps_ = 0;
   double dtCap_ = 0.0;  // min over effect caps and dt_max [s]
+  bool endShaped_ = false;  // chooseNextDt shortened dt_ to land on time.end
 };
 
 }  // namespace fipsph

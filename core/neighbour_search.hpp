@@ -41,6 +41,11 @@ class NeighbourSearch {
   [[nodiscard]] double listRadius() const { return listRadius_; }
   [[nodiscard]] double supportRadius() const { return supportRadius_; }
   [[nodiscard]] std::int64_t builds() const { return builds_; }
+  // The positions of the last build (the skin test measures from them): a checkpoint keeps
+  // them, and a resumed run rebuilds the list at them, so that it holds the same candidates
+  // in the same order as the run it continues.
+  [[nodiscard]] const std::vector<double>& buildX() const { return x0_; }
+  [[nodiscard]] const std::vector<double>& buildY() const { return y0_; }
 
   // Particle order that walks the cells one after another (row-major cells). Valid after a
   // build; the stepper uses it to reorder particles for memory locality.

@@ -30,6 +30,7 @@ class StageTimer {
  public:
   using Clock = std::chrono::steady_clock;
   void add(Stage s, double seconds) { total_[static_cast<int>(s)] += seconds; }
+  void set(Stage s, double seconds) { total_[static_cast<int>(s)] = seconds; }  // a resumed run's totals
   [[nodiscard]] double seconds(Stage s) const { return total_[static_cast<int>(s)]; }
   [[nodiscard]] double total() const {
     double t = 0.0;

@@ -1,6 +1,7 @@
 #include "solvers/fallback_solver.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -30,6 +31,20 @@ SolveStats FallbackSolver::solve(const PressureSystem& system, std::span<double>
 
 std::string FallbackSolver::describe() const {
   return fmt::format("{}; on failure: {}", primary_->describe(), fallback_->describe());
+}
+
+SolverState FallbackSolver::saveState() const {
+  SolverState s;
+  s.parts.push_back(primary_->saveState());
+  s.parts.push_back(fallback_->saveState());
+  return s;
+}
+
+void FallbackSolver::restoreState(const SolverState& state) {
+  if (state.parts.size() != 2)
+    throw std::invalid_argument("checkpoint: the solver state is not that of a solver with a fallback");
+  primary_->restoreState(state.parts[0]);
+  fallback_->restoreState(state.parts[1]);
 }
 
 }  // namespace fipsph

@@ -17,6 +17,8 @@ class FallbackSolver final : public PressureSolver {
   // summed over both attempts and the primary's failure in `message`.
   SolveStats solve(const PressureSystem& system, std::span<double> solution) override;
   [[nodiscard]] std::string describe() const override;
+  [[nodiscard]] SolverState saveState() const override;
+  void restoreState(const SolverState& state) override;
 
  private:
   std::unique_ptr<PressureSolver> primary_;

@@ -48,6 +48,14 @@ struct SolveStats {
   std::string message;            // why it failed, when it did
 };
 
+// What a solver carries from one solve to the next (a kept preconditioner and its counters),
+// so that a run continued from a checkpoint solves bit-identically (docs/output.md).
+struct SolverState {
+  std::vector<std::int64_t> integers;
+  std::vector<PressureSystem> systems;  // the systems a kept preconditioner was built (refreshed) from
+  std::vector<SolverState> parts;       // wrapped solvers (fallback: primary, then fallback)
+};
+
 class PressureSolver {
  public:
   virtual ~PressureSolver() = default;
@@ -55,6 +63,12 @@ class PressureSolver {
   // solution on exit; its size is system.numRows.
   virtual SolveStats solve(const PressureSystem& system, std::span<double> solution) = 0;
   [[nodiscard]] virtual std::string describe() const = 0;
+  // Checkpoints: everything the next solve depends on besides its system. A solver that
+  // keeps nothing between solves (the direct one) has nothing to save. restoreState rebuilds
+  // a kept preconditioner from the system it was built from; throws std::invalid_argument
+  // for a state of another solver.
+  [[nodiscard]] virtual SolverState saveState() const { return {}; }
+  virtual void restoreState(const SolverState& state) { (void)state; }
 };
 
 // Throws std::invalid_argument naming the field and the allowed values for an unknown method

@@ -182,6 +182,26 @@ void FipModel::assignSlots(const StepContext& ctx) {
   }
 }
 
+// The slots outlive a step (assignSlots), and so does each slot's last pressure (the next
+// initial guess): both go into a checkpoint.
+void FipModel::saveState(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "slot_of_gid", std::span<const std::int32_t>(slotOfGid_));
+  archive.put(prefix + "slot_guess", std::span<const double>(slotGuess_));
+  archive.put(prefix + "slot_active", std::span<const std::uint8_t>(slotActive_));
+  archive.put(prefix + "slots", static_cast<std::int64_t>(slots_));
+  archive.put(prefix + "last_particle_rows", static_cast<std::int64_t>(lastParticleRows_));
+}
+
+void FipModel::restoreState(const StateArchive& archive, const std::string& prefix) {
+  archive.get(prefix + "slot_of_gid", slotOfGid_);
+  archive.get(prefix + "slot_guess", slotGuess_);
+  archive.get(prefix + "slot_active", slotActive_);
+  slots_ = static_cast<std::int32_t>(archive.integer(prefix + "slots"));
+  lastParticleRows_ = static_cast<std::int32_t>(archive.integer(prefix + "last_particle_rows"));
+  if (slotGuess_.size() != static_cast<std::size_t>(slots_))
+    throw StateError(prefix + "slot_guess: one value per slot expected");
+}
+
 void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& system) {
   // Real rows see the same-phase neighbours and the particle's own FIP (a wall row couples to
   // every fluid directly: a wall is no phase, pair_coefficients.hpp); the other-phase pairs

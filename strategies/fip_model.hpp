@@ -77,6 +77,8 @@ class FipModel final : public InterfaceModel {
                         std::span<double> gradX, std::span<double> gradY) override;
   void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const override;
   [[nodiscard]] ModelReport report() const override;
+  void saveState(StateArchive& archive, const std::string& prefix) const override;
+  void restoreState(const StateArchive& archive, const std::string& prefix) override;
 
   [[nodiscard]] Row row() const { return row_; }
   // FIP row of particle i in the last system (-1: no FIP).

@@ -17,16 +17,19 @@ Usage:
   fipsph validate SCENE [--set KEY=VALUE ...]
   fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--force] [--quiet]
   fipsph growth SCENE [--iterations N] [--amplitude A] [--rest-positions] [--set KEY=VALUE ...] [--out DIR]
+  fipsph resume DIR [--set time.end=T] [--quiet]
   fipsph --help | --version
-  fipsph run --help | fipsph validate --help | fipsph ablate --help | fipsph growth --help
+  fipsph run --help | fipsph validate --help | fipsph ablate --help | fipsph growth --help | fipsph resume --help
 
 Commands:
   run        run a scene file (without SCENE: the built-in dam break)
   validate   check a scene file without running it
   ablate     run one scene with several interface treatments, side by side
   growth     growth factor of one step at rest and where its mode sits (power iteration)
+  resume     continue a run folder from its checkpoint (after an interrupt, or to a later end)
 
-Exit codes: 0 success, 1 scene or setup error, 2 usage error, 3 the run broke.
+Exit codes: 0 success, 1 scene or setup error, 2 usage error, 3 the run broke,
+128 + N stopped by signal N after a step (130 SIGINT, 143 SIGTERM, 129 SIGHUP).
 Scene files: docs/scene-reference.md.
 )";
 
@@ -50,8 +53,37 @@ Options:
   --quiet, -q       no progress lines on stderr
   --help, -h        this text
 
+Checkpoints: the run writes DIR/checkpoint.bin every output.checkpoint_wall_seconds of wall
+time (default 600) and every output.checkpoint_every of simulated time (default off), when
+it is interrupted (SIGINT, SIGTERM, SIGHUP: it finishes the step, writes its last frame, the
+checkpoint and the manifest, status interrupted) and when it ends; `fipsph resume DIR`
+continues it bit-identically (`fipsph resume --help`).
+
 Exit codes: 0 completed, 1 scene or setup error, 2 usage error, 3 the run broke (the
-frames written so far are kept and the reason is printed).
+frames written so far are kept and the reason is printed), 128 + N interrupted by signal N.
+)";
+
+const char* kResumeUsage = R"(Usage: fipsph resume DIR [--set time.end=T] [--quiet]
+
+Continues the run in folder DIR from its last checkpoint (DIR/checkpoint.bin) and writes into
+the same folder: the frames and diagnostics.csv rows up to the checkpoint are kept, later ones
+are written anew, and the result is bit-identical to a run that had not stopped (every
+diagnostics column but the timings, and every frame). DIR may be a run folder (interrupted,
+stopped at time.max_steps, or completed: then give a later time.end to extend it) or the
+staging folder DIR.partial-PID a killed run (kill -9, power loss) left behind.
+
+Refused, with the reason: a folder without a checkpoint, a checkpoint written by another
+build of fipsph (bit-identity holds only in the build that wrote it) or holding another scene
+than the folder's manifest, a run that broke, and --set of anything that would change the
+run rather than continue it.
+
+Options:
+  --set KEY=VALUE   only time.end, time.max_steps, output.checkpoint_every,
+                    output.checkpoint_wall_seconds, output.progress_seconds
+  --quiet, -q       no progress lines on stderr
+  --help, -h        this text
+
+Exit codes as for `fipsph run`.
 )";
 
 const char* kValidateUsage = R"(Usage: fipsph validate SCENE [--set KEY=VALUE ...]
@@ -142,6 +174,7 @@ std::string usage(const std::string& topic) {
   if (topic == "validate") return kValidateUsage;
   if (topic == "ablate") return kAblateUsage;
   if (topic == "growth") return kGrowthUsage;
+  if (topic == "resume") return kResumeUsage;
   return kProgramUsage;
 }
 
@@ -151,7 +184,8 @@ Arguments parseArguments(const std::vector<std::string>& args) {
   const std::string& first = args[0];
   if (first == "--help" || first == "-h" || first == "help") {
     out.command = Command::Help;
-    if (args.size() > 1 && (args[1] == "run" || args[1] == "validate" || args[1] == "ablate" || args[1] == "growth"))
+    if (args.size() > 1 && (args[1] == "run" || args[1] == "validate" || args[1] == "ablate" || args[1] == "growth" ||
+                             args[1] == "resume"))
       out.helpTopic = args[1];
     return out;
   }
@@ -167,10 +201,12 @@ Arguments parseArguments(const std::vector<std::string>& args) {
     out.command = Command::Ablate;
   } else if (first == "growth") {
     out.command = Command::Growth;
+  } else if (first == "resume") {
+    out.command = Command::Resume;
   } else if (!first.empty() && first[0] == '-') {
     throw UsageError(fmt::format("unknown option '{}'", first), "");
   } else {
-    throw UsageError(fmt::format("unknown command '{}' (commands: run, validate, ablate, growth)", first), "");
+    throw UsageError(fmt::format("unknown command '{}' (commands: run, validate, ablate, growth, resume)", first), "");
   }
   const std::string topic = first;
 
@@ -192,7 +228,8 @@ Arguments parseArguments(const std::vector<std::string>& args) {
         throw UsageError(fmt::format("--set '{}' is not KEY=VALUE (e.g. --set time.end=0.5)", value),
                          topic);
       out.overrides.push_back(value);
-    } else if (out.command != Command::Validate && optionValue(args, i, "--out", topic, value)) {
+    } else if (out.command != Command::Validate && out.command != Command::Resume &&
+               optionValue(args, i, "--out", topic, value)) {
       if (value.empty()) throw UsageError("option --out needs a directory", topic);
       out.outDir = value;
     } else if (out.command == Command::Growth && a == "--rest-positions") {
@@ -231,6 +268,12 @@ Arguments parseArguments(const std::vector<std::string>& args) {
     } else {
       throw UsageError(fmt::format("unknown option '{}' for '{}'", a, topic), topic);
     }
+  }
+  if (out.command == Command::Resume) {
+    if (positional.size() != 1)
+      throw UsageError(fmt::format("resume needs one run folder, got {}", positional.size()), topic);
+    out.runDir = positional.front();
+    return out;
   }
   if (positional.size() > 1)
     throw UsageError(fmt::format("expected at most one scene file, got {}: {}", positional.size(),

@@ -7,12 +7,13 @@
 
 namespace fipsph::cli {
 
-enum class Command { Help, Version, Run, Validate, Ablate, Growth };
+enum class Command { Help, Version, Run, Validate, Ablate, Growth, Resume };
 
 struct Arguments {
   Command command = Command::Help;
   std::string helpTopic;                // "", "run", "validate" or "ablate" for Command::Help
   std::string scenePath;                // empty: the built-in default scene (run only)
+  std::string runDir;                   // resume: the run folder to continue
   std::vector<std::string> overrides;   // --set key=value, in order
   std::string outDir;                   // empty: runs/<scene name>
   bool quiet = false;
@@ -38,7 +39,7 @@ class UsageError : public std::runtime_error {
 // '=', or a wrong number of scene arguments.
 Arguments parseArguments(const std::vector<std::string>& args);
 
-// Usage text for "" (the program), "run", "validate" or "ablate".
+// Usage text for "" (the program), "run", "validate", "ablate", "growth" or "resume".
 std::string usage(const std::string& topic);
 
 }  // namespace fipsph::cli

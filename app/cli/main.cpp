@@ -75,6 +75,25 @@ Scene loadRequestedScene(const cli::Arguments& args) {
   return loadScene(args.scenePath, args.overrides);
 }
 
+// The summary, the one line saying how an interrupted or broken run ended, the exit code.
+int runEnded(const RunSummary& summary) {
+  printOut(formatSummary(summary));
+  if (summary.interruptedBy != 0) {
+    fmt::print(stderr,
+               "fipsph: interrupted by {} at t = {} s (step {}); its frames, diagnostics.csv, checkpoint and "
+               "manifest (status: interrupted) are in {}{}\n",
+               signalName(summary.interruptedBy), summary.simulatedTime, summary.steps, summary.outDir,
+               summary.checkpointStep >= 0 ? fmt::format("; continue with: fipsph resume {}", summary.outDir)
+                                           : std::string());
+    return 128 + summary.interruptedBy;
+  }
+  if (!summary.breakReason.empty()) {
+    fmt::print(stderr, "fipsph: the run broke: {}\n", summary.breakReason);
+    return kRunBroke;
+  }
+  return kOk;
+}
+
 int run(const cli::Arguments& args, const std::vector<std::string>& commandLine) {
   const std::string source = args.scenePath.empty() ? "<built-in>" : args.scenePath;
   Scene scene;
@@ -97,19 +116,22 @@ int run(const cli::Arguments& args, const std::vector<std::string>& commandLine)
   } catch (const std::exception& e) {
     return runtimeError(e);
   }
-  printOut(formatSummary(summary));
-  if (summary.interruptedBy != 0) {
-    fmt::print(stderr,
-               "fipsph: interrupted by {} at t = {} s (step {}); its frames, diagnostics.csv and manifest "
-               "(status: interrupted) are in {}\n",
-               signalName(summary.interruptedBy), summary.simulatedTime, summary.steps, summary.outDir);
-    return 128 + summary.interruptedBy;
+  return runEnded(summary);
+}
+
+int resume(const cli::Arguments& args, const std::vector<std::string>& commandLine) {
+  RunOptions options;
+  options.progress = !args.quiet;
+  options.commandLine = commandLine;
+  RunSummary summary;
+  try {
+    summary = resumeRun(args.runDir, args.overrides, options);
+  } catch (const SceneError& e) {
+    return sceneError(e, args.runDir);
+  } catch (const std::exception& e) {
+    return runtimeError(e);
   }
-  if (!summary.breakReason.empty()) {
-    fmt::print(stderr, "fipsph: the run broke: {}\n", summary.breakReason);
-    return kRunBroke;
-  }
-  return kOk;
+  return runEnded(summary);
 }
 
 int validate(const cli::Arguments& args) {
@@ -236,6 +258,7 @@ int main(int argc, char** argv) {
     const std::string topic = parsed.command == cli::Command::Validate ? "validate"
                               : parsed.command == cli::Command::Ablate ? "ablate"
                               : parsed.command == cli::Command::Growth ? "growth"
+                              : parsed.command == cli::Command::Resume ? "resume"
                                                                        : "run";
     if ((parsed.command == cli::Command::Run || parsed.command == cli::Command::Validate ||
          parsed.command == cli::Command::Ablate || parsed.command == cli::Command::Growth) &&
@@ -258,6 +281,8 @@ int main(int argc, char** argv) {
         return ablate(parsed, commandLine);
       case cli::Command::Growth:
         return growth(parsed);
+      case cli::Command::Resume:
+        return resume(parsed, commandLine);
     }
   } catch (const std::exception& e) {
     return runtimeError(e);

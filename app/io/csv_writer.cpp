@@ -38,16 +38,34 @@ CsvWriter::CsvWriter(std::filesystem::path file, std::vector<std::string> column
     throw std::invalid_argument(fmt::format("CSV '{}': flushEverySeconds = {}, must be >= 0",
                                             file_.string(), options_.flushEverySeconds));
   }
-  out_ = std::fopen(file_.c_str(), "wb");
+  std::string header;
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (i > 0) header.push_back(',');
+    header += columns_[i];
+  }
+  if (options_.append) {
+    // a continued run: the file must carry these columns; its rows stay, new ones follow
+    std::FILE* in = std::fopen(file_.c_str(), "rb");
+    if (in == nullptr)
+      throw std::runtime_error(fmt::format("CSV: cannot open '{}' to continue it: {}", file_.string(), std::strerror(errno)));
+    std::string first;
+    for (int c; (c = std::fgetc(in)) != EOF && c != '\n';) first.push_back(static_cast<char>(c));
+    for (int c; (c = std::fgetc(in)) != EOF;) rows_ += c == '\n';
+    std::fclose(in);
+    if (first != header)
+      throw std::invalid_argument(fmt::format("CSV '{}': cannot continue it: its header is not the run's columns", file_.string()));
+    out_ = std::fopen(file_.c_str(), "ab");
+  } else {
+    out_ = std::fopen(file_.c_str(), "wb");
+  }
   if (out_ == nullptr) {
     throw std::runtime_error(
         fmt::format("CSV: cannot open '{}': {}", file_.string(), std::strerror(errno)));
   }
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (i > 0) buffer_.push_back(',');
-    buffer_.append(columns_[i]);
+  if (!options_.append) {
+    buffer_.append(header);
+    buffer_.push_back('\n');
   }
-  buffer_.push_back('\n');
   rowStart_ = buffer_.size();
   flush();  // the header is there even if the run stops before its first row
 }

@@ -27,6 +27,9 @@ class CsvWriter {
   struct Options {
     std::size_t flushEveryRows = 100;  // rows
     double flushEverySeconds = 5.0;    // [s] wall time since the last flush
+    // Continue an existing file (a resumed run): its header must be these columns; its rows
+    // are kept and counted, new rows are appended.
+    bool append = false;
   };
 
   // Creates (truncates) `file` and writes the header. Throws std::invalid_argument for no

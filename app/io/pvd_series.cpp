@@ -13,7 +13,7 @@ namespace fipsph::io {
 PvdSeries::PvdSeries(std::filesystem::path file)
     : file_(std::move(file)), dir_(std::filesystem::absolute(file_).lexically_normal().parent_path()) {}
 
-void PvdSeries::add(double time, const std::filesystem::path& frameFile) {
+void PvdSeries::add(double time, const std::filesystem::path& frameFile, bool rewrite) {
   if (!std::isfinite(time)) {
     throw std::invalid_argument(
         fmt::format("PVD series '{}': frame '{}' has time {}, a finite time is required",
@@ -40,6 +40,11 @@ void PvdSeries::add(double time, const std::filesystem::path& frameFile) {
   appendXmlEscaped(entries_, rel.generic_string());
   entries_.append(std::string_view("\"/>\n"));
 
+  if (!rewrite) {
+    ++frames_;
+    lastTime_ = time;
+    return;
+  }
   document_.clear();
   fmt::format_to(std::back_inserter(document_),
                  "<?xml version=\"1.0\"?>\n"

@@ -24,7 +24,9 @@ class PvdSeries {
   // and must be inside the .pvd's directory. Throws std::invalid_argument for a non-finite
   // time, a time earlier than the previous frame's, or a frame outside the directory;
   // std::runtime_error naming the file on I/O failure.
-  void add(double time, const std::filesystem::path& frameFile);
+  // `rewrite` false: record only (a resumed run re-adding its earlier frames); the next add
+  // writes them all.
+  void add(double time, const std::filesystem::path& frameFile, bool rewrite = true);
 
   [[nodiscard]] std::size_t size() const { return frames_; }
   [[nodiscard]] const std::filesystem::path& file() const { return file_; }

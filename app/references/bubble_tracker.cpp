@@ -122,4 +122,18 @@ std::vector<std::pair<std::string, double>> BubbleTracker::errors() const {
   return e;
 }
 
+void BubbleTracker::saveState(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "merge_time", mergeTime_);
+  archive.put(prefix + "last_y", std::span<const double>(lastY_));
+  archive.put(prefix + "last_v", std::span<const double>(lastV_));
+  archive.put(prefix + "last_time", lastTime_);
+}
+
+void BubbleTracker::restoreState(const StateArchive& archive, const std::string& prefix) {
+  mergeTime_ = archive.real(prefix + "merge_time");
+  archive.get(prefix + "last_y", std::span<double>(lastY_));
+  archive.get(prefix + "last_v", std::span<double>(lastV_));
+  lastTime_ = archive.real(prefix + "last_time");
+}
+
 }  // namespace fipsph

@@ -213,4 +213,21 @@ std::vector<std::pair<std::string, double>> DropEllipseReference::errors() const
           {"heavy_outside_inner_ellipse_max", static_cast<double>(maxOutside_)}};
 }
 
+void DropEllipseReference::saveState(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "t", std::span<const double>(t_));
+  archive.put(prefix + "a", std::span<const double>(a_));
+  archive.put(prefix + "max_outside", maxOutside_);
+  archive.put(prefix + "last_drift", lastDrift_);
+  archive.put(prefix + "max_abs_drift", maxAbsDrift_);
+}
+
+void DropEllipseReference::restoreState(const StateArchive& archive, const std::string& prefix) {
+  archive.get(prefix + "t", t_);
+  archive.get(prefix + "a", a_);
+  maxOutside_ = archive.integer(prefix + "max_outside");
+  lastDrift_ = archive.real(prefix + "last_drift");
+  maxAbsDrift_ = archive.real(prefix + "max_abs_drift");
+  if (t_.size() != a_.size()) throw StateError(prefix + "t, a: series of different lengths");
+}
+
 }  // namespace fipsph

@@ -147,4 +147,20 @@ std::vector<std::pair<std::string, double>> HydrostaticReference::errors() const
   return e;
 }
 
+void HydrostaticReference::saveState(StateArchive& archive, const std::string& prefix) const {
+  const double v[5] = {lastL2_, maxL2_, maxSpeedRatio_, maxDisplacement_, maxSpread_};
+  archive.put(prefix + "maxima", std::span<const double>(v));
+}
+
+void HydrostaticReference::restoreState(const StateArchive& archive, const std::string& prefix) {
+  std::vector<double> v;
+  archive.get(prefix + "maxima", v);
+  if (v.size() != 5) throw StateError(prefix + "maxima: 5 values expected");
+  lastL2_ = v[0];
+  maxL2_ = v[1];
+  maxSpeedRatio_ = v[2];
+  maxDisplacement_ = v[3];
+  maxSpread_ = v[4];
+}
+
 }  // namespace fipsph

@@ -21,6 +21,8 @@ class HydrostaticReference final : public Reference {
   [[nodiscard]] std::vector<std::string> columns() const override;
   void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
+  void saveState(StateArchive& archive, const std::string& prefix) const override;
+  void restoreState(const StateArchive& archive, const std::string& prefix) override;
 
   // Exact pressure at height y [Pa].
   [[nodiscard]] double pressure(double y) const;

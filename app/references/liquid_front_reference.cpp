@@ -40,4 +40,14 @@ std::vector<std::pair<std::string, double>> LiquidFrontReference::errors() const
   return {{"front_x_final", frontFinal_}, {"far_wall_reached_at", impactTime_ >= 0.0 ? impactTime_ : nan}};
 }
 
+void LiquidFrontReference::saveState(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "front_final", frontFinal_);
+  archive.put(prefix + "impact_time", impactTime_);
+}
+
+void LiquidFrontReference::restoreState(const StateArchive& archive, const std::string& prefix) {
+  frontFinal_ = archive.real(prefix + "front_final");
+  impactTime_ = archive.real(prefix + "impact_time");
+}
+
 }  // namespace fipsph

@@ -15,6 +15,8 @@ class LiquidFrontReference final : public Reference {
   [[nodiscard]] std::vector<std::string> columns() const override { return {"front_x", "front_Z"}; }
   void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
+  void saveState(StateArchive& archive, const std::string& prefix) const override;
+  void restoreState(const StateArchive& archive, const std::string& prefix) override;
 
  private:
   double a_ = 0.0, xWall_ = 0.0, d_ = 0.0, xFar_ = 0.0;

@@ -69,4 +69,15 @@ std::vector<std::pair<std::string, double>> MartinMoyceReference::errors() const
           {"front_points_compared", static_cast<double>(count)}};
 }
 
+void MartinMoyceReference::saveState(StateArchive& archive, const std::string& prefix) const {
+  archive.put(prefix + "T", std::span<const double>(T_));
+  archive.put(prefix + "Z", std::span<const double>(Z_));
+}
+
+void MartinMoyceReference::restoreState(const StateArchive& archive, const std::string& prefix) {
+  archive.get(prefix + "T", T_);
+  archive.get(prefix + "Z", Z_);
+  if (T_.size() != Z_.size()) throw StateError(prefix + "T, Z: series of different lengths");
+}
+
 }  // namespace fipsph

@@ -15,6 +15,8 @@ class MartinMoyceReference final : public Reference {
   [[nodiscard]] std::vector<std::string> columns() const override { return {"front_T", "front_Z"}; }
   void sample(const StateView& state, std::vector<double>& values) override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override;
+  void saveState(StateArchive& archive, const std::string& prefix) const override;
+  void restoreState(const StateArchive& archive, const std::string& prefix) override;
 
   // The published data points (T, Z), a = 2.25 in.
   static const std::vector<std::pair<double, double>>& data();

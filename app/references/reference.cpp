@@ -20,6 +20,8 @@ class NoReference final : public Reference {
   [[nodiscard]] std::vector<std::string> columns() const override { return {}; }
   void sample(const StateView&, std::vector<double>&) override {}
   [[nodiscard]] std::vector<std::pair<std::string, double>> errors() const override { return {}; }
+  void saveState(StateArchive&, const std::string&) const override {}
+  void restoreState(const StateArchive&, const std::string&) override {}
 };
 
 template <class R>

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/scene/scene.hpp"
+#include "core/state_archive.hpp"
 #include "core/state_view.hpp"
 
 namespace fipsph {
@@ -22,6 +23,12 @@ class Reference {
   virtual void sample(const StateView& state, std::vector<double>& values) = 0;
   // Error measures over the run so far, e.g. {"front_error_max", 0.08}.
   [[nodiscard]] virtual std::vector<std::pair<std::string, double>> errors() const = 0;
+  // Checkpoints: what sample() has accumulated (series, running maxima, event times), under
+  // names beginning with `prefix`. What the constructor takes from the scene and the initial
+  // state is rebuilt by constructing the reference again; restoreState then brings back the
+  // rest, so that the continued run reports what the uninterrupted one would.
+  virtual void saveState(StateArchive& archive, const std::string& prefix) const = 0;
+  virtual void restoreState(const StateArchive& archive, const std::string& prefix) = 0;
 };
 
 // References by name: one table (reference.cpp) with each reference's name, a one-line summary

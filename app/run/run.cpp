@@ -3,7 +3,12 @@
 // strategies/run_parts.hpp, the same way as for growth, the benchmark and the tests.
 #include "app/run/run.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <filesystem>
+#include <signal.h>
+#include <yaml-cpp/yaml.h>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -26,6 +31,7 @@
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "app/run/interrupt.hpp"
+#include "app/run/checkpoint.hpp"
 #include "strategies/registry.hpp"
 #include "strategies/run_parts.hpp"
 
@@ -79,8 +85,20 @@ class FrameWriter {
     const auto file = out_.path(fmt::format("frames/{}_{:06d}.vtu", name_, frame_++));
     vtu_.write(file);
     pvd_.add(s.time(), file);
+    times_.push_back(s.time());
   }
   [[nodiscard]] int frames() const { return frame_; }
+  [[nodiscard]] const std::vector<double>& times() const { return times_; }
+  [[nodiscard]] std::filesystem::path file(int k) const {
+    return out_.path(fmt::format("frames/{}_{:06d}.vtu", name_, k));
+  }
+  // A resumed run: the frames the checkpointed run had written (linked into the folder by
+  // the caller) are the start of the series.
+  void resumeAt(const std::vector<double>& times) {
+    times_ = times;
+    frame_ = static_cast<int>(times.size());
+    for (int k = 0; k < frame_; ++k) pvd_.add(times_[static_cast<std::size_t>(k)], file(k), false);
+  }
 
  private:
   const io::OutputDirectory& out_;
@@ -88,6 +106,7 @@ class FrameWriter {
   io::PvdSeries pvd_;
   io::VtuWriter vtu_;
   std::vector<double> nOverN0_;
+  std::vector<double> times_;  // [s] of each frame written
   int frame_ = 0;
 };
 
@@ -180,6 +199,28 @@ struct RunStatistics {
     mixedMax = std::max(mixedMax, diag.mixed);
     mixedFinal = diag.mixed;
   }
+  void save(StateArchive& a) const {
+    const double reals[6] = {volumeErrorMax, energyDrift, ppeIterations, extraUnknowns, energyGrowthMax, volumeErrorMeanMax};
+    const std::int64_t counts[3] = {scatteredMax, mixedMax, mixedFinal};
+    a.put("run.statistics.reals", std::span<const double>(reals));
+    a.put("run.statistics.counts", std::span<const std::int64_t>(counts));
+  }
+  void restore(const StateArchive& a) {
+    std::vector<double> r;
+    std::vector<std::int64_t> c;
+    a.get("run.statistics.reals", r);
+    a.get("run.statistics.counts", c);
+    if (r.size() != 6 || c.size() != 3) throw StateError("checkpoint entry 'run.statistics': wrong length");
+    volumeErrorMax = r[0];
+    energyDrift = r[1];
+    ppeIterations = r[2];
+    extraUnknowns = r[3];
+    energyGrowthMax = r[4];
+    volumeErrorMeanMax = r[5];
+    scatteredMax = c[0];
+    mixedMax = c[1];
+    mixedFinal = c[2];
+  }
   [[nodiscard]] std::vector<std::pair<std::string, double>> list(const RunSummary& s, double loopSeconds) const {
     const double steps = std::max<double>(1.0, static_cast<double>(s.steps));
     return {{"diagnostics_energy_drift_final", energyDrift},
@@ -252,6 +293,14 @@ void addToManifest(io::RunManifest& manifest, const RunSummary& summary) {
       if (c == ' ') c = '_';
     manifest.summary.push_back({"stage_seconds." + key, st.seconds});
   }
+  if (summary.checkpointStep >= 0) {
+    manifest.summary.push_back({"checkpoint_time", summary.checkpointTime});
+    manifest.summary.push_back({"checkpoint_step", summary.checkpointStep});
+  }
+  if (summary.resumedFromStep >= 0) {
+    manifest.summary.push_back({"resumed_from_time", summary.resumedFromTime});
+    manifest.summary.push_back({"resumed_from_step", summary.resumedFromStep});
+  }
   manifest.summary.push_back({"reference", summary.referenceName});
   for (const auto& [k, v] : summary.errors) manifest.summary.push_back({"error." + k, v});
   for (const auto& [k, v] : summary.statistics) manifest.summary.push_back({"statistics." + k, v});
@@ -261,12 +310,13 @@ void addToManifest(io::RunManifest& manifest, const RunSummary& summary) {
 // fluids only), the probe's and the reference's; one row per step.
 class DiagnosticsTable {
  public:
-  DiagnosticsTable(const io::OutputDirectory& out, const Scene& scene, const Reference& reference)
+  // `append`: continue the diagnostics.csv already in the folder (a resumed run)
+  DiagnosticsTable(const io::OutputDirectory& out, const Scene& scene, const Reference& reference, bool append)
       : scene_(scene),
         phaseColumns_(scene.fluids.size() > 1
                           ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
                           : 0),
-        csv_(out.path("diagnostics.csv"), columns(scene, reference, phaseColumns_)) {
+        csv_(out.path("diagnostics.csv"), columns(scene, reference, phaseColumns_), options(append)) {
     if (scene.reference.hasProbe) probe_.emplace(scene.reference.probe.x, scene.reference.probe.y);
   }
 
@@ -284,8 +334,15 @@ class DiagnosticsTable {
     csv_.endRow();
   }
   void close() { csv_.close(); }
+  void flush() { csv_.flush(); }
+  [[nodiscard]] std::size_t rows() const { return csv_.rows(); }
 
  private:
+  static io::CsvWriter::Options options(bool append) {
+    io::CsvWriter::Options o;
+    o.append = append;
+    return o;
+  }
   static std::vector<std::string> columns(const Scene& scene, const Reference& reference, int phaseColumns) {
     std::vector<std::string> names;
     for (const DiagnosticsColumn& c : diagnosticsColumns()) names.emplace_back(c.name);
@@ -309,20 +366,25 @@ class DiagnosticsTable {
 class FrameSchedule {
  public:
   explicit FrameSchedule(const Scene& scene)
-      : every_(scene.output.every > 0.0 ? scene.output.every : scene.time.end),
+      : every_(scene.output.every > 0.0 ? scene.output.every : std::numeric_limits<double>::infinity()),
         end_(scene.time.end),
-        eps_(1e-12 * std::max(1.0, scene.time.end)) {}
+        eps_(1e-12 * std::max(1.0, scene.time.end)),
+        gridEps_(1e-12 * std::max(1.0, scene.output.every)) {}
   [[nodiscard]] double tolerance() const { return eps_; }
   // Is a frame due at time t? If so, the schedule moves to the first frame time after t.
+  // The frame grid does not depend on time.end, so a run continued to a later end writes
+  // the frames the longer run would have.
   bool due(double t) {
-    if (!(t >= next_ * every_ - eps_ || t >= end_ - eps_)) return false;
-    next_ = std::floor((t + eps_) / every_) + 1.0;
+    if (!(t >= next_ * every_ - gridEps_ || t >= end_ - eps_)) return false;
+    if (std::isfinite(every_)) next_ = std::max(next_, std::floor((t + gridEps_) / every_) + 1.0);
     return true;
   }
+  [[nodiscard]] double next() const { return next_; }
+  void resumeAt(double next) { next_ = next; }
 
  private:
-  double every_, end_, eps_;  // [s]
-  double next_ = 1.0;         // index of the next frame time, next_ * every_
+  double every_, end_, eps_, gridEps_;  // [s]
+  double next_ = 1.0;                   // index of the next frame time, next_ * every_
 };
 
 // The state after the last step that passed the guard, written if the next one breaks (copy
@@ -370,18 +432,76 @@ std::string checkSceneSetup(const Scene& input) {
   return s.description;
 }
 
-RunSummary runScene(const Scene& input, const RunOptions& options) {
+namespace {
+
+// Where a resumed run comes from: the checkpoint and the folder that holds it (a run folder,
+// or the staging folder a killed run left behind).
+struct ResumePoint {
+  StateArchive archive;
+  CheckpointHeader header;
+  std::filesystem::path source;
+};
+
+// The files of the checkpointed run that the continued run keeps: its first frames (hard
+// links: frames are never rewritten, and a link costs no space) and the first rows of
+// diagnostics.csv.
+void carryOverOutput(const ResumePoint& from, const io::OutputDirectory& out, const FrameWriter& frames,
+                     const std::string& sceneName, std::int64_t rows) {
+  for (int k = 0; k < frames.frames(); ++k) {
+    const auto name = fmt::format("frames/{}_{:06d}.vtu", sceneName, k);
+    const auto source = from.source / name;
+    if (!std::filesystem::is_regular_file(source))
+      throw StateError(fmt::format("{}: frame {} of the checkpointed run is missing", source.string(), k));
+    const auto target = out.path(name);
+    std::error_code ec;
+    std::filesystem::create_hard_link(source, target, ec);
+    if (ec) std::filesystem::copy_file(source, target);
+  }
+  const auto csv = from.source / "diagnostics.csv";
+  std::FILE* in = std::fopen(csv.c_str(), "rb");
+  if (in == nullptr) throw StateError(fmt::format("{}: cannot be read", csv.string()));
+  std::FILE* outFile = std::fopen(out.path("diagnostics.csv").c_str(), "wb");
+  if (outFile == nullptr) {
+    std::fclose(in);
+    throw std::runtime_error(fmt::format("{}: cannot be written", out.path("diagnostics.csv").string()));
+  }
+  std::int64_t lines = 0;  // the header and `rows` rows
+  for (int c; lines <= rows && (c = std::fgetc(in)) != EOF;) {
+    std::fputc(c, outFile);
+    lines += c == '\n';
+  }
+  std::fclose(in);
+  const bool ok = std::fclose(outFile) == 0;
+  if (lines != rows + 1 || !ok)
+    throw StateError(fmt::format("{}: has {} rows, the checkpoint was written after {}", csv.string(),
+                                 std::max<std::int64_t>(lines - 1, 0), rows));
+}
+
+// The run (from the scene's initial state, or from a checkpoint): set-up, the time loop,
+// checkpoints, the end.
+RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePoint* resume) {
   const auto wallStart = Clock::now();
   const auto startTime = std::chrono::system_clock::now();  // the manifest's start_time
-  const std::string outDir = options.outDir.empty() ? "runs/" + input.name : options.outDir;
+  const std::string outDir = options.outDir.empty() ? "runs/" + scene.name : options.outDir;
   (void)io::checkOutputTarget(outDir, options.force);  // refuse a folder before building anything
-  const Scene scene = withTreatmentDefaults(input);
   Setup setup = buildSetup(scene);
   IsphStepper& stepper = *setup.stepper;
   stepper.refreshGeometry();
+  // the reference and the diagnostics take their constants from the initial state, also in a
+  // resumed run (which then restores what they accumulated)
   auto reference = makeReference(scene, stepper);
   Diagnostics diagnostics(stepper);
   RunGuard guard(scene);
+  RunStatistics statistics;
+  FrameSchedule schedule(scene);
+  double checkpointNext = 1.0;  // index of the next checkpoint time, checkpointNext * checkpoint_every
+  if (resume) {
+    stepper.restoreState(resume->archive);
+    reference->restoreState(resume->archive, "reference.");
+    statistics.restore(resume->archive);
+    schedule.resumeAt(resume->archive.real("run.frame_schedule_next"));
+    checkpointNext = resume->archive.real("run.checkpoint_next");
+  }
 
   // Nothing has been written before this point: a scene that fails to set up leaves any
   // earlier output untouched.
@@ -395,22 +515,67 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
   manifest.buildType = FIPSPH_BUILD_TYPE;
 #endif
   io::writeManifest(out.path("manifest.yaml"), manifest);
-  DiagnosticsTable table(out, scene, *reference);
   FrameWriter frames(out, scene.name);
-  {
+  if (resume) {
+    std::vector<double> times;
+    resume->archive.get("run.frame_times", times);
+    frames.resumeAt(times);
+    carryOverOutput(*resume, out, frames, scene.name, resume->archive.integer("run.rows"));
+  }
+  DiagnosticsTable table(out, scene, *reference, resume != nullptr);
+  if (!resume) {
     auto t = stepper.timer().scope(Stage::Output);
     frames.write(stepper);
   }
-  FrameSchedule schedule(scene);
   ProgressLine progress(scene);
+
+  // A checkpoint of the state after the last step (docs/output.md, checkpoints). Only states
+  // whose next step time.end did not shorten: a run continued to a later end starts from
+  // one of those and takes the steps the longer run took.
+  std::optional<CheckpointHeader> checkpoint;
+  if (resume) checkpoint = resume->header;
+  auto lastCheckpointWall = Clock::now();
+  const auto writeCheckpointNow = [&] {
+    auto t = stepper.timer().scope(Stage::Output);
+    table.flush();  // the rows up to this state are on disk before the checkpoint names them
+    StateArchive a;
+    a.putText("run.scene", toYaml(scene));
+    stepper.saveState(a);
+    reference->saveState(a, "reference.");
+    statistics.save(a);
+    a.put("run.frame_times", std::span<const double>(frames.times()));
+    a.put("run.frame_schedule_next", schedule.next());
+    a.put("run.checkpoint_next", checkpointNext);
+    a.put("run.rows", static_cast<std::int64_t>(table.rows()));
+    const CheckpointHeader h{checkpointProgram(), stepper.time(), stepper.steps()};
+    writeCheckpoint(out.path(kCheckpointFile), h, a);
+    checkpoint = h;
+    lastCheckpointWall = Clock::now();
+  };
+  const double every = scene.output.checkpointEvery, wallEvery = scene.output.checkpointWallSeconds;
 
   std::string breakReason;
   bool lastSolveConverged = true;
   LastGoodState lastGood;
   lastGood.keep(stepper);
-  RunStatistics statistics;
-  bool frameWritten = true;  // the initial frame
+  bool frameWritten = true;  // the initial frame (resumed: the checkpointed state, already written or not needed)
+  // Only a state that an unshortened step produced can be continued to a later time.end:
+  // checkpoints are taken after such steps only (the first state whose successor time.end
+  // shortens is the last one, and a completed run's checkpoint).
+  bool lastStepShortened = stepper.nextDtShapedByEnd();
+  const auto checkpointIfDue = [&](bool force) {
+    if (lastStepShortened || (checkpoint && checkpoint->step == stepper.steps())) return;
+    bool due = force;
+    if (every > 0.0 && stepper.time() >= checkpointNext * every - schedule.tolerance()) {
+      checkpointNext = std::floor((stepper.time() + schedule.tolerance()) / every) + 1.0;
+      due = true;
+    }
+    due = due || (wallEvery > 0.0 && seconds(lastCheckpointWall, Clock::now()) >= wallEvery);
+    due = due || stepper.nextDtShapedByEnd();  // the last state a later time.end continues from
+    if (due) writeCheckpointNow();
+  };
   while (stepper.time() < scene.time.end - schedule.tolerance() && stepper.steps() < scene.time.maxSteps) {
+    lastStepShortened = stepper.nextDtShapedByEnd();
     const StepReport rep = stepper.step();
     StepDiagnostics diag;
     {
@@ -431,11 +596,13 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
       auto t = stepper.timer().scope(Stage::Output);
       frames.write(stepper);
     }
+    checkpointIfDue(false);
     if (options.progress && scene.output.progressSeconds > 0.0) progress.maybePrint(stepper, rep);
     if (interruptSignal() != 0) break;  // SIGINT/TERM/HUP: stop after this step (app/run/interrupt.hpp)
   }
   const int interrupted = breakReason.empty() ? interruptSignal() : 0;
   const bool stopped = breakReason.empty() && !interrupted && stepper.time() < scene.time.end - schedule.tolerance();
+  if (interrupted || stopped) checkpointIfDue(true);  // before the extra frame below, which a continued run drops
   if ((interrupted || stopped) && !frameWritten) {
     // the state the run stopped at is its last frame
     auto t = stepper.timer().scope(Stage::Output);
@@ -455,6 +622,14 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
   summary.referenceName = scene.reference.type;
   summary.interruptedBy = interrupted;
   summary.stoppedAtMaxSteps = stopped;
+  if (checkpoint) {
+    summary.checkpointTime = checkpoint->time;
+    summary.checkpointStep = checkpoint->step;
+  }
+  if (resume) {
+    summary.resumedFromTime = resume->header.time;
+    summary.resumedFromStep = resume->header.step;
+  }
   if (interrupted) {
     summary.completed = false;
     manifest.finish(io::RunStatus::Interrupted,
@@ -472,7 +647,114 @@ RunSummary runScene(const Scene& input, const RunOptions& options) {
   addToManifest(manifest, summary);
   io::writeManifest(out.path("manifest.yaml"), manifest);
   out.publish();
+  if (resume && resume->source != out.finalPath()) {
+    // the staging folder a killed run left: its output is now in the run folder
+    std::error_code ec;
+    std::filesystem::remove_all(resume->source, ec);
+  }
   return summary;
+}
+
+// "runs/drop.partial-1234" -> pid 1234 (0: not a staging folder name)
+long stagingPid(const std::filesystem::path& dir) {
+  const std::string name = dir.filename().string();
+  const auto at = name.rfind(".partial-");
+  if (at == std::string::npos || at == 0) return 0;
+  const std::string digits = name.substr(at + 9);
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return std::strtol(digits.c_str(), nullptr, 10);
+}
+
+// The scene text embedded in a run folder's manifest.yaml.
+std::string manifestScene(const std::filesystem::path& manifest) {
+  try {
+    const YAML::Node m = YAML::LoadFile(manifest.string());
+    if (!m["scene"]) throw StateError(fmt::format("{}: has no scene", manifest.string()));
+    return m["scene"].as<std::string>();
+  } catch (const YAML::Exception& e) {
+    throw StateError(fmt::format("{}: cannot be read: {}", manifest.string(), e.what()));
+  }
+}
+
+std::string manifestStatus(const std::filesystem::path& manifest) {
+  try {
+    const YAML::Node m = YAML::LoadFile(manifest.string());
+    return m["status"] ? m["status"].as<std::string>() : std::string();
+  } catch (const YAML::Exception&) {
+    return {};
+  }
+}
+
+}  // namespace
+
+RunSummary runScene(const Scene& input, const RunOptions& options) {
+  return runLoop(withTreatmentDefaults(input), options, nullptr);
+}
+
+const std::vector<std::string>& resumeSettableFields() {
+  static const std::vector<std::string> fields{"time.end", "time.max_steps", "output.checkpoint_every",
+                                               "output.checkpoint_wall_seconds", "output.progress_seconds"};
+  return fields;
+}
+
+RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& overrides, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path given(dir);
+  if (!fs::is_directory(given, ec)) throw StateError(fmt::format("resume {}: no such folder", dir));
+  const fs::path source = fs::canonical(given);
+  fs::path target = source;
+  if (const long pid = stagingPid(source); pid > 0) {
+    // a killed run's staging folder: continue it into the run folder it was going to be
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM)
+      throw StateError(fmt::format("resume {}: process {} is still writing this folder", dir, pid));
+    const std::string name = source.filename().string();
+    target = source.parent_path() / name.substr(0, name.rfind(".partial-"));
+  } else if (!io::isRunFolder(source)) {
+    throw StateError(fmt::format("resume {}: not a fipsph run folder (no manifest.yaml written by fipsph)", dir));
+  }
+  const fs::path file = source / kCheckpointFile;
+  if (!fs::exists(file))
+    throw StateError(fmt::format("resume {}: the run wrote no {} (it ended before its first checkpoint, or before "
+                                 "checkpoints existed; see output.checkpoint_every in docs/scene-reference.md)",
+                                 dir, kCheckpointFile));
+  const std::string status = manifestStatus(source / "manifest.yaml");
+  if (status == "broke")
+    throw StateError(fmt::format("resume {}: the run broke (manifest.yaml: status broke); continuing it from its last "
+                                 "checkpoint would break again the same way", dir));
+  ResumePoint from;
+  from.source = source;
+  from.archive = readCheckpoint(file, from.header);
+  // the checkpoint must belong to this folder's run: the same scene as its manifest
+  const std::string checkpointScene = from.archive.text("run.scene");
+  const std::string folderScene = manifestScene(source / "manifest.yaml");
+  // (compared as resolved scenes, both read under one name: toYaml names its source)
+  if (checkpointScene != folderScene &&
+      toYaml(loadSceneFromText(checkpointScene, "scene")) != toYaml(loadSceneFromText(folderScene, "scene")))
+    throw StateError(fmt::format("resume {}: {} holds another scene than {}/manifest.yaml: it is not this run's "
+                                 "checkpoint", dir, kCheckpointFile, source.string()));
+  for (const std::string& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    const auto& allowed = resumeSettableFields();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& f : allowed) list += (list.empty() ? "" : ", ") + f;
+      throw StateError(fmt::format("resume: --set {}: only {} may change when a run is continued (anything else "
+                                   "would not continue the same run; run the scene anew instead)", o, list));
+    }
+  }
+  const Scene previous = loadSceneFromText(checkpointScene, file.string());
+  const Scene scene = withTreatmentDefaults(loadSceneFromText(checkpointScene, file.string(), overrides));
+  if (!(scene.time.end > from.header.time))
+    throw StateError(fmt::format("resume {}: time.end = {} s, the checkpoint is at t = {} s: give a later one "
+                                 "(--set time.end=T)", dir, scene.time.end, from.header.time));
+  if (status == "completed" && scene.time.end <= previous.time.end && scene.time.maxSteps == previous.time.maxSteps)
+    throw StateError(fmt::format("resume {}: the run completed at time.end = {} s; continue it to a later end with "
+                                 "--set time.end=T", dir, previous.time.end));
+  RunOptions o = options;
+  o.outDir = target.string();
+  o.force = false;
+  return runLoop(scene, o, &from);
 }
 
 std::string formatSummary(const RunSummary& s) {
@@ -503,6 +785,14 @@ std::string formatSummary(const RunSummary& s) {
   text += fmt::format("  reference: {}\n", s.referenceName);
   for (const auto& [k, v] : s.errors) text += fmt::format("    {:<28} {:.6g}\n", k, v);
   text += fmt::format("  output: {}\n", s.outDir);
+  if (s.resumedFromStep >= 0)
+    text += fmt::format("  resumed from the checkpoint at t = {} s (step {})\n", s.resumedFromTime, s.resumedFromStep);
+  if (s.checkpointStep >= 0 && (s.interruptedBy || s.stoppedAtMaxSteps))
+    text += fmt::format("  checkpoint at t = {} s (step {}); continue with: fipsph resume {}\n", s.checkpointTime,
+                        s.checkpointStep, s.outDir);
+  else if (s.checkpointStep >= 0 && s.completed)
+    text += fmt::format("  checkpoint at t = {} s (step {}); extend with: fipsph resume {} --set time.end=T\n",
+                        s.checkpointTime, s.checkpointStep, s.outDir);
   return text;
 }
 

@@ -2,6 +2,8 @@
 // diagnostics and output. The command-line program is a thin layer over these two calls.
 #pragma once
 
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,12 @@ struct RunSummary {
   std::vector<std::pair<std::string, double>> statistics;
   std::string model;             // interface treatment that ran
   std::string outDir;
+  // the last checkpoint in outDir (fipsph resume continues from it); NaN / -1: none
+  double checkpointTime = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t checkpointStep = -1;
+  // a resumed run: the checkpoint it continued from (NaN / -1: it started at t = 0)
+  double resumedFromTime = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t resumedFromStep = -1;
 };
 
 // Checks everything a run would check before its first step (particle generation, the
@@ -51,6 +59,17 @@ std::string checkSceneSetup(const Scene& scene);
 // Runs the scene. Setup errors throw before anything is written; a run that breaks returns
 // completed = false with the reason and keeps its frames.
 RunSummary runScene(const Scene& scene, const RunOptions& options);
+
+// Continues the run in folder `dir` from its checkpoint (docs/output.md, "checkpoints and
+// resume"), into the same folder; bit-identical to the run that would not have stopped
+// (diagnostics rows, frames). `dir` is a run folder, or the staging folder `<dir>.partial-PID`
+// a killed run left. `overrides` may set only resumeSettableFields(). Throws StateError
+// (core/state_archive.hpp) naming the folder and the reason when it cannot continue: no
+// checkpoint, another build or scene, a broken run, a time.end not after the checkpoint.
+RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& overrides, const RunOptions& options);
+
+// The fields `fipsph resume --set` may change: time.end, time.max_steps and the output cadence.
+const std::vector<std::string>& resumeSettableFields();
 
 // Human-readable end-of-run summary (steps, wall time per stage, particle-steps per second,
 // error against the reference).

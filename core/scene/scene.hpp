@@ -165,6 +165,11 @@ struct OutputSpec {
   double every = 0.05;       // simulated time between frames [s]; 0 = first and last only
   bool vtu = true;           // write VTU frames + the .pvd series
   double progressSeconds = 2.0;  // wall time between progress lines [s]; 0 = none
+  // Checkpoints (docs/output.md): every checkpointEvery of simulated time and every
+  // checkpointWallSeconds of wall time, whichever comes first (0 = that trigger off); a run
+  // also writes one when it ends or is interrupted.
+  double checkpointEvery = 0.0;           // [s]
+  double checkpointWallSeconds = 600.0;   // [s]
 };
 
 // What the run compares itself with (every run reports an error against a reference).

@@ -624,7 +624,12 @@ const Block<OutputSpec>& outputBlock() {
               "simulated time between frames; 0 = the first and last frame only"),
        flag("vtu", &OutputSpec::vtu, "write VTU frames and the .pvd series (docs/output.md)"),
        number("progress_seconds", &OutputSpec::progressSeconds, nonNegative("s"),
-              "wall time between progress lines on stderr; 0 = none")},
+              "wall time between progress lines on stderr; 0 = none"),
+       number("checkpoint_every", &OutputSpec::checkpointEvery, nonNegative("s"),
+              "simulated time between checkpoints (`fipsph resume`); 0 = none by simulated time"),
+       number("checkpoint_wall_seconds", &OutputSpec::checkpointWallSeconds, nonNegative("s"),
+              "wall time between checkpoints; 0 = none by wall time (a run also writes one when "
+              "it ends or is interrupted)")},
       nullptr};
   return b;
 }

@@ -183,6 +183,13 @@ class BelosPressureSolver final : public PressureSolver {
         precLayout_ = system.layout;
         precSlot_ = slot;
         usesSincePrec_ = 0;
+        refreshed_ = false;
+        // what restoreState needs to build this preconditioner again (kept only when it
+        // can outlive the solve; copy-assignment reuses the buffers)
+        if (spec_.preconditionerReuse > 1) builtFrom_ = system;
+      } else if (spec_.preconditionerReuse > 1 && precSlot_ == slot) {
+        refreshed_ = true;  // a MueLu refresh with this system
+        refreshedWith_ = system;
       }
     } catch (const std::invalid_argument&) {
       throw;  // a configuration error, not a numerical failure
@@ -278,6 +285,55 @@ class BelosPressureSolver final : public PressureSolver {
     return stats;
   }
 
+  // integers: format, havePrec, precRows, precLayout, precSlot, usesSincePrec,
+  // itersAfterBuild, iterationCap, refreshed; systems: built from [, refreshed with]
+  static constexpr std::int64_t kStateFormat = 1;
+
+ public:
+  [[nodiscard]] SolverState saveState() const override {
+    SolverState s;
+    const bool keep = havePrec_ && spec_.preconditionerReuse > 1;
+    s.integers = {kStateFormat, keep, precRows_, static_cast<std::int64_t>(precLayout_), precSlot_,
+                  usesSincePrec_, itersAfterBuild_, iterationCap_, keep && refreshed_};
+    if (keep) s.systems.push_back(builtFrom_);
+    if (keep && refreshed_) s.systems.push_back(refreshedWith_);
+    return s;
+  }
+
+  void restoreState(const SolverState& s) override {
+    if (s.integers.size() != 9 || s.integers[0] != kStateFormat || !s.parts.empty() ||
+        s.systems.size() != static_cast<std::size_t>((s.integers[1] != 0) + (s.integers[8] != 0)))
+      throw std::invalid_argument("checkpoint: the solver state is not that of a Belos solver");
+    havePrec_ = false;
+    prec_.release();
+    matrix_ = Teuchos::null;
+    precRows_ = static_cast<std::int32_t>(s.integers[2]);
+    precLayout_ = static_cast<std::uint64_t>(s.integers[3]);
+    precSlot_ = static_cast<int>(s.integers[4]);
+    usesSincePrec_ = static_cast<int>(s.integers[5]);
+    itersAfterBuild_ = static_cast<int>(s.integers[6]);
+    if (s.integers[7] != iterationCap_) {
+      iterationCap_ = static_cast<int>(s.integers[7]);
+      belosParams_->set("Maximum Iterations", iterationCap_);
+      solver_->setParameters(belosParams_);
+    }
+    refreshed_ = s.integers[8] != 0;
+    if (s.integers[1] == 0) return;
+    // the kept preconditioner as the run had it: built from the same system into its slot,
+    // then refreshed with the last one (MueLu "reuse: type")
+    builtFrom_ = s.systems[0];
+    const int buildSlot = refreshed_ ? 1 - precSlot_ : precSlot_;
+    matrix_ = builder_.build(builtFrom_, buildSlot);
+    prec_.build(matrix_, builtFrom_);
+    if (refreshed_) {
+      refreshedWith_ = s.systems[1];
+      matrix_ = builder_.build(refreshedWith_, precSlot_);
+      (void)prec_.refresh(matrix_);
+    }
+    havePrec_ = true;
+  }
+
+ private:
   void ensureVectors() {
     const auto& map = builder_.rowMap();
     if (!x_.is_null() && x_->getMap().get() == map.get()) return;
@@ -304,6 +360,9 @@ class BelosPressureSolver final : public PressureSolver {
   bool rebuiltLast_ = true;     // the last solveOnce built its preconditioner afresh
   bool drifted_ = false;        // the last solveOnce: Belos converged, the true residual did not
   std::vector<double> guess_;   // the caller's initial guess, for a retry
+  // the systems the kept preconditioner was built from and last refreshed with (checkpoints)
+  PressureSystem builtFrom_, refreshedWith_;
+  bool refreshed_ = false;
 };
 
 }  // namespace

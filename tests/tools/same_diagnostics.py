@@ -8,6 +8,8 @@ with 17 significant digits, docs/output.md).
 
   same_diagnostics.py record BUILD/test-output BASELINE   # copy each run's diagnostics.csv
   same_diagnostics.py compare BASELINE BUILD/test-output  # exit 0: identical; 1: not
+  same_diagnostics.py same-run RUN_A RUN_B                # two run folders: diagnostics,
+                                                          # every frame (bytes) and the .pvd
 
 `record` only creates BASELINE (it refuses a folder that exists: never overwrite a baseline).
 `compare` lists, per run, the columns that differ with the first step where they do, the runs
@@ -104,9 +106,38 @@ def compare(base, new):
     return 1 if different else 0
 
 
+def same_run(a, b):
+    """Two run folders (e.g. a resumed run and the uninterrupted one): the same diagnostics
+    outside the timing columns, the same frame files byte for byte, the same .pvd series."""
+    problems = compare_run(os.path.join(a, "diagnostics.csv"), os.path.join(b, "diagnostics.csv"))
+    fa = sorted(os.listdir(os.path.join(a, "frames")))
+    fb = sorted(os.listdir(os.path.join(b, "frames")))
+    if fa != fb:
+        problems.append(f"frames differ: {len(fa)} in {a}, {len(fb)} in {b}")
+    for name in sorted(set(fa) & set(fb)):
+        with open(os.path.join(a, "frames", name), "rb") as x, open(os.path.join(b, "frames", name), "rb") as y:
+            if x.read() != y.read():
+                problems.append(f"frame {name} differs")
+    pa = sorted(f for f in os.listdir(a) if f.endswith(".pvd"))
+    pb = sorted(f for f in os.listdir(b) if f.endswith(".pvd"))
+    if pa != pb:
+        problems.append(f"series differ: {pa} / {pb}")
+    for name in sorted(set(pa) & set(pb)):
+        with open(os.path.join(a, name)) as x, open(os.path.join(b, name)) as y:
+            if x.read() != y.read():
+                problems.append(f"series {name} differs")
+    for p in problems:
+        print(f"DIFFERS  {p}")
+    rows = len(read(os.path.join(a, "diagnostics.csv"))[1])
+    print(f"{'same' if not problems else 'NOT the same'}: {a} and {b} ({rows} rows, {len(fa)} frames)")
+    return 1 if problems else 0
+
+
 def main(argv):
-    if len(argv) != 4 or argv[1] not in ("record", "compare"):
+    if len(argv) != 4 or argv[1] not in ("record", "compare", "same-run"):
         sys.exit(__doc__)
+    if argv[1] == "same-run":
+        return same_run(argv[2], argv[3])
     return record(argv[2], argv[3]) if argv[1] == "record" else compare(argv[2], argv[3])
 
 

@@ -1,0 +1,149 @@
+// IsphStepper::saveState / restoreState: what a checkpoint holds of the stepper (the rest of
+// the stepper is rebuilt from the scene, exactly as at the start of the run).
+#include <fmt/format.h>
+
+#include "core/isph_stepper.hpp"
+
+namespace fipsph {
+
+namespace {
+
+void putSystem(StateArchive& a, const std::string& p, const PressureSystem& s) {
+  a.put(p + "num_rows", static_cast<std::int64_t>(s.numRows));
+  a.put(p + "num_extra_rows", static_cast<std::int64_t>(s.numExtraRows));
+  a.put(p + "row_ptr", std::span<const std::int64_t>(s.rowPtr));
+  a.put(p + "col", std::span<const std::int32_t>(s.col));
+  a.put(p + "val", std::span<const double>(s.val));
+  a.put(p + "rhs", std::span<const double>(s.rhs));
+  a.put(p + "guess", std::span<const double>(s.guess));
+  a.put(p + "coord_x", std::span<const double>(s.coordX));
+  a.put(p + "coord_y", std::span<const double>(s.coordY));
+  const std::int64_t flags[3] = {s.symmetric, s.oneSidedCouplings, static_cast<std::int64_t>(s.layout)};
+  a.put(p + "flags", std::span<const std::int64_t>(flags));
+}
+
+void getSystem(const StateArchive& a, const std::string& p, PressureSystem& s) {
+  s.numRows = static_cast<std::int32_t>(a.integer(p + "num_rows"));
+  s.numExtraRows = static_cast<std::int32_t>(a.integer(p + "num_extra_rows"));
+  a.get(p + "row_ptr", s.rowPtr);
+  a.get(p + "col", s.col);
+  a.get(p + "val", s.val);
+  a.get(p + "rhs", s.rhs);
+  a.get(p + "guess", s.guess);
+  a.get(p + "coord_x", s.coordX);
+  a.get(p + "coord_y", s.coordY);
+  std::vector<std::int64_t> flags;
+  a.get(p + "flags", flags);
+  if (flags.size() != 3 || s.rowPtr.size() != static_cast<std::size_t>(s.numRows) + 1 ||
+      s.col.size() != static_cast<std::size_t>(s.rowPtr.back()) || s.val.size() != s.col.size() ||
+      s.rhs.size() != static_cast<std::size_t>(s.numRows))
+    throw StateError(fmt::format("checkpoint entry '{}': not a consistent pressure system", p));
+  s.symmetric = flags[0] != 0;
+  s.oneSidedCouplings = flags[1] != 0;
+  s.layout = static_cast<std::uint64_t>(flags[2]);
+}
+
+void putSolver(StateArchive& a, const std::string& p, const SolverState& s) {
+  a.put(p + "integers", std::span<const std::int64_t>(s.integers));
+  a.put(p + "systems", static_cast<std::int64_t>(s.systems.size()));
+  for (std::size_t k = 0; k < s.systems.size(); ++k) putSystem(a, fmt::format("{}system{}.", p, k), s.systems[k]);
+  a.put(p + "parts", static_cast<std::int64_t>(s.parts.size()));
+  for (std::size_t k = 0; k < s.parts.size(); ++k) putSolver(a, fmt::format("{}part{}.", p, k), s.parts[k]);
+}
+
+SolverState getSolver(const StateArchive& a, const std::string& p) {
+  SolverState s;
+  a.get(p + "integers", s.integers);
+  s.systems.resize(static_cast<std::size_t>(a.integer(p + "systems")));
+  for (std::size_t k = 0; k < s.systems.size(); ++k) getSystem(a, fmt::format("{}system{}.", p, k), s.systems[k]);
+  const auto parts = a.integer(p + "parts");
+  for (std::int64_t k = 0; k < parts; ++k) s.parts.push_back(getSolver(a, fmt::format("{}part{}.", p, k)));
+  return s;
+}
+
+}  // namespace
+
+void IsphStepper::saveState(StateArchive& a) const {
+  a.put("stepper.x", std::span<const double>(P_.x));
+  a.put("stepper.y", std::span<const double>(P_.y));
+  a.put("stepper.u", std::span<const double>(P_.u));
+  a.put("stepper.v", std::span<const double>(P_.v));
+  a.put("stepper.p", std::span<const double>(P_.p));
+  a.put("stepper.m", std::span<const double>(P_.m));
+  a.put("stepper.V", std::span<const double>(P_.V));
+  a.put("stepper.rho", std::span<const double>(P_.rho));
+  a.put("stepper.phase", std::span<const std::uint8_t>(P_.phase));
+  a.put("stepper.kind", std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(P_.kind.data()), P_.kind.size()));
+  a.put("stepper.gid", std::span<const std::int64_t>(P_.gid));
+  a.put("stepper.time", time_);
+  a.put("stepper.steps", steps_);
+  a.put("stepper.last_dt", lastDt_);
+  a.put("stepper.max_pressure_acceleration", maxPressureAcceleration_);
+  a.put("stepper.rebuilds_since_reorder", rebuildsSinceReorder_);
+  a.put("stepper.search_x", std::span<const double>(search_.buildX()));
+  a.put("stepper.search_y", std::span<const double>(search_.buildY()));
+  a.put("stepper.system_layout", static_cast<std::int64_t>(system_.layout));
+  a.put("stepper.uniform_response", std::span<const double>(uniformResponse_));
+  std::vector<double> stages;
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages.push_back(timer_.seconds(static_cast<Stage>(s)));
+  a.put("stepper.stage_seconds", std::span<const double>(stages));
+  model_->saveState(a, "model.");
+  putSolver(a, "solver.", solver_->saveState());
+}
+
+void IsphStepper::restoreState(const StateArchive& a) {
+  const std::size_t n = static_cast<std::size_t>(P_.size());
+  const auto same = [&](const char* name, std::size_t size) {
+    if (size != n)
+      throw StateError(fmt::format("checkpoint entry 'stepper.{}' has {} particles, the scene gives {}", name, size, n));
+  };
+  for (auto [name, array] : {std::pair{"x", &P_.x}, {"y", &P_.y}, {"u", &P_.u}, {"v", &P_.v}, {"p", &P_.p},
+                             {"m", &P_.m}, {"V", &P_.V}, {"rho", &P_.rho}}) {
+    a.get(std::string("stepper.") + name, *array);
+    same(name, array->size());
+  }
+  a.get("stepper.phase", P_.phase);
+  same("phase", P_.phase.size());
+  std::vector<std::uint8_t> kind;
+  a.get("stepper.kind", kind);
+  same("kind", kind.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] > static_cast<std::uint8_t>(Kind::Dummy))
+      throw StateError(fmt::format("checkpoint entry 'stepper.kind': {} is no particle kind", kind[i]));
+    P_.kind[i] = static_cast<Kind>(kind[i]);
+  }
+  a.get("stepper.gid", P_.gid);
+  same("gid", P_.gid.size());
+  time_ = a.real("stepper.time");
+  steps_ = a.integer("stepper.steps");
+  lastDt_ = a.real("stepper.last_dt");
+  maxPressureAcceleration_ = a.real("stepper.max_pressure_acceleration");
+  rebuildsSinceReorder_ = a.integer("stepper.rebuilds_since_reorder");
+  // the neighbour list as the run had it: built at the positions of its last build
+  std::vector<double> bx, by;
+  a.get("stepper.search_x", bx);
+  a.get("stepper.search_y", by);
+  same("search_x", bx.size());
+  same("search_y", by.size());
+  P_.x.swap(bx);
+  P_.y.swap(by);
+  search_.rebuild(P_);
+  P_.x.swap(bx);
+  P_.y.swap(by);
+  system_.layout = static_cast<std::uint64_t>(a.integer("stepper.system_layout"));
+  reordered_ = false;
+  a.get("stepper.uniform_response", uniformResponse_);
+  std::vector<double> stages;
+  a.get("stepper.stage_seconds", stages);
+  for (int s = 0; s < static_cast<int>(Stage::Count) && s < static_cast<int>(stages.size()); ++s)
+    timer_.set(static_cast<Stage>(s), stages[static_cast<std::size_t>(s)]);
+  model_->restoreState(a, "model.");
+  try {
+    solver_->restoreState(getSolver(a, "solver."));
+  } catch (const std::invalid_argument& e) {
+    throw StateError(e.what());
+  }
+  chooseNextDt();
+}
+
+}  // namespace fipsph
