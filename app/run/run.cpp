@@ -67,10 +67,12 @@ void addParticleFields(io::VtuWriter& vtu, const Particles& P) {
 // Writes one VTU frame of the stepper's state and records it in the series.
 class FrameWriter {
  public:
-  FrameWriter(const io::OutputDirectory& out, const std::string& name)
-      : out_(out), name_(name), pvd_(out.path(name + ".pvd")) {}
+  // `enabled` false (output.vtu: false): writes nothing
+  FrameWriter(const io::OutputDirectory& out, const std::string& name, bool enabled)
+      : out_(out), name_(name), pvd_(out.path(name + ".pvd")), enabled_(enabled) {}
 
   void write(const IsphStepper& s) {
+    if (!enabled_) return;
     const Particles& P = s.particles();
     nOverN0_.resize(static_cast<std::size_t>(P.size()));
     const auto& n = s.numberDensity();
@@ -108,6 +110,7 @@ class FrameWriter {
   std::vector<double> nOverN0_;
   std::vector<double> times_;  // [s] of each frame written
   int frame_ = 0;
+  bool enabled_ = true;
 };
 
 // A PressureSystem as a Matrix Market coordinate file, and its right-hand side, initial guess
@@ -255,7 +258,9 @@ double densityMismatch(const Scene& scene, const IsphStepper& stepper, std::vect
 // it goes, and when it will end.
 class ProgressLine {
  public:
-  explicit ProgressLine(const Scene& scene) : scene_(scene), last_(Clock::now()) {}
+  // from the stepper's state now (a resumed run starts at its checkpoint)
+  ProgressLine(const Scene& scene, const IsphStepper& stepper)
+      : scene_(scene), last_(Clock::now()), lastTime_(stepper.time()), lastStep_(stepper.steps()) {}
   void maybePrint(const IsphStepper& stepper, const StepReport& rep) {
     const auto now = Clock::now();
     const double since = seconds(last_, now);
@@ -277,8 +282,8 @@ class ProgressLine {
  private:
   const Scene& scene_;
   Clock::time_point last_;
-  double lastTime_ = 0.0;
-  std::int64_t lastStep_ = 0;
+  double lastTime_;
+  std::int64_t lastStep_;
 };
 
 // The run's summary as the manifest's `summary` block.
@@ -515,7 +520,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   manifest.buildType = FIPSPH_BUILD_TYPE;
 #endif
   io::writeManifest(out.path("manifest.yaml"), manifest);
-  FrameWriter frames(out, scene.name);
+  FrameWriter frames(out, scene.name, scene.output.vtu);
   if (resume) {
     std::vector<double> times;
     resume->archive.get("run.frame_times", times);
@@ -527,7 +532,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
     auto t = stepper.timer().scope(Stage::Output);
     frames.write(stepper);
   }
-  ProgressLine progress(scene);
+  ProgressLine progress(scene, stepper);
 
   // A checkpoint of the state after the last step (docs/output.md, checkpoints). Only states
   // whose next step time.end did not shorten: a run continued to a later end starts from

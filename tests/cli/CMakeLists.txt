@@ -121,3 +121,33 @@ set_tests_properties(cli.mpi_ranks_refused PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "started on 2 MPI ranks \\(OMPI_COMM_WORLD_SIZE=2\\)")
 fipsph_cli_test(max_steps_is_stopped 0 "stopped at time.max_steps: 2 steps"
                 ARGS run ${valid} --set time.end=1 --set time.max_steps=2 --out stopped --quiet)
+
+# Checkpoints and resume (docs/output.md): a run continued from its checkpoint is
+# bit-identical to the run that did not stop (diagnostics, frames, series), whether it was
+# extended to a later time.end, interrupted by SIGINT or killed with SIGKILL (resumed from
+# its staging folder); for one treatment and solver set-up each: single phase with a kept
+# MueLu hierarchy and reordering (dam break), FIP with its extra unknowns (drop), a closed
+# domain with its gauge and second solve (Rayleigh-Taylor), and bubbles with FIP.
+set(resume_cases
+    "extend_dam_break@extend@${CMAKE_SOURCE_DIR}/experiments/dam_break/scene.yaml@0.1@0.2"
+    "extend_drop_fip@extend@${CMAKE_SOURCE_DIR}/experiments/oscillating_drop/scene.yaml@0.05@0.1"
+    "interrupt_rayleigh_taylor_closed@interrupt@${CMAKE_SOURCE_DIR}/experiments/rayleigh_taylor/closed.yaml@0.5@1.0@--set@resolution=0.04"
+    "kill_rising_bubbles@kill@${CMAKE_SOURCE_DIR}/experiments/rising_bubbles/ci.yaml@0.1@0.2"
+    "extend_dam_break_ilut_rp@extend@${CMAKE_SOURCE_DIR}/experiments/dam_break/scene.yaml@0.05@0.1@--set@solver.preconditioner=ilut@--set@time.max_displacement=0.05")
+foreach(c ${resume_cases})
+  string(REPLACE "@" ";" parts "${c}")
+  list(GET parts 0 name)
+  list(REMOVE_AT parts 0)
+  add_test(NAME cli.resume_${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/resume_case.sh $<TARGET_FILE:fipsph>
+                   ${CMAKE_SOURCE_DIR}/tests/tools/same_diagnostics.py ${CMAKE_CURRENT_BINARY_DIR}/cases/resume_${name}
+                   ${parts})
+  set_tests_properties(cli.resume_${name} PROPERTIES LABELS unit TIMEOUT 240)
+endforeach()
+add_test(NAME cli.resume_refusals
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/resume_refusals.sh $<TARGET_FILE:fipsph> ${valid}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases/resume_refusals)
+set_tests_properties(cli.resume_refusals PROPERTIES LABELS unit TIMEOUT 120)
+fipsph_cli_test(resume_help 0 "Usage: fipsph resume DIR.*bit-identical" ARGS resume --help)
+fipsph_cli_test(resume_needs_folder 2 "resume needs one run folder" ARGS resume)
+fipsph_cli_test(resume_no_out 2 "unknown option '--out' for 'resume'" ARGS resume somewhere --out x)

@@ -110,8 +110,10 @@ def same_run(a, b):
     """Two run folders (e.g. a resumed run and the uninterrupted one): the same diagnostics
     outside the timing columns, the same frame files byte for byte, the same .pvd series."""
     problems = compare_run(os.path.join(a, "diagnostics.csv"), os.path.join(b, "diagnostics.csv"))
-    fa = sorted(os.listdir(os.path.join(a, "frames")))
-    fb = sorted(os.listdir(os.path.join(b, "frames")))
+    def frames(run):
+        folder = os.path.join(run, "frames")
+        return sorted(os.listdir(folder)) if os.path.isdir(folder) else []
+    fa, fb = frames(a), frames(b)
     if fa != fb:
         problems.append(f"frames differ: {len(fa)} in {a}, {len(fb)} in {b}")
     for name in sorted(set(fa) & set(fb)):

@@ -135,3 +135,26 @@ TEST_CASE("CSV: wrong row lengths and bad column names are rejected by name", "[
   CHECK_THROWS_WITH(CsvWriter(dir / "e.csv", {}), Catch::Contains("no columns"));
   CHECK_THROWS_WITH(CsvWriter(dir / "nope" / "e.csv", {"a"}), Catch::Contains("nope/e.csv"));
 }
+
+TEST_CASE("CSV: append continues a file with the same columns and refuses other columns", "[io][csv]") {
+  const auto dir = freshDir("csv_append");
+  const auto file = dir / "d.csv";
+  {
+    CsvWriter csv(file, {"step", "t"});
+    csv.row(1, 0.1);
+    csv.row(2, 0.2);
+  }
+  CsvWriter::Options append;
+  append.append = true;
+  {
+    CsvWriter csv(file, {"step", "t"}, append);
+    CHECK(csv.rows() == 2);  // the rows already there are counted
+    csv.row(3, 0.30000000000000004);
+  }
+  CHECK(readFile(file) == "step,t\n1,0.1\n2,0.2\n3,0.30000000000000004\n");
+  const std::string before = readFile(file);
+  CHECK_THROWS_WITH(CsvWriter(file, {"step", "time"}, append),
+                    Catch::Contains("cannot continue it: its header is not the run's columns"));
+  CHECK(readFile(file) == before);  // a refused append leaves the file as it was
+  CHECK_THROWS_WITH(CsvWriter(dir / "missing.csv", {"step"}, append), Catch::Contains("cannot open"));
+}

@@ -72,3 +72,18 @@ TEST_CASE("PVD series: rejects decreasing or non-finite times and frames outside
   CHECK(readPvd(dir / "s.pvd").size() == 1);
   CHECK(series.size() == 1);
 }
+
+TEST_CASE("PVD series: frames recorded without a rewrite are in the next write", "[io][pvd]") {
+  const auto dir = freshDir("pvd_record_only");
+  {
+    PvdSeries full(dir / "a.pvd");
+    for (int k = 0; k < 3; ++k) full.add(0.1 * k, dir / fmt::format("f{}.vtu", k));
+  }
+  PvdSeries resumed(dir / "b.pvd");
+  resumed.add(0.0, dir / "f0.vtu", false);
+  resumed.add(0.1, dir / "f1.vtu", false);
+  CHECK_FALSE(std::filesystem::exists(dir / "b.pvd"));  // nothing written yet
+  CHECK(resumed.size() == 2);
+  resumed.add(0.2, dir / "f2.vtu");
+  CHECK(readFile(dir / "b.pvd") == readFile(dir / "a.pvd"));
+}
