@@ -44,6 +44,10 @@ double asymmetry(const PressureSystem& s) {
 }
 
 double relativeResidual(const PressureSystem& s, std::span<const double> x) {
+  if (s.distributed())
+    throw std::invalid_argument(
+        "relativeResidual: a distributed system (rowGlobal / haloGlobal) needs its halo values and a global "
+        "sum: the solver computes its residual itself");
   checkShape(s);
   if (x.size() != static_cast<std::size_t>(s.numRows) ||
       s.rhs.size() != static_cast<std::size_t>(s.numRows))

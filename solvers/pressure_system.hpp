@@ -35,6 +35,17 @@ struct PressureSystem {
   // changes (particles reordered, extra unknowns rebuilt); a solver may reuse a preconditioner
   // only for a system with the same layout as the one it was built from. Not reset by clear().
   std::uint64_t layout = 0;
+  // Distributed systems (MPI, one part per rank): the rank holds its owned rows only. Empty
+  // rowGlobal: one rank, row r is unknown r. Otherwise rowGlobal[r] is the global id of owned
+  // row r, and a column index c >= numRows names the unknown haloGlobal[c - numRows], owned by
+  // another rank (Tpetra's column map: the owned unknowns, then the halo). rhs, guess,
+  // coordinates and the solution hold the owned rows only.
+  std::vector<std::int64_t> rowGlobal, haloGlobal;
+
+  [[nodiscard]] bool distributed() const { return !rowGlobal.empty() || !haloGlobal.empty(); }
+  [[nodiscard]] std::int32_t numColumns() const {
+    return numRows + static_cast<std::int32_t>(haloGlobal.size());
+  }
 
   void clear() {
     numRows = 0;
@@ -48,6 +59,8 @@ struct PressureSystem {
     coordY.clear();
     symmetric = true;
     oneSidedCouplings = false;
+    rowGlobal.clear();
+    haloGlobal.clear();
   }
   [[nodiscard]] std::int64_t nonZeros() const { return rowPtr.empty() ? 0 : rowPtr.back(); }
 };

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include <BelosLinearProblem.hpp>
+#include <Teuchos_CommHelpers.hpp>
 #include <BelosSolverFactory.hpp>
 #include <BelosTpetraAdapter.hpp>
 #include <fmt/format.h>
@@ -138,11 +139,14 @@ class BelosPressureSolver final : public PressureSolver {
       throw std::invalid_argument(fmt::format(
           "PressureSolver::solve: solution has {} and rhs {} entries for numRows = {}",
           solution.size(), system.rhs.size(), n));
-    if (n == 0) {
+    // (on several ranks every decision below is taken together: a collective call that one
+    // rank skips would hang the others)
+    const bool parallel = comm_->getSize() > 1;
+    if (n == 0 && !parallel) {
       stats.converged = true;
       return stats;
     }
-    if (std::all_of(system.rhs.begin(), system.rhs.end(), [](double b) { return b == 0.0; })) {
+    if (allRanks(std::all_of(system.rhs.begin(), system.rhs.end(), [](double b) { return b == 0.0; }))) {
       std::fill(solution.begin(), solution.end(), 0.0);  // A p = 0 with A regular
       stats.converged = true;
       return stats;
@@ -150,7 +154,7 @@ class BelosPressureSolver final : public PressureSolver {
 
     const auto t0 = Clock::now();
     const bool rebuild =
-        !havePrec_ || precRows_ != n || precLayout_ != system.layout ||
+        !allRanks(havePrec_ && precRows_ == n && precLayout_ == system.layout) ||
         usesSincePrec_ >= spec_.preconditionerReuse;
     rebuiltLast_ = rebuild;
     // A kept preconditioner still views its own matrix in slot precSlot_: write the other one.
@@ -256,7 +260,8 @@ class BelosPressureSolver final : public PressureSolver {
       for (std::int32_t i = 0; i < n; ++i) solution[i] = x[i];
     }
     // The achieved residual of the caller's system, not Belos' implicit recurrence value.
-    stats.relativeResidual = relativeResidual(system, std::span<const double>(solution));
+    stats.relativeResidual = system.distributed() ? distributedResidual()
+                                                  : relativeResidual(system, std::span<const double>(solution));
     stats.converged = failure.empty() && result == Belos::Converged &&
                       stats.relativeResidual <= 10.0 * spec_.tolerance;
     // A kept preconditioner that has gone stale (the matrix changed more than the particles'
@@ -334,6 +339,25 @@ class BelosPressureSolver final : public PressureSolver {
   }
 
  private:
+  // true on every rank iff `local` is true on every rank
+  [[nodiscard]] bool allRanks(bool local) const {
+    if (comm_->getSize() == 1) return local;
+    int mine = local ? 1 : 0, all = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, mine, Teuchos::outArg(all));
+    return all == 1;
+  }
+
+  // ||b - A x|| / ||b|| of the distributed system in x_, b_ (global norms)
+  double distributedResidual() {
+    if (r_.is_null() || r_->getMap().get() != x_->getMap().get()) r_ = Teuchos::rcp(new MultiVector(x_->getMap(), 1, false));
+    matrix_->apply(*x_, *r_);
+    r_->update(1.0, *b_, -1.0);
+    Teuchos::Array<double> rn(1), bn(1);
+    r_->norm2(rn());
+    b_->norm2(bn());
+    return bn[0] > 0.0 ? rn[0] / bn[0] : rn[0];
+  }
+
   void ensureVectors() {
     const auto& map = builder_.rowMap();
     if (!x_.is_null() && x_->getMap().get() == map.get()) return;
@@ -348,7 +372,7 @@ class BelosPressureSolver final : public PressureSolver {
   Teuchos::RCP<Teuchos::ParameterList> belosParams_;
   Teuchos::RCP<BelosSolver> solver_;
   Teuchos::RCP<CrsMatrix> matrix_;
-  Teuchos::RCP<MultiVector> x_, b_;
+  Teuchos::RCP<MultiVector> x_, b_, r_;
   bool havePrec_ = false;
   std::int32_t precRows_ = -1;
   std::uint64_t precLayout_ = 0;  // PressureSystem::layout the preconditioner was built for

@@ -9,8 +9,32 @@ namespace fipsph::tpetra {
 
 CrsBuilder::CrsBuilder(Teuchos::RCP<const Comm> comm) : comm_(std::move(comm)) {}
 
+void CrsBuilder::ensureDistributedMaps(const PressureSystem& s) {
+  if (distributedMaps_ && s.rowGlobal == rowGlobal_ && s.haloGlobal == haloGlobal_) return;
+  if (s.rowGlobal.size() != static_cast<std::size_t>(s.numRows))
+    throw std::invalid_argument(fmt::format("PressureSystem.rowGlobal: {} entries for numRows = {}",
+                                            s.rowGlobal.size(), s.numRows));
+  rowGlobal_ = s.rowGlobal;
+  haloGlobal_ = s.haloGlobal;
+  std::vector<GO> rows(rowGlobal_.begin(), rowGlobal_.end());
+  std::vector<GO> cols = rows;
+  cols.insert(cols.end(), haloGlobal_.begin(), haloGlobal_.end());
+  const auto invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  map_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GO>(rows), GO{0}, comm_));
+  colMap_ = Teuchos::rcp(new Map(invalid, Teuchos::ArrayView<const GO>(cols), GO{0}, comm_));
+  import_ = Teuchos::rcp(new Import(map_, colMap_));
+  distributedMaps_ = true;
+  mapRows_ = -1;  // a later one-rank system rebuilds its map
+}
+
 void CrsBuilder::ensureMap(std::int32_t numRows) {
-  if (numRows == mapRows_) return;
+  if (numRows == mapRows_ && !distributedMaps_) return;
+  distributedMaps_ = false;
+  if (comm_->getSize() > 1)
+    throw std::invalid_argument(fmt::format(
+        "PressureSystem without rowGlobal on {} MPI ranks: a distributed system names the global id of "
+        "each owned row (PressureSystem::rowGlobal)",
+        comm_->getSize()));
   // One rank owns every row; a decomposition later changes only this map and the column map.
   map_ = Teuchos::rcp(new Map(static_cast<Tpetra::global_size_t>(numRows), GO{0}, comm_));
   mapRows_ = numRows;
@@ -29,7 +53,11 @@ Teuchos::RCP<CrsMatrix> CrsBuilder::build(const PressureSystem& s, int slotIndex
     throw std::invalid_argument(fmt::format(
         "PressureSystem.col/val: sizes {}/{} but rowPtr.back() = {}; they must be equal",
         s.col.size(), s.val.size(), nnz));
-  ensureMap(n);
+  if (s.distributed())
+    ensureDistributedMaps(s);
+  else
+    ensureMap(n);
+  const std::int32_t columns = s.numColumns();
 
   Slot& slot = slots_.at(static_cast<std::size_t>(slotIndex));
   if (slot.rows != n) {
@@ -62,11 +90,11 @@ Teuchos::RCP<CrsMatrix> CrsBuilder::build(const PressureSystem& s, int slotIndex
     std::int32_t previous = -1;
     for (std::int64_t k = begin; k < end; ++k) {
       const std::int32_t j = s.col[k];
-      if (j <= previous || j >= n)
+      if (j <= previous || j >= columns)
         throw std::invalid_argument(fmt::format(
             "PressureSystem.col in row {}: column {} after {}; columns must be sorted, unique "
             "and in [0, {})",
-            i, j, previous, n));
+            i, j, previous, columns));
       previous = j;
       ci[k] = j;
       va[k] = s.val[k];
@@ -77,6 +105,11 @@ Teuchos::RCP<CrsMatrix> CrsBuilder::build(const PressureSystem& s, int slotIndex
   const auto used = std::make_pair(std::size_t{0}, static_cast<std::size_t>(nnz));
   ColIndView col = Kokkos::subview(slot.col, used);
   ValuesView val = Kokkos::subview(slot.val, used);
+  if (distributedMaps_) {
+    auto A = Teuchos::rcp(new CrsMatrix(map_, colMap_, slot.rowPtr, col, val));
+    A->expertStaticFillComplete(map_, map_, import_);
+    return A;
+  }
   // Single rank: the column map is the row map (every column is local, no Import needed).
   auto A = Teuchos::rcp(new CrsMatrix(map_, map_, slot.rowPtr, col, val));
   A->expertStaticFillComplete(map_, map_);

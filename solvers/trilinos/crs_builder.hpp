@@ -3,12 +3,16 @@
 // The local CSR arrays are copied into Kokkos views that live across solves, and the
 // local-index CrsMatrix constructor + expertStaticFillComplete wrap them (milliseconds, where
 // insertGlobalValues + fillComplete costs more than the AMG solve: trilinos-notes pitfall 6).
+// A distributed system (PressureSystem::rowGlobal, one part per MPI rank) gets a row map of
+// its owned unknowns and a column map of the owned then the halo unknowns, with the Import
+// between them built once per layout: still no global insertion.
 // Two buffer slots exist so that a preconditioner reused across steps keeps the matrix it was
 // built from intact while the next step's matrix is written into the other slot.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "solvers/pressure_system.hpp"
 #include "solvers/trilinos/tpetra_types.hpp"
@@ -28,6 +32,13 @@ class CrsBuilder {
   [[nodiscard]] const Teuchos::RCP<const Map>& rowMap() const { return map_; }
 
  private:
+  // the maps of a distributed system (rowGlobal / haloGlobal), rebuilt only when they change
+  void ensureDistributedMaps(const PressureSystem& system);
+  std::vector<std::int64_t> rowGlobal_, haloGlobal_;  // what map_ / colMap_ were built from
+  Teuchos::RCP<const Map> colMap_;
+  Teuchos::RCP<const Import> import_;
+  bool distributedMaps_ = false;
+
   struct Slot {
     RowPtrView rowPtr;   // numRows + 1
     ColIndView col;      // capacity >= nnz; the matrix views the first nnz entries

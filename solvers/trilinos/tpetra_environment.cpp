@@ -36,13 +36,9 @@ class Session {
 
 Teuchos::RCP<const Comm> sessionComm() {
   static Session session;
-  auto comm = Tpetra::getDefaultComm();
-  if (comm->getSize() > 1)
-    throw std::runtime_error(fmt::format(
-        "fipsph Trilinos solvers: {} MPI ranks, but multi-rank runs are not supported yet "
-        "(run on 1 rank)",
-        comm->getSize()));
-  return comm;
+  // Several ranks: the solver takes distributed systems (PressureSystem::rowGlobal); the run
+  // itself refuses several ranks until its particles are decomposed (app/cli/main.cpp).
+  return Tpetra::getDefaultComm();
 }
 
 }  // namespace fipsph::tpetra

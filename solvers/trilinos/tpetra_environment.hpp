@@ -7,7 +7,7 @@ namespace fipsph::tpetra {
 
 // Initialises Tpetra (MPI + Kokkos) on first use unless the program already did, and finalises
 // it at exit if it was initialised here. Returns the default communicator.
-// Throws std::runtime_error on more than one MPI rank (not supported yet).
+// On several ranks the solvers expect distributed systems (PressureSystem::rowGlobal).
 Teuchos::RCP<const Comm> sessionComm();
 
 }  // namespace fipsph::tpetra

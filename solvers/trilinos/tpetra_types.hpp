@@ -4,6 +4,7 @@
 
 #include <Teuchos_RCP.hpp>
 #include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 #include <Tpetra_Operator.hpp>
@@ -21,6 +22,7 @@ using MultiVector = Tpetra::MultiVector<double, LO, GO, Node>;
 using Operator = Tpetra::Operator<double, LO, GO, Node>;
 using CoordMultiVector = Tpetra::MultiVector<double, LO, GO, Node>;
 using Comm = Teuchos::Comm<int>;
+using Import = Tpetra::Import<LO, GO, Node>;
 
 // Local CSR arrays in the exact view types the local-index CrsMatrix constructor takes.
 using RowPtrView = CrsMatrix::local_graph_device_type::row_map_type::non_const_type;
