@@ -16,7 +16,7 @@ find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only parts: Odeint (app/references)
 find_package(MPI REQUIRED COMPONENTS CXX)
-find_package(Trilinos REQUIRED COMPONENTS Teuchos Tpetra Belos Ifpack2 MueLu)
+find_package(Trilinos REQUIRED COMPONENTS Teuchos Tpetra Belos Ifpack2 MueLu Zoltan2)
 find_package(Catch2 2 REQUIRED)
 # muParser (libmuparser-dev) ships a pkg-config file but no CMake config.
 find_package(PkgConfig REQUIRED)

@@ -15,3 +15,15 @@ add_library(fipsph_core STATIC ${FIPSPH_CORE_SOURCES})
 target_include_directories(fipsph_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(fipsph_core PUBLIC Eigen3::Eigen fmt::fmt fipsph_scene fipsph_solvers)
 target_compile_options(fipsph_core PRIVATE ${FIPSPH_WARNINGS})
+
+# The MPI decomposition of the particles (Zoltan2 partition, Tpetra Distributor exchanges):
+# its own library, the one part of core/ that includes Trilinos (core/parallel/*.cpp).
+file(GLOB FIPSPH_PARALLEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
+add_library(fipsph_parallel STATIC ${FIPSPH_PARALLEL_SOURCES})
+target_include_directories(fipsph_parallel PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(fipsph_parallel SYSTEM PRIVATE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
+target_link_libraries(fipsph_parallel PUBLIC fipsph_core PRIVATE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
+target_compile_options(fipsph_parallel PRIVATE ${FIPSPH_WARNINGS})
+# Zoltan2 includes Teuchos' parameter validators, which GCC 12 rejects as C++20 (as MueLu's)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/parallel/trilinos_exchange.cpp
+                            PROPERTIES COMPILE_OPTIONS "-std=c++17")

@@ -14,5 +14,5 @@ target_compile_options(fipsph_vtu_bench PRIVATE ${FIPSPH_WARNINGS})
 
 # The PPE solvers on the SPH test matrix distributed over MPI ranks (run it with mpiexec).
 add_executable(fipsph_distributed_solver_bench benchmark/distributed_solver_bench.cpp)
-target_link_libraries(fipsph_distributed_solver_bench PRIVATE fipsph_sph_ppe_fixture fipsph_solvers MPI::MPI_CXX)
+target_link_libraries(fipsph_distributed_solver_bench PRIVATE fipsph_sph_ppe_fixture fipsph_solvers fipsph_parallel MPI::MPI_CXX)
 target_compile_options(fipsph_distributed_solver_bench PRIVATE ${FIPSPH_WARNINGS})

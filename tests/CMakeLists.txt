@@ -37,11 +37,12 @@ fipsph_add_tests(stability_tests stability ${CMAKE_CURRENT_SOURCE_DIR}/stability
 # The fipsph command line on good and bad input (exit codes, messages, untouched output).
 add_subdirectory(cli)
 
-# The PPE solvers on a system distributed over 2 MPI ranks (one CTest entry, run by mpiexec;
+# The PPE solvers on a system distributed over 2 MPI ranks and the particle decomposition
+# (one CTest entry, run by mpiexec;
 # --oversubscribe for machines with fewer cores, --allow-run-as-root only as root).
 file(GLOB FIPSPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
 add_executable(mpi_solver_tests ${FIPSPH_MPI_TEST_SOURCES})
-target_link_libraries(mpi_solver_tests PRIVATE fipsph_test_main fipsph_sph_ppe_fixture MPI::MPI_CXX)
+target_link_libraries(mpi_solver_tests PRIVATE fipsph_test_main fipsph_sph_ppe_fixture fipsph_parallel MPI::MPI_CXX)
 target_compile_options(mpi_solver_tests PRIVATE ${FIPSPH_WARNINGS})
 execute_process(COMMAND id -u OUTPUT_VARIABLE FIPSPH_UID OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(FIPSPH_MPIEXEC_FLAGS --oversubscribe)

@@ -16,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include <chrono>
+
+#include "core/parallel/decomposition.hpp"
 #include "solvers/pressure_solver.hpp"
 #include "tests/support/distributed_ppe.hpp"
 #include "tests/support/sph_ppe_fixture.hpp"
@@ -88,6 +91,40 @@ int main() {
                      median(setup) + median(solve));
       }
     }
+  }
+  // The particle decomposition on a 400 x 400 lattice (160k particles), from a scattered start
+  // (every ranks-th particle on each rank): partition, migration, halo of 3 d.
+  {
+    Decomposition dec;
+    const int side = 400;
+    const double d = 0.01;
+    Particles P;
+    for (int k = rank; k < side * side; k += ranks)
+      P.add((k % side + 0.5) * d, (k / side + 0.5) * d, 0.0, 0.0, 0.1, 1000.0, 0, Kind::Fluid, k);
+    using Clock = std::chrono::steady_clock;
+    const auto seconds = [](Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); };
+    MPI_Barrier(MPI_COMM_WORLD);
+    auto t0 = Clock::now();
+    const std::vector<int> owner = dec.partition(P);
+    const double tPartition = slowest(seconds(t0));
+    t0 = Clock::now();
+    dec.migrate(P, owner);
+    const double tMigrate = slowest(seconds(t0));
+    t0 = Clock::now();
+    const Particles h = dec.halo(P, 3 * d);
+    const double tHalo = slowest(seconds(t0));
+    t0 = Clock::now();
+    dec.migrate(P, dec.partition(P));  // again, with every particle already in place
+    const double tAgain = slowest(seconds(t0));
+    long haloCount = h.size(), haloMax = 0, owned = P.size(), ownedMax = 0;
+    MPI_Allreduce(&haloCount, &haloMax, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(&owned, &ownedMax, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD);
+    if (rank == 0)
+      fmt::print("\ndecomposition of {} particles on {} rank(s): partition {:.3f} s, migration (scattered start) "
+                 "{:.3f} s, halo of 3 d {:.3f} s ({} particles, {:.1f} MB per rank at most), partition + "
+                 "migration in place {:.3f} s; most owned {} (mean {})\n",
+                 side * side, ranks, tPartition, tMigrate, tHalo, haloMax, haloMax * 88e-6, tAgain, ownedMax,
+                 side * side / ranks);
   }
   return 0;
 }

@@ -1,0 +1,92 @@
+#include "core/parallel/trilinos_exchange.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Tpetra_Core.hpp>
+#include <Tpetra_Distributor.hpp>
+#include <Zoltan2_BasicVectorAdapter.hpp>
+#include <Zoltan2_PartitioningProblem.hpp>
+
+namespace fipsph::parallel {
+
+namespace {
+
+using Comm = Teuchos::Comm<int>;
+
+// Tpetra (MPI + Kokkos) started here if nothing did, finished at exit (as the solvers do).
+class Session {
+ public:
+  Session() {
+    if (!Tpetra::isInitialized()) {
+      int argc = 0;
+      char** argv = nullptr;
+      Tpetra::initialize(&argc, &argv);
+      owned_ = true;
+    }
+  }
+  ~Session() {
+    if (owned_) Tpetra::finalize();
+  }
+
+ private:
+  bool owned_ = false;
+};
+
+Teuchos::RCP<const Comm> comm() {
+  static Session session;
+  return Tpetra::getDefaultComm();
+}
+
+}  // namespace
+
+int commRank() { return comm()->getRank(); }
+int commSize() { return comm()->getSize(); }
+
+std::vector<int> bisectionParts(std::size_t n, const std::int64_t* ids, const double* x, const double* y, double imbalance) {
+  using Types = Zoltan2::BasicUserTypes<double, int, long long>;  // scalar, local, global ordinal
+  using Adapter = Zoltan2::BasicVectorAdapter<Types>;
+  std::vector<long long> gids(ids, ids + n);
+  Adapter points(static_cast<int>(n), gids.data(), x, y, nullptr);
+  Teuchos::ParameterList params;
+  // Multi-Jagged: Zoltan2's own coordinate bisection (recursive cuts along the axes, so every
+  // part is a box); "rcb" goes through Zoltan (1), which prints its parameters on every call
+  params.set("algorithm", std::string("multijagged"));
+  params.set("imbalance_tolerance", imbalance);
+  params.set("num_global_parts", comm()->getSize());
+  Zoltan2::PartitioningProblem<Adapter> problem(&points, &params, comm());
+  problem.solve();
+  const auto* parts = problem.getSolution().getPartListView();
+  std::vector<int> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<int>(parts[i]);
+  return out;
+}
+
+std::vector<double> exchange(const std::vector<int>& procs, const std::vector<double>& exports, std::size_t packet) {
+  // the Distributor sends one contiguous run per rank: order the packets by destination
+  std::vector<std::size_t> order(procs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return procs[a] < procs[b]; });
+  std::vector<int> sortedProcs(procs.size());
+  std::vector<double> sorted(exports.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    sortedProcs[k] = procs[order[k]];
+    std::copy_n(exports.begin() + static_cast<std::ptrdiff_t>(order[k] * packet), packet,
+                sorted.begin() + static_cast<std::ptrdiff_t>(k * packet));
+  }
+  Tpetra::Distributor plan(comm());
+  const std::size_t arriving = plan.createFromSends(Teuchos::ArrayView<const int>(sortedProcs));
+  std::vector<double> imports(arriving * packet);
+  plan.doPostsAndWaits(Teuchos::ArrayView<const double>(sorted), packet, Teuchos::ArrayView<double>(imports));
+  return imports;
+}
+
+std::vector<double> gatherAll(const std::vector<double>& mine) {
+  std::vector<double> all(mine.size() * static_cast<std::size_t>(comm()->getSize()));
+  Teuchos::gatherAll(*comm(), static_cast<int>(mine.size()), mine.data(), static_cast<int>(all.size()), all.data());
+  return all;
+}
+
+}  // namespace fipsph::parallel
