@@ -10,6 +10,7 @@ cd "$(dirname "$0")"
 packages=(build-essential cmake pkg-config
           trilinos-all-dev libptscotch-dev mpi-default-dev   # Trilinos' CMake config needs all three
           libeigen3-dev libboost-dev catch2 libfmt-dev libyaml-cpp-dev
+          mpi-default-bin                                     # mpiexec: the 2-rank tests
           libmuparser-dev                                     # expressions in scene files
           python3-matplotlib)                                 # figures (docs/, experiments/)
 
