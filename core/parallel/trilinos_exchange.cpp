@@ -5,40 +5,18 @@
 #include <string>
 
 #include <Teuchos_CommHelpers.hpp>
-#include <Tpetra_Core.hpp>
 #include <Tpetra_Distributor.hpp>
 #include <Zoltan2_BasicVectorAdapter.hpp>
 #include <Zoltan2_PartitioningProblem.hpp>
+
+#include "solvers/trilinos/tpetra_environment.hpp"
 
 namespace fipsph::parallel {
 
 namespace {
 
-using Comm = Teuchos::Comm<int>;
-
-// Tpetra (MPI + Kokkos) started here if nothing did, finished at exit (as the solvers do).
-class Session {
- public:
-  Session() {
-    if (!Tpetra::isInitialized()) {
-      int argc = 0;
-      char** argv = nullptr;
-      Tpetra::initialize(&argc, &argv);
-      owned_ = true;
-    }
-  }
-  ~Session() {
-    if (owned_) Tpetra::finalize();
-  }
-
- private:
-  bool owned_ = false;
-};
-
-Teuchos::RCP<const Comm> comm() {
-  static Session session;
-  return Tpetra::getDefaultComm();
-}
+// the solvers' session: MPI and Kokkos started once, finished at exit
+Teuchos::RCP<const tpetra::Comm> comm() { return tpetra::sessionComm(); }
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // Tpetra/Belos type aliases for the Trilinos translation units of solvers/trilinos. Include it
-// only from solvers/trilinos/*.cpp: nothing outside solvers/trilinos may see Trilinos types.
+// only from Trilinos translation units (solvers/trilinos/*.cpp and
+// core/parallel/trilinos_exchange.cpp): no header outside them may show Trilinos types.
 #pragma once
 
 #include <Teuchos_RCP.hpp>
