@@ -74,8 +74,8 @@ staging folder DIR.partial-PID a killed run (kill -9, power loss) left behind.
 
 Refused, with the reason: a folder without a checkpoint, a checkpoint written by another
 build of fipsph (bit-identity holds only in the build that wrote it) or holding another scene
-than the folder's manifest, a run that broke, and --set of anything that would change the
-run rather than continue it.
+than the folder's manifest, a run that broke, a time.end or time.max_steps the checkpoint
+is already at, and --set of anything that would change the run rather than continue it.
 
 Options:
   --set KEY=VALUE   only time.end, time.max_steps, output.checkpoint_every,

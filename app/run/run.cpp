@@ -756,6 +756,9 @@ RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& ove
   if (status == "completed" && scene.time.end <= previous.time.end && scene.time.maxSteps == previous.time.maxSteps)
     throw StateError(fmt::format("resume {}: the run completed at time.end = {} s; continue it to a later end with "
                                  "--set time.end=T", dir, previous.time.end));
+  if (!(scene.time.maxSteps > from.header.step))
+    throw StateError(fmt::format("resume {}: time.max_steps = {} and the checkpoint is at step {}: give a larger "
+                                 "one (--set time.max_steps=N)", dir, scene.time.maxSteps, from.header.step));
   RunOptions o = options;
   o.outDir = target.string();
   o.force = false;

@@ -2,7 +2,7 @@
 # `fipsph resume` refuses, with exit code 1 and a message naming the folder and the reason,
 # what it cannot continue bit-identically, and leaves the folder as it was:
 # no folder, a folder that is not a run folder, a run without a checkpoint, a completed run
-# without a later time.end, --set of a field that would change the run, a time.end not after
+# without a later time.end, a run stopped at time.max_steps without a larger one, --set of a field that would change the run, a time.end not after
 # the checkpoint, a checkpoint of another scene, a truncated or damaged checkpoint, one
 # written by another build, a run that broke, and a staging folder a live process writes.
 #   resume_refusals.sh FIPSPH SCENE WORKDIR
@@ -34,6 +34,9 @@ refused "resume A: the run completed at time.end = 0.05 s; continue it to a late
 refused "resume: --set fluids.0.density=900: only time.end, time.max_steps, .* may change" \
   resume A --set time.end=0.1 --set fluids.0.density=900
 refused "resume A: time.end = 0.001 s, the checkpoint is at t = .* give a later one" resume A --set time.end=0.001
+"$fipsph" run "$scene" --set time.end=1 --set time.max_steps=3 --out S --quiet > run.txt 2>&1 \
+  || fail "the stopped run failed"
+refused "resume S: time.max_steps = 3 and the checkpoint is at step 3: give a larger one" resume S
 [ "$before" = "$(cd A && find . -type f | sort | xargs md5sum)" ] || fail "a refused resume changed A"
 
 "$fipsph" run "$scene" --set time.end=0.05 --set fluids.0.density=999 --out B --quiet > run.txt 2>&1
