@@ -17,17 +17,11 @@
 #include "app/run/growth.hpp"
 #include "app/run/interrupt.hpp"
 #include "app/run/run.hpp"
+#include "app/io/manifest.hpp"
 #include "core/scene/builtin_scenes.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "solvers/pressure_solver.hpp"
 #include "strategies/registry.hpp"
-
-#ifndef FIPSPH_VERSION
-#define FIPSPH_VERSION "unknown"
-#endif
-#ifndef FIPSPH_GIT_REVISION
-#define FIPSPH_GIT_REVISION "unknown"
-#endif
 
 namespace {
 
@@ -224,7 +218,7 @@ int growth(const cli::Arguments& args) {
 }
 
 int version() {
-  printOut(fmt::format("fipsph {} (git {})\n", FIPSPH_VERSION, FIPSPH_GIT_REVISION));
+  printOut(fmt::format("fipsph {} (git {})\n", io::fipsphVersion(), io::fipsphGitRevision()));
   try {
     printOut(fmt::format("{}\n", solverLibraryVersions()));
   } catch (const std::exception&) {

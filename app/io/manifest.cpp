@@ -140,6 +140,9 @@ void RunManifest::finish(RunStatus finalStatus, std::string finalReason) {
   endTime = std::chrono::system_clock::now();
 }
 
+std::string_view fipsphVersion() { return FIPSPH_VERSION; }
+std::string_view fipsphGitRevision() { return FIPSPH_GIT_REVISION; }
+
 std::string formatManifest(const RunManifest& m) {
   for (std::size_t i = 0; i < m.summary.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {

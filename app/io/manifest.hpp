@@ -52,6 +52,11 @@ struct RunManifest {
   void finish(RunStatus finalStatus, std::string finalReason = {});
 };
 
+// This build's fipsph version and git revision ("unknown" when not configured): the one place
+// the program, the manifest and the checkpoints take them from.
+[[nodiscard]] std::string_view fipsphVersion();
+[[nodiscard]] std::string_view fipsphGitRevision();
+
 // The manifest as YAML text. Throws std::invalid_argument for a repeated summary key.
 [[nodiscard]] std::string formatManifest(const RunManifest& manifest);
 

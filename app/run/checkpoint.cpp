@@ -7,13 +7,8 @@
 #include <fmt/format.h>
 
 #include "app/io/atomic_file.hpp"
+#include "app/io/manifest.hpp"
 
-#ifndef FIPSPH_VERSION
-#define FIPSPH_VERSION "unknown"
-#endif
-#ifndef FIPSPH_GIT_REVISION
-#define FIPSPH_GIT_REVISION "unknown"
-#endif
 
 namespace fipsph {
 
@@ -33,7 +28,7 @@ std::uint64_t fnv1a(std::string_view bytes) {
 
 }  // namespace
 
-std::string checkpointProgram() { return fmt::format("{} (git {})", FIPSPH_VERSION, FIPSPH_GIT_REVISION); }
+std::string checkpointProgram() { return fmt::format("{} (git {})", io::fipsphVersion(), io::fipsphGitRevision()); }
 
 void writeCheckpoint(const std::filesystem::path& file, const CheckpointHeader& header, const StateArchive& archive) {
   const std::string body = archive.serialize();
