@@ -19,7 +19,7 @@ file(GLOB FIPSPH_APP_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/references/*.cpp)
 add_library(fipsph_app STATIC ${FIPSPH_APP_SOURCES})
 target_include_directories(fipsph_app PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(fipsph_app PUBLIC fipsph_strategies fipsph_core fipsph_io PRIVATE Boost::headers)
+target_link_libraries(fipsph_app PUBLIC fipsph_strategies fipsph_parallel fipsph_core fipsph_io PRIVATE Boost::headers)
 target_compile_options(fipsph_app PRIVATE ${FIPSPH_WARNINGS})
 target_compile_definitions(fipsph_app PRIVATE FIPSPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 

@@ -34,9 +34,11 @@ struct CorrectionMatrices {
     yy.resize(n);
   }
 
-  // `include(i, k)` says whether pair k of particle i enters L_i.
+  // `include(i, k)` says whether pair k of particle i enters L_i. Fallbacks are counted over
+  // the first `counted` particles (a rank's own, not its halo copies; -1: all).
   template <class PairFilter>
-  void compute(const Particles& P, const SupportList& pairs, double minDet, PairFilter include) {
+  void compute(const Particles& P, const SupportList& pairs, double minDet, PairFilter include, Index counted = -1) {
+    if (counted < 0) counted = P.size();
     resize(P.size());
     fallbacks = 0;
     for (Index i = 0; i < P.size(); ++i) {
@@ -56,7 +58,7 @@ struct CorrectionMatrices {
       const double det = mxx * myy - mxy * mxy;
       if (!(det > minDet)) {
         setIdentity(i);
-        ++fallbacks;
+        fallbacks += i < counted;
         continue;
       }
       const double inv = 1.0 / det;

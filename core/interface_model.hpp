@@ -85,6 +85,11 @@ class InterfaceModel {
 
   [[nodiscard]] virtual ModelReport report() const = 0;
 
+  // Why the treatment cannot run on several MPI ranks yet (empty: it can). It then gets
+  // particles [0, ctx.owned) of its own and halo copies after them, writes rows for every
+  // particle with a row (the stepper keeps the owned ones) and counts the owned ones only.
+  [[nodiscard]] virtual std::string distributedLimitation() const { return {}; }
+
   // Checkpoints: what the treatment carries from one step to the next (FIP: its stable
   // rows and their last pressures), under names beginning with `prefix`. A treatment that
   // rebuilds everything every step keeps nothing.

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "core/effects/effect_registry.hpp"
 #include "core/free_surface.hpp"
@@ -15,8 +18,10 @@ namespace fipsph {
 
 IsphStepper::IsphStepper(const Scene& scene, Particles particles,
                          std::unique_ptr<InterfaceModel> model,
-                         std::unique_ptr<PressureSolver> solver)
+                         std::unique_ptr<PressureSolver> solver,
+                         std::unique_ptr<ParticleDomain> domain)
     : scene_(scene),
+      domain_(std::move(domain)),
       kernel_(scene.scheme.kernel, scene.scheme.hOverD * scene.d),
       lattice_(calibrateOnLattice(kernel_, scene.scheme.laplacian, scene.d)),
       P_(std::move(particles)),
@@ -37,18 +42,9 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
     dtCap_ = std::min(dtCap_, e->timeStepLimit(scene.d, scene.time.courant));
 
   const Index n = P_.size();
-  for (auto* a : {&n_, &ax_, &ay_, &us_, &vs_, &xs_, &ys_, &gradX_, &gradY_, &wallShiftX_, &wallShiftY_})
-    a->assign(n, 0.0);
-  surface_.assign(n, 0);
-  role_.assign(n, PpeRole::Solved);
-  row_.assign(n, -1);
-  if (scene.scheme.ecs) {
-    nStart_.assign(n, 0.0);
-    dndtStart_.assign(n, 0.0);
-  }
   if (scene.fluids.size() > 1) distance_ = std::make_unique<InterfaceDistance>(kernel_, scene.d);
-  effectAx_.assign(effects_.size(), std::vector<double>(n, 0.0));
-  effectAy_.assign(effects_.size(), std::vector<double>(n, 0.0));
+  effectAx_.resize(effects_.size());
+  effectAy_.resize(effects_.size());
   if (scene.gauge.point) {
     gaugePoint_ = *scene.gauge.point;
   } else {  // the top centre of the fluid
@@ -61,8 +57,97 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
       }
     gaugePoint_ = {0.5 * (xlo + xhi), yhi};
   }
+  // (everything above saw the whole scene; from here on a rank sees its share and halo)
+  if (domain_ && domain_->ranks() == 1) domain_.reset();  // one rank: the one-core loops
+  if (domain_) {
+    if (const std::string why = model_->distributedLimitation(); !why.empty())
+      throw std::invalid_argument(why);
+    // The halo holds the neighbours of the neighbours of every owned particle until the
+    // next redistribution, which comes once a particle moved half the skin (haloOutgrown):
+    // a row reads its neighbours' roles, the gradient their correction matrices, so two
+    // support radii, plus what two particles move meanwhile (half a skin and a step each:
+    // less than a skin and a spacing).
+    haloMargin_ = 2.0 * search_.listRadius() + scene.d;
+    owned_ = domain_->distribute(P_, haloMargin_);
+    haloX0_.assign(P_.x.begin(), P_.x.end());
+    haloY0_.assign(P_.y.begin(), P_.y.end());
+    numberRowsGlobally();
+  }
+  resizeWork();
   search_.rebuild(P_);
   chooseNextDt();
+}
+
+void IsphStepper::resizeWork() {
+  // a redistribution changes the particle count: no allocation once at the working size
+  const Index n = P_.size();
+  for (auto* a : {&n_, &ax_, &ay_, &us_, &vs_, &xs_, &ys_, &gradX_, &gradY_, &wallShiftX_, &wallShiftY_})
+    a->assign(n, 0.0);
+  surface_.assign(n, 0);
+  role_.assign(n, PpeRole::Solved);
+  row_.assign(n, -1);
+  if (scene_.scheme.ecs) {
+    nStart_.assign(n, 0.0);
+    dndtStart_.assign(n, 0.0);
+  }
+  for (std::size_t e = 0; e < effects_.size(); ++e) {
+    effectAx_[e].assign(n, 0.0);
+    effectAy_[e].assign(n, 0.0);
+  }
+}
+
+// Several ranks: each owned particle row gets its global number (the rows of the ranks
+// before, then this rank's in particle order), and the halo copies learn their owners'.
+void IsphStepper::numberRowsGlobally() {
+  const Index n = P_.size();
+  globalRow_.assign(n, -1.0);
+  ownedRows_ = 0;
+  for (Index i = 0; i < owned_; ++i)
+    if (P_.kind[i] != Kind::Dummy) globalRow_[i] = ownedRows_++;  // the order updateGeometry numbers rows in
+  rowOffset_ = domain_->exclusiveSum(ownedRows_);
+  for (Index i = 0; i < owned_; ++i)
+    if (globalRow_[i] >= 0.0) globalRow_[i] += static_cast<double>(rowOffset_);
+  domain_->refresh({globalRow_});
+  haloRows_.clear();
+  for (Index i = owned_; i < n; ++i)
+    if (P_.kind[i] != Kind::Dummy) {
+      haloRows_.push_back(static_cast<std::int64_t>(globalRow_[i]));
+    }
+}
+
+void IsphStepper::redistribute() {
+  owned_ = domain_->redistribute(P_, owned_, haloMargin_);
+  haloX0_.assign(P_.x.begin(), P_.x.end());
+  haloY0_.assign(P_.y.begin(), P_.y.end());
+  numberRowsGlobally();
+  resizeWork();
+  // the rows stand for other particles: a kept preconditioner no longer fits (the halo
+  // alone changes only the column map, not the rows a preconditioner works on)
+  if (domain_->ownersChanged()) reordered_ = true;
+}
+
+bool IsphStepper::haloOutgrown() const {
+  const double halfSkin = 0.5 * (search_.listRadius() - search_.supportRadius());
+  for (Index i = 0; i < P_.size(); ++i) {
+    if (P_.kind[i] != Kind::Fluid) continue;
+    const double dx = P_.x[i] - haloX0_[i], dy = P_.y[i] - haloY0_[i];
+    if (dx * dx + dy * dy > halfSkin * halfSkin) return true;
+  }
+  return false;
+}
+
+bool IsphStepper::updateNeighbours() {
+  if (!domain_) return search_.update(P_);
+  // within a step the halo stays (its margin covers the motion): only the list is rebuilt
+  if (!domain_->any(search_.needsRebuild(P_))) return false;
+  search_.rebuild(P_);
+  return true;
+}
+
+void IsphStepper::refreshKinematics() {
+  if (!domain_) return;
+  auto t = timer_.scope(Stage::Exchange);
+  domain_->refresh({P_.x, P_.y, P_.u, P_.v});
 }
 
 StateView::StateView(const IsphStepper& s)
@@ -79,6 +164,7 @@ StateView::StateView(const IsphStepper& s)
 StepContext IsphStepper::context() const {
   StepContext ctx{P_,  pairs_, kernel_, lattice_, scene_.scheme, force_, dt_, n_, role_, row_,
                   particleRows_, phi_, {}, {}};
+  if (domain_) ctx.owned = owned_;
   if (scene_.scheme.ecs) {
     ctx.nStart = nStart_;
     ctx.dndtStart = dndtStart_;
@@ -87,15 +173,16 @@ StepContext IsphStepper::context() const {
 }
 
 void IsphStepper::refreshGeometry() {
-  search_.update(P_);
+  updateNeighbours();
   updateGeometry();
+  refreshGeometryHalo();
 }
 
 void IsphStepper::chooseNextDt() {
   double umax2 = 0.0;
-  for (Index i = 0; i < P_.size(); ++i)
+  for (Index i = 0; i < ownedCount(); ++i)
     if (P_.kind[i] == Kind::Fluid) umax2 = std::max(umax2, P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i]);
-  const double umax = std::sqrt(umax2);
+  const double umax = std::sqrt(maxOverRanks(umax2));
   double dt = dtCap_;
   if (umax > 0.0) dt = std::min(dt, scene_.time.courant * scene_.d / umax);
   // A pressure acceleration that grows faster than the velocity it produces (a runaway pair)
@@ -163,6 +250,16 @@ void IsphStepper::updateGeometry() {
   particleRows_ = r;
 }
 
+void IsphStepper::refreshGeometryHalo() {
+  if (!domain_) return;
+  auto t = timer_.scope(Stage::Exchange);
+  // the halo copies take their owners' flags, roles, interface distances and (walls) the
+  // phase and density of what wets them: every row then sees its neighbours as their owners do
+  auto roles = std::span<std::uint8_t>(reinterpret_cast<std::uint8_t*>(role_.data()), role_.size());
+  if (distance_) domain_->refresh({phi_, P_.rho}, {surface_, roles, P_.phase});
+  else domain_->refresh({P_.rho}, {surface_, roles, P_.phase});
+}
+
 void IsphStepper::findWetting() {
   // What wets each wall particle (its nearest fluid neighbour) and each dummy (its nearest
   // wall particle); the treatment then says what that means for their phase and density.
@@ -228,9 +325,23 @@ StepReport IsphStepper::step() {
   // 1. neighbours at x^n (and, every reorder_every rebuilds, the particles in cell order)
   bool rebuilt = false;
   {
-    auto t = timer_.scope(Stage::NeighbourSearch);
-    rebuilt = search_.update(P_);
-    if (rebuilt && scene_.scheme.reorderEvery > 0 &&
+    if (domain_) {
+      // several ranks: a new share (migration) and halo once a particle moved half the skin
+      // since the last one (the list itself may have been rebuilt within a step since)
+      {
+        auto t = timer_.scope(Stage::Exchange);
+        rebuilt = domain_->any(haloOutgrown());
+        if (rebuilt) redistribute();
+      }
+      if (rebuilt) {
+        auto t = timer_.scope(Stage::NeighbourSearch);
+        search_.rebuild(P_);
+      }
+    } else {
+      auto t = timer_.scope(Stage::NeighbourSearch);
+      rebuilt = search_.update(P_);
+    }
+    if (!domain_ && rebuilt && scene_.scheme.reorderEvery > 0 &&
         ++rebuildsSinceReorder_ >= scene_.scheme.reorderEvery) {
       rebuildsSinceReorder_ = 0;
       reorderParticles();
@@ -252,7 +363,7 @@ StepReport IsphStepper::step() {
     ++rejections;
     restoreState();
     dt *= std::min(0.5, 0.9 * limit / moved);
-    search_.update(P_);
+    updateNeighbours();
   }
   rep.rejections = rejections;
   rep.neighbourRebuild = rep.neighbourRebuild || rebuilt;
@@ -283,12 +394,12 @@ void IsphStepper::restoreState() {
 
 double IsphStepper::largestDisplacement() const {
   double m2 = 0.0;
-  for (Index i = 0; i < P_.size(); ++i) {
+  for (Index i = 0; i < ownedCount(); ++i) {
     if (P_.kind[i] != Kind::Fluid) continue;
     const double dx = P_.x[i] - saved_.x[i], dy = P_.y[i] - saved_.y[i];
     m2 = std::max(m2, dx * dx + dy * dy);
   }
-  return std::sqrt(m2);
+  return std::sqrt(maxOverRanks(m2));
 }
 
 StepReport IsphStepper::advance(double dt) {
@@ -296,16 +407,21 @@ StepReport IsphStepper::advance(double dt) {
   rep.dt = dt;
   startOfStepPairs(dt);
   predictor(dt);
+  // a pair effect (viscosity) is right on the halo's inner part only; x* is read two list
+  // radii deep (roles, correction matrices): the copies take their owners' x*, u*
+  if (effectsNeedPairs_) refreshKinematics();
   {
     auto t = timer_.scope(Stage::NeighbourSearch);
-    if (search_.update(P_)) rep.neighbourRebuild = true;
+    if (updateNeighbours()) rep.neighbourRebuild = true;
   }
   {
     auto t = timer_.scope(Stage::Geometry);
     updateGeometry();
-    rep.surfaceParticles = 0;
-    for (Index i = 0; i < P_.size(); ++i) rep.surfaceParticles += surface_[i];
   }
+  refreshGeometryHalo();
+  rep.surfaceParticles = 0;
+  for (Index i = 0; i < ownedCount(); ++i) rep.surfaceParticles += surface_[i];
+  if (domain_) rep.surfaceParticles = domain_->sum(rep.surfaceParticles);
   const StepContext ctx = [&] {
     StepContext c = context();
     c.dt = dt;
@@ -317,11 +433,15 @@ StepReport IsphStepper::advance(double dt) {
 
   double umax2 = 0.0;
   bool finite = true;
-  for (Index i = 0; i < P_.size(); ++i) {
+  for (Index i = 0; i < ownedCount(); ++i) {
     if (P_.kind[i] != Kind::Fluid) continue;
     const double s = P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i];
     finite = finite && std::isfinite(s) && std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]);
     umax2 = std::max(umax2, s);
+  }
+  if (domain_) {
+    finite = !domain_->any(!finite);
+    umax2 = domain_->max(umax2);
   }
   rep.finite = finite;
   rep.maxSpeed = std::sqrt(umax2);
@@ -392,7 +512,12 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   {
     auto t = timer_.scope(Stage::Assembly);
     model_->assemblePressureSystem(ctx, system_);
-    rep.gaugeRow = applyGauge();
+    if (domain_) {
+      keepOwnedRows();
+      rep.gaugeRow = -1;
+    } else {
+      rep.gaugeRow = applyGauge();
+    }
   }
   solution_.resize(system_.numRows);
   if (scene_.solver.warmStart)
@@ -407,6 +532,10 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   rep.solve = solver_->solve(system_, solution_);
   timer_.add(Stage::SolverSetup, rep.solve.setupSeconds);
   timer_.add(Stage::Solve, rep.solve.solveSeconds);
+  if (domain_) {
+    auto t = timer_.scope(Stage::Exchange);
+    completeSolution();
+  }
   if (rep.gaugeRow >= 0 && rep.solve.converged) compatibleSolve(rep);
   if (rep.gaugeRow >= 0 && rep.solve.converged) shiftToGauge();
 }
@@ -418,6 +547,7 @@ void IsphStepper::corrector(const StepContext& ctx, double dt, StepReport& rep) 
   for (Index i = 0; i < n; ++i) P_.p[i] = row_[i] >= 0 ? solution_[row_[i]] : 0.0;
   model_->pressureGradient(ctx, solution_, gradX_, gradY_);
   double amax2 = 0.0;
+  const Index owned = ownedCount();
   for (Index i = 0; i < n; ++i) {
     xs_[i] = P_.x[i];
     ys_[i] = P_.y[i];
@@ -431,30 +561,107 @@ void IsphStepper::corrector(const StepContext& ctx, double dt, StepReport& rep) 
     P_.v[i] = vs_[i] - c * gradY_[i];
     P_.x[i] += dt * (P_.u[i] - us_[i]);
     P_.y[i] += dt * (P_.v[i] - vs_[i]);
-    amax2 = std::max(amax2, (gradX_[i] * gradX_[i] + gradY_[i] * gradY_[i]) / (P_.rho[i] * P_.rho[i]));
+    if (i < owned)
+      amax2 = std::max(amax2, (gradX_[i] * gradX_[i] + gradY_[i] * gradY_[i]) / (P_.rho[i] * P_.rho[i]));
   }
-  rep.maxPressureAcceleration = std::sqrt(amax2);
+  rep.maxPressureAcceleration = std::sqrt(maxOverRanks(amax2));
   maxPressureAcceleration_ = rep.maxPressureAcceleration;
 }
 
 // 7. DS / ADS / shift, and Fickian shifting when the scene turns it on
 void IsphStepper::stabilise(double dt, StepReport& rep) {
-  auto t = timer_.scope(Stage::Stabilisation);
   const StabilisationParams sp{scene_.scheme.stabilisation,
                                scene_.scheme.stabilisationDistance * scene_.d,
                                scene_.scheme.stabilisationCap, scene_.scheme.stabilisationIsolated,
-                               scene_.scheme.correctionMinDet};
-  rep.stabilisation = stabilisation_.apply(sp, dt, P_, pairs_, xs_, ys_, surface_);
+                               scene_.scheme.correctionMinDet, ownedCount()};
+  const bool active = scene_.scheme.stabilisation != StabilisationType::None;
+  // each correction reads its neighbours' corrected positions and velocities as their owners
+  // hold them
+  if (active || scene_.scheme.shifting) refreshKinematics();
+  {
+    auto t = timer_.scope(Stage::Stabilisation);
+    rep.stabilisation = stabilisation_.apply(sp, dt, P_, pairs_, xs_, ys_, surface_);
+  }
+  if (domain_) {
+    rep.stabilisation.activations = domain_->sum(rep.stabilisation.activations);
+    rep.stabilisation.minPairDistance = -domain_->max(-rep.stabilisation.minPairDistance);
+  }
   rep.stabilisationMax = describeMover(rep.stabilisation.maxDisplacement, rep.stabilisation.maxParticle);
+  if (domain_) rep.stabilisation.maxDisplacement = rep.stabilisationMax.displacementOverD * scene_.d;
   if (scene_.scheme.shifting) {
+    if (active) refreshKinematics();
     const ShiftingParams shp{scene_.scheme.shiftingCoefficient, kernel_.h(), scene_.d,
-                             scene_.scheme.shiftingMax, scene_.scheme.correctionMinDet};
+                             scene_.scheme.shiftingMax, scene_.scheme.correctionMinDet, ownedCount()};
+    auto t = timer_.scope(Stage::Stabilisation);
     const ParticleShifting::Result r = shifting_.apply(shp, dt, P_, pairs_, surface_);
     rep.shiftingMax = describeMover(r.maxShift, r.maxParticle);
   }
+  refreshKinematics();  // the next step starts from the owners' values
+}
+
+// Several ranks: the assembly wrote a row for every particle with one, halo copies included
+// (their rows are the last ones: owned particles come first). The owned rows are this rank's
+// part of the global system; a column of a halo copy's row names that unknown on its owner
+// (PressureSystem::haloGlobal), which keeps the column numbers as they are.
+void IsphStepper::keepOwnedRows() {
+  if (system_.numExtraRows > 0)
+    throw std::logic_error("several ranks: the treatment added unknowns of its own (not distributed yet)");
+  const auto halo = static_cast<std::int32_t>(haloRows_.size());
+  if (system_.numRows != ownedRows_ + halo)
+    throw std::logic_error(fmt::format("several ranks: {} PPE rows for {} owned and {} halo rows", system_.numRows,
+                                       ownedRows_, halo));
+  const std::int32_t r = ownedRows_;
+  const std::int64_t nnz = system_.rowPtr[static_cast<std::size_t>(r)];
+  system_.rowPtr.resize(static_cast<std::size_t>(r) + 1);
+  system_.col.resize(static_cast<std::size_t>(nnz));
+  system_.val.resize(static_cast<std::size_t>(nnz));
+  for (auto* a : {&system_.rhs, &system_.guess, &system_.coordX, &system_.coordY})
+    if (a->size() > static_cast<std::size_t>(r)) a->resize(static_cast<std::size_t>(r));
+  system_.numRows = r;
+  system_.rowGlobal.resize(static_cast<std::size_t>(r));
+  for (std::int32_t k = 0; k < r; ++k) system_.rowGlobal[static_cast<std::size_t>(k)] = rowOffset_ + k;
+  system_.haloGlobal.assign(haloRows_.begin(), haloRows_.end());
+  // a closed domain pins one pressure and solves twice (applyGauge): one rank only, yet
+  bool surface = false;
+  for (Index i = 0; i < owned_ && !surface; ++i)
+    surface = P_.kind[i] == Kind::Fluid && (role_[i] == PpeRole::Dirichlet || role_[i] == PpeRole::Surface);
+  if (!domain_->any(surface))
+    throw std::invalid_argument(
+        "several ranks: a closed domain (no free surface) pins its pressure level on one rank "
+        "(gauge) and is not distributed yet (issue 12); run it on one rank");
+}
+
+// Several ranks: the owned pressures to the halo copies, and solution_ extended over the
+// halo copies' rows (the gradient reads its neighbours' pressures by row).
+void IsphStepper::completeSolution() {
+  const Index n = P_.size();
+  for (Index i = 0; i < owned_; ++i)
+    if (row_[i] >= 0) P_.p[i] = solution_[static_cast<std::size_t>(row_[i])];
+  domain_->refresh({P_.p});
+  solution_.resize(static_cast<std::size_t>(ownedRows_) + haloRows_.size());
+  for (Index i = owned_; i < n; ++i)
+    if (row_[i] >= 0) solution_[static_cast<std::size_t>(row_[i])] = P_.p[i];
 }
 
 StepReport::Mover IsphStepper::describeMover(double displacement, Index i) const {
+  StepReport::Mover m = describeOwnMover(displacement, i);
+  if (!domain_) return m;
+  // the largest over the ranks (ties: the lowest rank's)
+  const double mine[5] = {m.displacementOverD, static_cast<double>(m.gid), static_cast<double>(m.phase),
+                          static_cast<double>(m.samePhaseNeighbours), static_cast<double>(m.otherPhaseNeighbours)};
+  const std::vector<double> all = domain_->allGather(mine);
+  std::size_t best = 0;
+  for (std::size_t q = 1; q < all.size() / 5; ++q)
+    if (all[5 * q] > all[5 * best]) best = q;
+  m.displacementOverD = all[5 * best];
+  m.gid = static_cast<GlobalId>(all[5 * best + 1]);
+  m.phase = static_cast<int>(all[5 * best + 2]);
+  m.samePhaseNeighbours = static_cast<int>(all[5 * best + 3]);
+  m.otherPhaseNeighbours = static_cast<int>(all[5 * best + 4]);
+  return m;
+}
+
+StepReport::Mover IsphStepper::describeOwnMover(double displacement, Index i) const {
   StepReport::Mover m;
   m.displacementOverD = displacement / scene_.d;
   if (i < 0) return m;

@@ -25,6 +25,7 @@
 #include "core/kernel.hpp"
 #include "core/lattice_calibration.hpp"
 #include "core/neighbour_search.hpp"
+#include "core/particle_domain.hpp"
 #include "core/particle_shifting.hpp"
 #include "core/particles.hpp"
 #include "core/scene/scene.hpp"
@@ -74,10 +75,13 @@ struct RunParts {
 
 class IsphStepper {
  public:
+  // With a domain of several ranks (core/particle_domain.hpp), `particles` is the whole scene
+  // on every rank and the stepper keeps its rank's share plus a halo.
   IsphStepper(const Scene& scene, Particles particles, std::unique_ptr<InterfaceModel> model,
-              std::unique_ptr<PressureSolver> solver);
-  IsphStepper(const Scene& scene, RunParts parts)
-      : IsphStepper(scene, std::move(parts.particles), std::move(parts.model), std::move(parts.solver)) {}
+              std::unique_ptr<PressureSolver> solver, std::unique_ptr<ParticleDomain> domain = nullptr);
+  IsphStepper(const Scene& scene, RunParts parts, std::unique_ptr<ParticleDomain> domain = nullptr)
+      : IsphStepper(scene, std::move(parts.particles), std::move(parts.model), std::move(parts.solver),
+                    std::move(domain)) {}
 
   // Advances one step of length nextDt(). Never throws for physics failures: the report says
   // what happened (non-finite values, solver failure) and the caller decides.
@@ -95,6 +99,9 @@ class IsphStepper {
   [[nodiscard]] const StageTimer& timer() const { return timer_; }
   StageTimer& timer() { return timer_; }
   [[nodiscard]] const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  // Several ranks: particles() holds this rank's [0, ownedCount()) and halo copies after them.
+  [[nodiscard]] Index ownedCount() const { return domain_ ? owned_ : P_.size(); }
+  [[nodiscard]] const ParticleDomain* domain() const { return domain_.get(); }
 
   // Per-particle fields of the last step (at x*): number density, free-surface flag, PPE role.
   [[nodiscard]] const std::vector<double>& numberDensity() const { return n_; }
@@ -145,14 +152,35 @@ class IsphStepper {
   std::int32_t applyGauge();
   void compatibleSolve(StepReport& rep);
   void shiftToGauge();
-  [[nodiscard]] StepReport::Mover describeMover(double displacement, Index i) const;
+  [[nodiscard]] StepReport::Mover describeMover(double displacement, Index i) const;  // over every rank
+  [[nodiscard]] StepReport::Mover describeOwnMover(double displacement, Index i) const;
   // step rejection (time.max_displacement)
   void saveState();
   void restoreState();
   [[nodiscard]] double largestDisplacement() const;
+  // several ranks (domain_): the particles' share, the halo and the PPE's global numbering
+  [[nodiscard]] bool distributed() const { return domain_ != nullptr; }
+  void redistribute();
+  void resizeWork();
+  void numberRowsGlobally();
+  bool updateNeighbours();  // the Verlet list, decided together on several ranks
+  [[nodiscard]] bool haloOutgrown() const;  // moved half a skin since the last redistribution
+  void keepOwnedRows();     // drops the halo copies' rows from system_
+  void completeSolution();  // the halo copies' pressures into solution_
+  void refreshKinematics();  // x, y, u, v of the halo copies
+  void refreshGeometryHalo();  // flags, roles, phi, wall phase of the halo copies
+  [[nodiscard]] double maxOverRanks(double v) const { return domain_ ? domain_->max(v) : v; }
   static constexpr int kMaxRejections = 6;
 
   const Scene& scene_;
+  std::unique_ptr<ParticleDomain> domain_;  // null: one rank
+  Index owned_ = 0;          // several ranks: particles [0, owned_) are this rank's
+  double haloMargin_ = 0.0;  // [m]
+  std::int32_t ownedRows_ = 0;        // PPE rows of owned particles (the first ones)
+  std::int64_t rowOffset_ = 0;        // global number of this rank's first row
+  std::vector<double> globalRow_;     // global PPE row of each particle (-1: none)
+  std::vector<double> haloX0_, haloY0_;  // positions at the last redistribution [m]
+  std::vector<std::int64_t> haloRows_;  // global rows of the halo copies' rows, in row order
   Kernel kernel_;
   LatticeConstants lattice_;
   BodyForce force_;

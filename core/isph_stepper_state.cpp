@@ -64,6 +64,7 @@ SolverState getSolver(const StateArchive& a, const std::string& p) {
 }  // namespace
 
 void IsphStepper::saveState(StateArchive& a) const {
+  if (domain_) throw StateError("checkpoints of a run on several ranks are not written yet (issue 12)");
   a.put("stepper.x", std::span<const double>(P_.x));
   a.put("stepper.y", std::span<const double>(P_.y));
   a.put("stepper.u", std::span<const double>(P_.u));
@@ -92,6 +93,7 @@ void IsphStepper::saveState(StateArchive& a) const {
 }
 
 void IsphStepper::restoreState(const StateArchive& a) {
+  if (domain_) throw StateError("a checkpoint cannot be restored on several ranks yet (issue 12)");
   const std::size_t n = static_cast<std::size_t>(P_.size());
   const auto same = [&](const char* name, std::size_t size) {
     if (size != n)

@@ -13,23 +13,23 @@ NeighbourSearch::NeighbourSearch(double supportRadius, double listRadius)
     throw std::invalid_argument("neighbour search: need 0 < support radius <= list radius");
 }
 
-bool NeighbourSearch::update(const Particles& P) {
+bool NeighbourSearch::needsRebuild(const Particles& P) const {
   const std::size_t n = static_cast<std::size_t>(P.size());
-  if (builds_ == 0 || x0_.size() != n) {
-    rebuild(P);
-    return true;
-  }
+  if (builds_ == 0 || x0_.size() != n) return true;
   const double halfSkin = 0.5 * (listRadius_ - supportRadius_);
   const double limit2 = halfSkin * halfSkin;
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     const double dx = P.x[i] - x0_[i], dy = P.y[i] - y0_[i];
-    if (dx * dx + dy * dy > limit2) {
-      rebuild(P);
-      return true;
-    }
+    if (dx * dx + dy * dy > limit2) return true;
   }
   return false;
+}
+
+bool NeighbourSearch::update(const Particles& P) {
+  if (!needsRebuild(P)) return false;
+  rebuild(P);
+  return true;
 }
 
 void NeighbourSearch::rebuild(const Particles& P) {

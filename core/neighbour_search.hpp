@@ -28,6 +28,8 @@ class NeighbourSearch {
   // Rebuilds the list if any particle moved more than half the skin since the last build
   // (or if the particle count changed). Returns true when it rebuilt.
   bool update(const Particles& particles);
+  // Would update() rebuild? (Several ranks decide together: any rank's yes is everyone's.)
+  [[nodiscard]] bool needsRebuild(const Particles& particles) const;
   // Rebuilds unconditionally.
   void rebuild(const Particles& particles);
 

@@ -60,7 +60,7 @@ ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, doub
       sx *= cap / len;
       sy *= cap / len;
     }
-    if (std::min(len, cap) > res.maxShift) {
+    if (i < (prm.owned < 0 ? n : prm.owned) && std::min(len, cap) > res.maxShift) {
       res.maxShift = std::min(len, cap);
       res.maxParticle = i;
     }

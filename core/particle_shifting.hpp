@@ -24,6 +24,7 @@ struct ShiftingParams {
   double d = 0.0;            // particle spacing [m]
   double maxShift = 0.1;     // cap on |dr| / d per step [-]
   double minDet = 0.1;       // the velocity Taylor correction's degenerate-support threshold [-]
+  Index owned = -1;          // the result maximises over the first `owned` particles (-1: all)
 };
 
 class ParticleShifting {

@@ -18,6 +18,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
   const double maxGap = params.pairCap > 0.0 ? params.pairCap * dDS : std::numeric_limits<double>::infinity();
   double min2 = std::numeric_limits<double>::infinity();
   const Index n = P.size();
+  const Index counted = params.owned < 0 ? n : params.owned;
   const bool active = type != StabilisationType::None;
   if (active) {
     du_.assign(n, 0.0);
@@ -28,6 +29,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
     }
   }
   const double dDS2 = dDS * dDS;
+  bool corrected = false;  // some pair (also a halo copy's) was corrected
   const bool isolatedRule = active && params.isolatedNeighbours > 0;
   if (isolatedRule) {
     samePhase_.assign(n, 0);
@@ -49,7 +51,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
       // separation j -> i after the corrector
       double rx = P.x[i] - P.x[j], ry = P.y[i] - P.y[j];
       const double r2 = rx * rx + ry * ry;
-      if (r2 < min2) min2 = r2;
+      if (r2 < min2 && i < counted) min2 = r2;
       if (!active) continue;
       double ex, ey;  // unit pair direction (from j to i)
       if (type == StabilisationType::ADS) {  // velocity correction on the predicted separation
@@ -83,7 +85,9 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
       }
       const double gap = std::min(std::sqrt(dDS2 - perp2) - rPar, bound);
       if (gap <= 0.0) continue;
-      ++res.activations;
+      corrected = true;
+      // a pair across two ranks is corrected on both: counted on the one with the smaller id
+      res.activations += i < counted && (j < counted || !fluidJ || P.gid[i] < P.gid[j]);
       // shares by mass (momentum conserved), or by volume next to an isolated particle
       double mi = P.m[i], mj = fluidJ ? P.m[j] : 0.0;
       if (isolatedRule && fluidJ && P.phase[i] != P.phase[j] &&
@@ -103,9 +107,9 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
     }
   }
   res.minPairDistance = std::sqrt(min2);
-  if (!active || res.activations == 0) return res;
+  if (!active || !corrected) return res;
   double max2 = 0.0;
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < counted; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     const double s2 = du_[i] * du_[i] + dv_[i] * dv_[i];
     if (s2 > max2) {
@@ -119,7 +123,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
     // the shift may have dropped an outward part: report what was applied
     double maxShift2 = 0.0;
     res.maxParticle = -1;
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = 0; i < counted; ++i) {
       if (P.kind[i] != Kind::Fluid) continue;
       const double s2 = pendingX_[i] * pendingX_[i] + pendingY_[i] * pendingY_[i];
       if (s2 > maxShift2) {

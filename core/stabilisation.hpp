@@ -39,6 +39,9 @@ struct StabilisationParams {
   // in unopposed (docs/method.md section 9). 0 = off (always by mass).
   int isolatedNeighbours = 0;
   double minDet = 0.1;   // the velocity Taylor correction's degenerate-support threshold [-]
+  // The result counts and maximises over the first `owned` particles (a rank's own, not its
+  // halo copies; -1: all); every particle is corrected.
+  Index owned = -1;
 };
 
 struct StabilisationResult {

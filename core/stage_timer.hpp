@@ -17,6 +17,7 @@ enum class Stage : int {
   Solve,             // Krylov iterations
   Corrector,         // pressure gradient + velocity/position update
   Stabilisation,     // DS / ADS
+  Exchange,          // several MPI ranks: halo refreshes, migration, the waits they include
   Diagnostics,
   Output,
   Count
@@ -24,7 +25,7 @@ enum class Stage : int {
 
 inline constexpr std::array<std::string_view, static_cast<int>(Stage::Count)> kStageNames{
     "neighbour search", "effects", "geometry", "model prepare", "ppe assembly",
-    "solver setup",     "ppe solve", "corrector", "stabilisation", "diagnostics", "output"};
+    "solver setup",     "ppe solve", "corrector", "stabilisation", "halo exchange", "diagnostics", "output"};
 
 class StageTimer {
  public:

@@ -10,11 +10,11 @@ constexpr auto allPairs = [](Index, std::int64_t) { return true; };
 }
 
 void ContinuumModel::prepare(const StepContext& ctx) {
-  L_.compute(ctx.particles, ctx.pairs, ctx.scheme.correctionMinDet, allPairs);
+  L_.compute(ctx.particles, ctx.pairs, ctx.scheme.correctionMinDet, allPairs, ctx.ownedCount());
 
   const Particles& P = ctx.particles;
   interfaceParticles_ = 0;
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < ctx.ownedCount(); ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     for (std::int64_t k = ctx.pairs.begin(i); k < ctx.pairs.end(i); ++k) {
       const Index j = ctx.pairs.j[k];

@@ -76,6 +76,10 @@ class FipModel final : public InterfaceModel {
   void pressureGradient(const StepContext& ctx, std::span<const double> solution,
                         std::span<double> gradX, std::span<double> gradY) override;
   void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const override;
+  [[nodiscard]] std::string distributedLimitation() const override {
+    return "interface.model = fip: its interface unknowns (FIP pressures) are not numbered "
+           "across ranks yet (issue 12); run it on one rank";
+  }
   [[nodiscard]] ModelReport report() const override;
   void saveState(StateArchive& archive, const std::string& prefix) const override;
   void restoreState(const StateArchive& archive, const std::string& prefix) override;

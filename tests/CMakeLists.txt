@@ -42,8 +42,9 @@ add_subdirectory(cli)
 # --oversubscribe for machines with fewer cores, --allow-run-as-root only as root).
 file(GLOB FIPSPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
 add_executable(mpi_solver_tests ${FIPSPH_MPI_TEST_SOURCES})
-target_link_libraries(mpi_solver_tests PRIVATE fipsph_test_main fipsph_sph_ppe_fixture fipsph_parallel MPI::MPI_CXX)
+target_link_libraries(mpi_solver_tests PRIVATE fipsph_test_main fipsph_sph_ppe_fixture fipsph_parallel fipsph_strategies MPI::MPI_CXX)
 target_compile_options(mpi_solver_tests PRIVATE ${FIPSPH_WARNINGS})
+target_compile_definitions(mpi_solver_tests PRIVATE FIPSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(NOT MPIEXEC_EXECUTABLE)
   message(FATAL_ERROR "mpiexec not found: the 2-rank tests need it (Debian: mpi-default-bin)")
 endif()
@@ -56,3 +57,8 @@ add_test(NAME mpi.distributed_ppe_np2
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${FIPSPH_MPIEXEC_FLAGS}
                  $<TARGET_FILE:mpi_solver_tests>)
 set_tests_properties(mpi.distributed_ppe_np2 PROPERTIES LABELS unit TIMEOUT 300)
+# the decomposed step at a rank count with a middle rank (two neighbours each side)
+add_test(NAME mpi.distributed_stepper_np3
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${FIPSPH_MPIEXEC_FLAGS}
+                 $<TARGET_FILE:mpi_solver_tests> [stepper])
+set_tests_properties(mpi.distributed_stepper_np3 PROPERTIES LABELS validation TIMEOUT 600)

@@ -8,27 +8,16 @@
 
 #include <fmt/format.h>
 
+#include "core/parallel/particle_packet.hpp"
 #include "core/parallel/trilinos_exchange.hpp"
 
 namespace fipsph {
 
 namespace {
 
-constexpr std::size_t kPacket = 11;  // doubles per particle: x y u v p m V rho phase kind gid
-
-void pack(const Particles& P, Index i, std::vector<double>& out) {
-  out.insert(out.end(), {P.x[i], P.y[i], P.u[i], P.v[i], P.p[i], P.m[i], P.V[i], P.rho[i],
-                         static_cast<double>(P.phase[i]), static_cast<double>(P.kind[i]),
-                         static_cast<double>(P.gid[i])});
-}
-
-void unpack(const double* d, Particles& P) {
-  P.add(d[0], d[1], d[2], d[3], d[5], d[7], static_cast<std::uint8_t>(d[8]), static_cast<Kind>(static_cast<int>(d[9])),
-        static_cast<GlobalId>(d[10]));
-  const Index i = P.size() - 1;
-  P.p[i] = d[4];
-  P.V[i] = d[6];
-}
+using parallel::kParticlePacket;
+using parallel::packParticle;
+using parallel::unpackParticle;
 
 // The particles of P in global-id order (every array permuted together).
 void sortByGid(Particles& P) {
@@ -54,11 +43,12 @@ Decomposition::~Decomposition() = default;
 int Decomposition::rank() const { return impl_->rank; }
 int Decomposition::ranks() const { return impl_->ranks; }
 
-std::vector<int> Decomposition::partition(const Particles& P, double imbalance) const {
+std::vector<int> Decomposition::partition(const Particles& P, double imbalance, std::vector<double>* boxes) const {
   const Index n = P.size();
   std::vector<int> owner(static_cast<std::size_t>(n), rank());
   if (ranks() == 1) return owner;
-  const std::vector<int> parts = parallel::bisectionParts(static_cast<std::size_t>(n), P.gid.data(), P.x.data(), P.y.data(), imbalance);
+  const std::vector<int> parts =
+      parallel::bisectionParts(static_cast<std::size_t>(n), P.gid.data(), P.x.data(), P.y.data(), imbalance, boxes);
   std::copy(parts.begin(), parts.end(), owner.begin());
   return owner;
 }
@@ -75,16 +65,16 @@ void Decomposition::migrate(Particles& P, std::span<const int> owner) const {
     if (q < 0 || q >= ranks())
       throw std::invalid_argument(fmt::format("Decomposition::migrate: owner {} of particle {} is not a rank", q, P.gid[i]));
     if (q == me) {
-      std::vector<double> one;
-      pack(P, i, one);
-      unpack(one.data(), kept);
+      double one[kParticlePacket];
+      packParticle(P, i, one);
+      unpackParticle(one, kept);
     } else {
       procs.push_back(q);
-      pack(P, i, exports);
+      packParticle(P, i, exports);
     }
   }
-  const std::vector<double> imports = parallel::exchange(procs, exports, kPacket);
-  for (std::size_t k = 0; k < imports.size(); k += kPacket) unpack(imports.data() + k, kept);
+  const std::vector<double> imports = parallel::exchange(procs, exports, kParticlePacket);
+  for (std::size_t k = 0; k < imports.size(); k += kParticlePacket) unpackParticle(imports.data() + k, kept);
   sortByGid(kept);
   P = std::move(kept);
 }
@@ -109,12 +99,12 @@ Particles Decomposition::halo(const Particles& owned, double margin) const {
       if (owned.x[i] >= b[0] - margin && owned.x[i] <= b[2] + margin && owned.y[i] >= b[1] - margin &&
           owned.y[i] <= b[3] + margin) {
         procs.push_back(q);
-        pack(owned, i, exports);
+        packParticle(owned, i, exports);
       }
     }
-  const std::vector<double> imports = parallel::exchange(procs, exports, kPacket);
+  const std::vector<double> imports = parallel::exchange(procs, exports, kParticlePacket);
   Particles h;
-  for (std::size_t k = 0; k < imports.size(); k += kPacket) unpack(imports.data() + k, h);
+  for (std::size_t k = 0; k < imports.size(); k += kParticlePacket) unpackParticle(imports.data() + k, h);
   sortByGid(h);
   return h;
 }

@@ -33,7 +33,9 @@ class Decomposition {
   // along the axes, so every part is a box) of
   // every rank's positions together, one unit of load per particle, parts balanced within
   // `imbalance` (max load / mean load). Collective.
-  [[nodiscard]] std::vector<int> partition(const Particles& particles, double imbalance = 1.05) const;
+  // With `boxes`: also each rank's box from the cuts, [xlo, ylo, xhi, yhi] per rank.
+  [[nodiscard]] std::vector<int> partition(const Particles& particles, double imbalance = 1.05,
+                                           std::vector<double>* boxes = nullptr) const;
 
   // Sends particle i to rank owner[i] (every array, global id included); afterwards
   // `particles` holds the ones this rank owns, sorted by global id (an order that does not

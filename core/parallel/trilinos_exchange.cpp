@@ -23,7 +23,8 @@ Teuchos::RCP<const tpetra::Comm> comm() { return tpetra::sessionComm(); }
 int commRank() { return comm()->getRank(); }
 int commSize() { return comm()->getSize(); }
 
-std::vector<int> bisectionParts(std::size_t n, const std::int64_t* ids, const double* x, const double* y, double imbalance) {
+std::vector<int> bisectionParts(std::size_t n, const std::int64_t* ids, const double* x, const double* y, double imbalance,
+                                std::vector<double>* boxes) {
   using Types = Zoltan2::BasicUserTypes<double, int, long long>;  // scalar, local, global ordinal
   using Adapter = Zoltan2::BasicVectorAdapter<Types>;
   std::vector<long long> gids(ids, ids + n);
@@ -34,11 +35,22 @@ std::vector<int> bisectionParts(std::size_t n, const std::int64_t* ids, const do
   params.set("algorithm", std::string("multijagged"));
   params.set("imbalance_tolerance", imbalance);
   params.set("num_global_parts", comm()->getSize());
+  if (boxes) params.set("mj_keep_part_boxes", true);
   Zoltan2::PartitioningProblem<Adapter> problem(&points, &params, comm());
   problem.solve();
   const auto* parts = problem.getSolution().getPartListView();
   std::vector<int> out(n);
   for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<int>(parts[i]);
+  if (boxes) {
+    boxes->assign(4 * static_cast<std::size_t>(comm()->getSize()), 0.0);
+    for (const auto& b : problem.getSolution().getPartBoxesView()) {
+      const auto p = static_cast<std::size_t>(b.getpId());
+      (*boxes)[4 * p] = b.getlmins()[0];
+      (*boxes)[4 * p + 1] = b.getlmins()[1];
+      (*boxes)[4 * p + 2] = b.getlmaxs()[0];
+      (*boxes)[4 * p + 3] = b.getlmaxs()[1];
+    }
+  }
   return out;
 }
 
@@ -59,6 +71,34 @@ std::vector<double> exchange(const std::vector<int>& procs, const std::vector<do
   std::vector<double> imports(arriving * packet);
   plan.doPostsAndWaits(Teuchos::ArrayView<const double>(sorted), packet, Teuchos::ArrayView<double>(imports));
   return imports;
+}
+
+struct ExchangePlan::Impl {
+  Tpetra::Distributor plan{comm()};
+  std::size_t arriving = 0;
+  std::size_t exports = 0;
+};
+
+ExchangePlan::ExchangePlan() : impl_(std::make_unique<Impl>()) {}
+ExchangePlan::~ExchangePlan() = default;
+ExchangePlan::ExchangePlan(ExchangePlan&&) noexcept = default;
+ExchangePlan& ExchangePlan::operator=(ExchangePlan&&) noexcept = default;
+
+std::size_t ExchangePlan::create(const std::vector<int>& sortedProcs) {
+  impl_ = std::make_unique<Impl>();
+  impl_->exports = sortedProcs.size();
+  impl_->arriving = impl_->plan.createFromSends(Teuchos::ArrayView<const int>(sortedProcs));
+  return impl_->arriving;
+}
+
+void ExchangePlan::exchange(const double* exports, std::size_t packet, double* imports) const {
+  impl_->plan.doPostsAndWaits(Teuchos::ArrayView<const double>(exports, impl_->exports * packet), packet,
+                              Teuchos::ArrayView<double>(imports, impl_->arriving * packet));
+}
+
+std::size_t ExchangePlan::arriving() const { return impl_->arriving; }
+std::size_t ExchangePlan::sendRanks() const {
+  return static_cast<std::size_t>(impl_->plan.getNumSends());
 }
 
 std::vector<double> gatherAll(const std::vector<double>& mine) {

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace fipsph::parallel {
@@ -17,11 +18,36 @@ int commSize();
 
 // The part (0 .. ranks-1) of each of this rank's n points, by Zoltan2 "multijagged" over every rank's
 // points together, one unit of load each, within `imbalance`. Collective.
-std::vector<int> bisectionParts(std::size_t n, const std::int64_t* ids, const double* x, const double* y, double imbalance);
+// With `boxes`, also each part's box from the cuts, [xlo, ylo, xhi, yhi] for part 0, 1, ...
+// (the outer parts' boxes end at the points' extent).
+std::vector<int> bisectionParts(std::size_t n, const std::int64_t* ids, const double* x, const double* y, double imbalance,
+                                std::vector<double>* boxes = nullptr);
 
 // Sends packet k (`packet` doubles at exports[k * packet]) to rank procs[k]; returns the
 // packets that arrived, those from lower ranks first. Collective.
 std::vector<double> exchange(const std::vector<int>& procs, const std::vector<double>& exports, std::size_t packet);
+
+// A fixed pattern of sends, built once and reused by every exchange with that pattern (the
+// halo refreshes between two redistributions of the particles): a Tpetra Distributor.
+class ExchangePlan {
+ public:
+  ExchangePlan();
+  ~ExchangePlan();
+  ExchangePlan(ExchangePlan&&) noexcept;
+  ExchangePlan& operator=(ExchangePlan&&) noexcept;
+  // Packet k goes to rank sortedProcs[k] (non-decreasing). Returns how many packets will
+  // arrive. Collective.
+  std::size_t create(const std::vector<int>& sortedProcs);
+  // Sends the packets (`packet` doubles each, in the order given to create) and receives
+  // arriving() packets into imports, those from lower ranks first. Collective.
+  void exchange(const double* exports, std::size_t packet, double* imports) const;
+  [[nodiscard]] std::size_t arriving() const;
+  [[nodiscard]] std::size_t sendRanks() const;  // ranks this rank sends to (messages per exchange)
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Every rank's `count` values, rank after rank. Collective.
 std::vector<double> gatherAll(const std::vector<double>& mine);

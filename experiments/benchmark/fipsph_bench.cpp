@@ -36,6 +36,7 @@
 
 #include "app/io/vtu_writer.hpp"
 #include "core/isph_stepper.hpp"
+#include "core/parallel/distributed_domain.hpp"
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "solvers/pressure_solver.hpp"
@@ -172,15 +173,21 @@ Scene caseScene(const Options& o, long n) {
   return withTreatmentDefaults(loadScene(file, set));
 }
 
+// Under mpiexec with several ranks the stepper is decomposed over them (docs/parallel.md).
 std::unique_ptr<IsphStepper> makeStepper(const Scene& scene) {
-  return std::make_unique<IsphStepper>(scene, buildRunParts(scene));
+  std::unique_ptr<ParticleDomain> domain;
+  if (DistributedDomain::launchedRanks() > 1) domain = std::make_unique<DistributedDomain>();
+  return std::make_unique<IsphStepper>(scene, buildRunParts(scene), std::move(domain));
 }
 
+// over every rank's owned particles
 long fluidCount(const IsphStepper& s) {
   long n = 0;
-  for (Index i = 0; i < s.particles().size(); ++i) n += s.particles().kind[i] == Kind::Fluid;
-  return n;
+  for (Index i = 0; i < s.ownedCount(); ++i) n += s.particles().kind[i] == Kind::Fluid;
+  return s.domain() ? static_cast<long>(s.domain()->sum(static_cast<std::int64_t>(n))) : n;
 }
+
+bool printingRank(const IsphStepper& s) { return !s.domain() || s.domain()->rank() == 0; }
 
 void stepOrThrow(IsphStepper& s) {
   const StepReport r = s.step();
@@ -193,7 +200,14 @@ struct StageRow {
   long fluid = 0, total = 0;
   std::array<double, static_cast<int>(Stage::Count)> usPerParticleStep{};
   double usTotal = 0.0, secondsPerStep = 0.0, iterations = 0.0;
+  double usWithoutOutput = 0.0;  // the whole step less the frame writing
   int steps = 0;
+  // several ranks: the slowest rank's stage times; per step and rank, the largest
+  int ranks = 1;
+  double refreshesPerStep = 0.0, messagesPerStep = 0.0, megabytesPerStep = 0.0, redistributionsPerStep = 0.0;
+  double migrationsPerStep = 0.0, repartitionsPerStep = 0.0;
+  long ownedMax = 0, haloMax = 0;
+  bool printing = true;
 };
 
 StageRow measureStages(const Options& o, long n) {
@@ -205,10 +219,12 @@ StageRow measureStages(const Options& o, long n) {
   const StageTimer before = stepper->timer();
   const std::string frame = (std::filesystem::temp_directory_path() / fmt::format("fipsph_bench_{}.vtu", n)).string();
   double iterations = 0.0;
+  const DomainTraffic trafficBefore = stepper->domain() ? stepper->domain()->traffic() : DomainTraffic{};
   for (int k = 0; k < steps; ++k) {
     const StepReport r = stepper->step();
     if (!r.finite || !r.solve.converged) throw std::runtime_error(fmt::format("step {} failed", r.step));
     iterations += r.solve.iterations;
+    if (stepper->domain()) continue;  // (no frames on several ranks yet: the output row is 0)
     auto t = stepper->timer().scope(Stage::Output);  // one frame per step: the output row
     const Particles& P = stepper->particles();
     io::VtuWriter vtu;
@@ -224,13 +240,33 @@ StageRow measureStages(const Options& o, long n) {
   row.total = stepper->particles().size();
   const double ps = static_cast<double>(row.fluid) * steps;
   row.steps = steps;
+  // each stage's seconds on this rank; on several ranks the slowest rank's (each rank waits
+  // for the slowest in every exchange, so the slowest rank's sum is the wall time)
+  std::vector<double> seconds(static_cast<std::size_t>(Stage::Count));
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+    seconds[static_cast<std::size_t>(s)] = stepper->timer().seconds(Stage(s)) - before.seconds(Stage(s));
   double total = 0.0;
-  for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
-    const double sec = stepper->timer().seconds(Stage(s)) - before.seconds(Stage(s));
-    row.usPerParticleStep[s] = 1e6 * sec / ps;
-    total += sec;
+  for (double sec : seconds) total += sec;
+  if (const ParticleDomain* d = stepper->domain()) {
+    row.ranks = d->ranks();
+    for (double& sec : seconds) sec = d->max(sec);
+    total = d->max(total);
+    const DomainTraffic after = d->traffic();
+    row.refreshesPerStep = d->max(static_cast<double>(after.refreshes - trafficBefore.refreshes)) / steps;
+    row.messagesPerStep = d->max(static_cast<double>(after.messages - trafficBefore.messages)) / steps;
+    row.megabytesPerStep = d->max(8e-6 * static_cast<double>(after.valuesSent - trafficBefore.valuesSent)) / steps;
+    row.redistributionsPerStep = d->max(static_cast<double>(after.redistributions - trafficBefore.redistributions)) / steps;
+    row.migrationsPerStep = d->max(static_cast<double>(after.migrations - trafficBefore.migrations)) / steps;
+    row.repartitionsPerStep = d->max(static_cast<double>(after.repartitions - trafficBefore.repartitions)) / steps;
+    row.ownedMax = static_cast<long>(d->max(static_cast<double>(stepper->ownedCount())));
+    row.haloMax = static_cast<long>(d->max(static_cast<double>(stepper->particles().size() - stepper->ownedCount())));
+    row.total = static_cast<long>(d->sum(static_cast<std::int64_t>(stepper->ownedCount())));
   }
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+    row.usPerParticleStep[s] = 1e6 * seconds[static_cast<std::size_t>(s)] / ps;
   row.usTotal = 1e6 * total / ps;
+  row.usWithoutOutput = row.usTotal - row.usPerParticleStep[static_cast<int>(Stage::Output)];
+  row.printing = printingRank(*stepper);
   row.secondsPerStep = total / steps;
   row.iterations = iterations / steps;
   return row;
@@ -252,11 +288,14 @@ double fittedExponent(const std::vector<double>& x, const std::vector<double>& y
 
 int runStages(const Options& o) {
   std::vector<StageRow> rows;
+  const int ranks = DistributedDomain::launchedRanks();
   for (long n : o.sizes) {
-    fmt::print(stderr, "{}: N = {} ...\n", o.caseName, n);
+    if (ranks == 1) fmt::print(stderr, "{}: N = {} ...\n", o.caseName, n);
     rows.push_back(measureStages(o, n));
   }
-  fmt::print("case {}, {} warm-up steps, then timed steps, microseconds per fluid particle-step\n\n", o.caseName, o.warmup);
+  if (!rows.empty() && !rows.front().printing) return 0;  // rank 0 reports
+  fmt::print("case {}, {} warm-up steps, then timed steps, microseconds per fluid particle-step{}\n\n", o.caseName,
+             o.warmup, ranks > 1 ? fmt::format(" (wall time, {} MPI ranks: each stage the slowest rank's)", ranks) : "");
   fmt::print("| stage |");
   for (const auto& r : rows) fmt::print(" N = {} |", r.fluid);
   fmt::print("\n|---|");
@@ -269,8 +308,23 @@ int runStages(const Options& o) {
   }
   fmt::print("| **whole step** |");
   for (const auto& r : rows) fmt::print(" **{:.3f}** |", r.usTotal);
+  fmt::print("\n| whole step without output |");
+  for (const auto& r : rows) fmt::print(" {:.3f} |", r.usWithoutOutput);
   fmt::print("\n| particle-steps / s |");
   for (const auto& r : rows) fmt::print(" {:.3g} |", 1e6 / r.usTotal);
+  if (ranks > 1) {
+    fmt::print("\n| owned / halo particles (largest rank) |");
+    for (const auto& r : rows) fmt::print(" {} / {} |", r.ownedMax, r.haloMax);
+    fmt::print("\n| halo refreshes / step |");
+    for (const auto& r : rows) fmt::print(" {:.2f} |", r.refreshesPerStep);
+    fmt::print("\n| redistributions / migrations / repartitions per step |");
+    for (const auto& r : rows)
+      fmt::print(" {:.3f} / {:.3f} / {:.3f} |", r.redistributionsPerStep, r.migrationsPerStep, r.repartitionsPerStep);
+    fmt::print("\n| messages sent / step / rank |");
+    for (const auto& r : rows) fmt::print(" {:.2f} |", r.messagesPerStep);
+    fmt::print("\n| MB sent / step / rank |");
+    for (const auto& r : rows) fmt::print(" {:.3f} |", r.megabytesPerStep);
+  }
   fmt::print("\n| timed steps |");
   for (const auto& r : rows) fmt::print(" {} |", r.steps);
   fmt::print("\n| PPE iterations / step |");
@@ -282,11 +336,12 @@ int runStages(const Options& o) {
     std::ofstream f(o.csv);
     f << "case,fluid_particles,particles";
     for (auto name : kStageNames) f << ",us_" << std::string(name);
-    f << ",us_total,seconds_per_step,ppe_iterations\n";
+    f << ",us_total,seconds_per_step,ppe_iterations,ranks,halo_refreshes_per_step,messages_per_step,megabytes_per_step\n";
     for (const auto& r : rows) {
       f << o.caseName << ',' << r.fluid << ',' << r.total;
       for (double v : r.usPerParticleStep) f << ',' << v;
-      f << ',' << r.usTotal << ',' << r.secondsPerStep << ',' << r.iterations << '\n';
+      f << ',' << r.usTotal << ',' << r.secondsPerStep << ',' << r.iterations << ',' << r.ranks << ','
+        << r.refreshesPerStep << ',' << r.messagesPerStep << ',' << r.megabytesPerStep << '\n';
     }
   }
   return 0;

@@ -139,6 +139,7 @@ class BelosPressureSolver final : public PressureSolver {
       throw std::invalid_argument(fmt::format(
           "PressureSolver::solve: solution has {} and rhs {} entries for numRows = {}",
           solution.size(), system.rhs.size(), n));
+    chooseComm(system);
     // (on several ranks every decision below is taken together: a collective call that one
     // rank skips would hang the others)
     const bool parallel = comm_->getSize() > 1;
@@ -328,6 +329,7 @@ class BelosPressureSolver final : public PressureSolver {
     // then refreshed with the last one (MueLu "reuse: type")
     builtFrom_ = s.systems[0];
     const int buildSlot = refreshed_ ? 1 - precSlot_ : precSlot_;
+    chooseComm(builtFrom_);
     matrix_ = builder_.build(builtFrom_, buildSlot);
     prec_.build(matrix_, builtFrom_);
     if (refreshed_) {
@@ -339,6 +341,22 @@ class BelosPressureSolver final : public PressureSolver {
   }
 
  private:
+  // A system that is not distributed (no rowGlobal) is this rank's alone, also under mpirun
+  // (an ensemble of one-rank runs, or the one-rank reference of a test on several ranks): its
+  // solver then works on this rank only. Fixed at the first system; a solver serves one run.
+  void chooseComm(const PressureSystem& system) {
+    if (!commChosen_) {
+      commChosen_ = true;
+      if (!system.distributed() && comm_->getSize() > 1) {
+        comm_ = rankOnlyComm();
+        builder_ = CrsBuilder(comm_);
+      }
+      return;
+    }
+    if (system.distributed() && comm_->getSize() == 1 && sessionComm()->getSize() > 1)
+      throw std::invalid_argument("PressureSolver: a distributed system after one-rank systems (one solver per run)");
+  }
+
   // true on every rank iff `local` is true on every rank
   [[nodiscard]] bool allRanks(bool local) const {
     if (comm_->getSize() == 1) return local;
@@ -367,6 +385,7 @@ class BelosPressureSolver final : public PressureSolver {
 
   SolverSpec spec_;
   Teuchos::RCP<const Comm> comm_;
+  bool commChosen_ = false;
   CrsBuilder builder_;
   tpetra::Preconditioner prec_;
   Teuchos::RCP<Teuchos::ParameterList> belosParams_;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <Teuchos_CommHelpers.hpp>
 #include <fmt/format.h>
 
 namespace fipsph::tpetra {
@@ -10,7 +11,14 @@ namespace fipsph::tpetra {
 CrsBuilder::CrsBuilder(Teuchos::RCP<const Comm> comm) : comm_(std::move(comm)) {}
 
 void CrsBuilder::ensureDistributedMaps(const PressureSystem& s) {
-  if (distributedMaps_ && s.rowGlobal == rowGlobal_ && s.haloGlobal == haloGlobal_) return;
+  // the maps are built together (collective): kept only if they fit on every rank
+  int same = distributedMaps_ && s.rowGlobal == rowGlobal_ && s.haloGlobal == haloGlobal_ ? 1 : 0;
+  if (comm_->getSize() > 1) {
+    int all = 0;
+    Teuchos::reduceAll(*comm_, Teuchos::REDUCE_MIN, same, Teuchos::outArg(all));
+    same = all;
+  }
+  if (same == 1) return;
   if (s.rowGlobal.size() != static_cast<std::size_t>(s.numRows))
     throw std::invalid_argument(fmt::format("PressureSystem.rowGlobal: {} entries for numRows = {}",
                                             s.rowGlobal.size(), s.numRows));

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include <mpi.h>
+
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Core.hpp>
 #include <fmt/format.h>
 
@@ -39,6 +42,13 @@ Teuchos::RCP<const Comm> sessionComm() {
   // Several ranks: the solver takes distributed systems (PressureSystem::rowGlobal); the run
   // itself refuses several ranks until its particles are decomposed (app/cli/main.cpp).
   return Tpetra::getDefaultComm();
+}
+
+Teuchos::RCP<const Comm> rankOnlyComm() {
+  (void)sessionComm();
+  // an MPI communicator of one rank, not Teuchos' SerialComm: MueLu's set-up reads the MPI
+  // communicator of the matrix (with SerialComm it crashes in Hierarchy::describe, measured)
+  return Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
 }
 
 }  // namespace fipsph::tpetra

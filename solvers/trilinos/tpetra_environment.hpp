@@ -9,5 +9,7 @@ namespace fipsph::tpetra {
 // it at exit if it was initialised here. Returns the default communicator.
 // On several ranks the solvers expect distributed systems (PressureSystem::rowGlobal).
 Teuchos::RCP<const Comm> sessionComm();
+// This rank alone (the session started): for a system that is not distributed.
+Teuchos::RCP<const Comm> rankOnlyComm();
 
 }  // namespace fipsph::tpetra

@@ -111,10 +111,21 @@ TEST_CASE("distributed PPE: a kept MueLu hierarchy is reused on 2 ranks", "[mpi]
   CHECK(relativeResidual(scaled, full) <= 10.0 * spec.tolerance);
 }
 
-TEST_CASE("distributed PPE: a system without global row ids is refused on several ranks", "[mpi][solver]") {
+// A system without global row ids is this rank's alone (the one-rank reference of a test on
+// several ranks, an ensemble of one-rank runs under mpirun): each rank solves all of it, the
+// same iterations and answer on every rank, whatever the others do (rank 0 solves it twice).
+TEST_CASE("distributed PPE: a system without global row ids is solved by each rank alone", "[mpi][solver]") {
   const PressureSystem& g = test::symmetricReference().system;
-  auto solver = makePressureSolver(SolverSpec{});
+  SolverSpec spec;
+  auto solver = makePressureSolver(spec);
   std::vector<double> x(static_cast<std::size_t>(g.numRows), 0.0);
-  CHECK_THROWS_WITH(solver->solve(g, x),
-                    Catch::Contains(fmt::format("PressureSystem without rowGlobal on {} MPI ranks", ranks())));
+  SolveStats st = solver->solve(g, x);
+  if (rank() == 0) {
+    std::fill(x.begin(), x.end(), 0.0);
+    auto second = makePressureSolver(spec);
+    st = second->solve(g, x);
+  }
+  REQUIRE(st.converged);
+  CHECK(relativeResidual(g, x) <= 10.0 * spec.tolerance);
+  CHECK(sumOverRanks(st.iterations) == ranks() * st.iterations);
 }
