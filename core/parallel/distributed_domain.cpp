@@ -60,7 +60,7 @@ Index DistributedDomain::redistribute(Particles& P, Index owned, double margin) 
     repartition = total > 0.0 && most > kRepartitionImbalance * total / ranks();
   }
   if (repartition) {
-    owner = decomposition_.partition(P, 1.05, &boxes_);
+    owner = decomposition_.partition(P, kPartitionImbalance, &boxes_);
     ++traffic_.repartitions;
   }
   bool moves = false;

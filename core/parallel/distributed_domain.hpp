@@ -28,8 +28,10 @@ class DistributedDomain final : public ParticleDomain {
   Index redistribute(Particles& P, Index owned, double margin) override;
   [[nodiscard]] bool ownersChanged() const override { return ownersChanged_; }
 
-  // A new partition when the kept boxes would give the largest rank this much more than the
-  // mean (Zoltan2 balances to 1.05 itself).
+  // Zoltan2 balances the particle counts to this (largest / mean) ...
+  static constexpr double kPartitionImbalance = 1.05;
+  // ... and a new partition comes when the kept boxes would give the largest rank this much
+  // more than the mean.
   static constexpr double kRepartitionImbalance = 1.10;
   void refresh(std::initializer_list<std::span<double>> fields,
                std::initializer_list<std::span<std::uint8_t>> bytes) override;
