@@ -56,9 +56,10 @@ endif()
 add_test(NAME mpi.distributed_ppe_np2
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${FIPSPH_MPIEXEC_FLAGS}
                  $<TARGET_FILE:mpi_solver_tests>)
-set_tests_properties(mpi.distributed_ppe_np2 PROPERTIES LABELS unit TIMEOUT 300)
+# (alone: ranks that wait spin, and beside another test on 2 cores every rank waits longer)
+set_tests_properties(mpi.distributed_ppe_np2 PROPERTIES LABELS unit TIMEOUT 600 RUN_SERIAL TRUE)
 # the decomposed step at a rank count with a middle rank (two neighbours each side)
 add_test(NAME mpi.distributed_stepper_np3
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${FIPSPH_MPIEXEC_FLAGS}
-                 $<TARGET_FILE:mpi_solver_tests> [stepper])
-set_tests_properties(mpi.distributed_stepper_np3 PROPERTIES LABELS validation TIMEOUT 600)
+                 $<TARGET_FILE:mpi_solver_tests> [np3])
+set_tests_properties(mpi.distributed_stepper_np3 PROPERTIES LABELS validation TIMEOUT 600 RUN_SERIAL TRUE)

@@ -112,20 +112,12 @@ double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs
 
 }  // namespace
 
-// The PPE tolerance: the bar is 1e-6 after 0.1 s, so the solve must be tighter than the
-// scene's 1e-8, which alone moves the one-rank answer by up to 9e-6 (max speed; one rank at
-// 1e-8 against one rank at 1e-12, measured); at 1e-10 two and three ranks differ from one
-// by 2.5e-7 at most and at 1e-12 positions agree to 1e-16 m (docs/parallel.md).
-TEST_CASE("distributed stepper: a moving case agrees with one rank to 1e-6", "[mpi][stepper]") {
-  // The gas-liquid dam break at d = 0.25 m takes 7 steps in 0.1 s: 0.5 s of it (118 steps).
-  // Later its air makes the flow itself sensitive: at 1 s one rank at tolerance 1e-10
-  // against one rank at 1e-12 differs by 3.6e-2 in max speed and 5 steps, as much as two
-  // ranks against one (measured; docs/parallel.md).
-  const auto [experiment, model, end] =
-      GENERATE(std::make_tuple(std::string("dam_break"), std::string("single_phase"), std::string("0.1")),
-               std::make_tuple(std::string("gas_liquid_dam_break"), std::string("plain_multiphase"), std::string("0.5")));
-  std::vector<std::string> sets{"time.end=" + end, "solver.tolerance=1e-10", "interface.model=" + model};
-  const Scene scene = sceneOf(experiment, sets);
+namespace {
+
+// One rank's step (the reference) and the decomposed one on the same scene, then the
+// decomposed one again.
+void checkAgainstOneRank(const std::string& experiment, const std::string& model, const std::string& end) {
+  const Scene scene = sceneOf(experiment, {"time.end=" + end, "solver.tolerance=1e-10", "interface.model=" + model});
   const Run one = run(scene, false);
   const Run many = run(scene, true);
   INFO(experiment << ", " << model << ", " << many.steps << " steps");
@@ -145,6 +137,25 @@ TEST_CASE("distributed stepper: a moving case agrees with one rank to 1e-6", "[m
   const Run again = run(scene, true);
   CHECK(again.steps == many.steps);
   CHECK(again.state == many.state);
+}
+
+}  // namespace
+
+// The PPE tolerance: the bar is 1e-6 after 0.1 s, so the solve must be tighter than the
+// scene's 1e-8, which alone moves the one-rank answer by up to 9e-6 (max speed; one rank at
+// 1e-8 against one rank at 1e-12, measured); at 1e-10 two and three ranks differ from one
+// by 2.5e-7 at most and at 1e-12 positions agree to 1e-16 m (docs/parallel.md).
+TEST_CASE("distributed stepper: the dam break after 0.1 s agrees with one rank to 1e-6", "[mpi][stepper][np3]") {
+  checkAgainstOneRank("dam_break", "single_phase", "0.1");
+}
+
+// The gas-liquid dam break at d = 0.25 m takes 7 steps in 0.1 s: 0.5 s of it (118 steps).
+// Later its air makes the flow itself sensitive: at 1 s one rank at tolerance 1e-10 against
+// one rank at 1e-12 differs by 3.6e-2 in max speed and 5 steps, as much as two ranks against
+// one (measured; docs/parallel.md).
+TEST_CASE("distributed stepper: the gas-liquid dam break, plain multiphase, after 0.5 s agrees with one rank to 1e-6",
+          "[mpi][stepper]") {
+  checkAgainstOneRank("gas_liquid_dam_break", "plain_multiphase", "0.5");
 }
 
 namespace {
