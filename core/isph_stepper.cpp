@@ -340,12 +340,11 @@ StepReport IsphStepper::step() {
     } else {
       auto t = timer_.scope(Stage::NeighbourSearch);
       rebuilt = search_.update(P_);
-    }
-    if (!domain_ && rebuilt && scene_.scheme.reorderEvery > 0 &&
-        ++rebuildsSinceReorder_ >= scene_.scheme.reorderEvery) {
-      rebuildsSinceReorder_ = 0;
-      reorderParticles();
-      reordered_ = true;
+      if (rebuilt && scene_.scheme.reorderEvery > 0 && ++rebuildsSinceReorder_ >= scene_.scheme.reorderEvery) {
+        rebuildsSinceReorder_ = 0;
+        reorderParticles();
+        reordered_ = true;
+      }
     }
   }
   const double limit = scene_.time.maxStepDisplacement * scene_.d;
@@ -649,7 +648,7 @@ StepReport::Mover IsphStepper::describeMover(double displacement, Index i) const
   // the largest over the ranks (ties: the lowest rank's)
   const double mine[5] = {m.displacementOverD, static_cast<double>(m.gid), static_cast<double>(m.phase),
                           static_cast<double>(m.samePhaseNeighbours), static_cast<double>(m.otherPhaseNeighbours)};
-  const std::vector<double> all = domain_->allGather(mine);
+  const std::span<const double> all = domain_->allGather(mine);
   std::size_t best = 0;
   for (std::size_t q = 1; q < all.size() / 5; ++q)
     if (all[5 * q] > all[5 * best]) best = q;

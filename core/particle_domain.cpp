@@ -5,7 +5,7 @@
 namespace fipsph {
 
 double ParticleDomain::max(double v) const {
-  const std::vector<double> all = allGather(std::span<const double>(&v, 1));
+  const std::span<const double> all = allGather(std::span<const double>(&v, 1));
   return *std::max_element(all.begin(), all.end());
 }
 
@@ -26,7 +26,7 @@ bool ParticleDomain::any(bool v) const { return max(v ? 1.0 : 0.0) > 0.0; }
 
 std::int64_t ParticleDomain::exclusiveSum(std::int64_t v) const {
   const double d = static_cast<double>(v);
-  const std::vector<double> all = allGather(std::span<const double>(&d, 1));
+  const std::span<const double> all = allGather(std::span<const double>(&d, 1));
   std::int64_t s = 0;
   for (int r = 0; r < rank(); ++r) s += static_cast<std::int64_t>(all[static_cast<std::size_t>(r)]);
   return s;

@@ -55,8 +55,9 @@ class ParticleDomain {
   virtual void refresh(std::initializer_list<std::span<double>> fields,
                        std::initializer_list<std::span<std::uint8_t>> bytes = {}) = 0;
 
-  // Every rank's values (the same count on each), rank after rank. Collective.
-  [[nodiscard]] virtual std::vector<double> allGather(std::span<const double> mine) const = 0;
+  // Every rank's values (the same count on each), rank after rank; valid until the next call
+  // (the step reduces with it several times: it allocates nothing once warm). Collective.
+  [[nodiscard]] virtual std::span<const double> allGather(std::span<const double> mine) const = 0;
 
   [[nodiscard]] virtual DomainTraffic traffic() const = 0;
 

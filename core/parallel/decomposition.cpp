@@ -79,30 +79,35 @@ void Decomposition::migrate(Particles& P, std::span<const int> owner) const {
   P = std::move(kept);
 }
 
-Particles Decomposition::halo(const Particles& owned, double margin) const {
+Decomposition::HaloSends Decomposition::haloSends(const Particles& P, Index count, double margin) const {
   // every rank's box [xlo, ylo, xhi, yhi] (an empty rank: an inverted box that contains nothing)
   const double inf = std::numeric_limits<double>::infinity();
   double box[4] = {inf, inf, -inf, -inf};
-  for (Index i = 0; i < owned.size(); ++i) {
-    box[0] = std::min(box[0], owned.x[i]);
-    box[1] = std::min(box[1], owned.y[i]);
-    box[2] = std::max(box[2], owned.x[i]);
-    box[3] = std::max(box[3], owned.y[i]);
+  for (Index i = 0; i < count; ++i) {
+    box[0] = std::min(box[0], P.x[i]);
+    box[1] = std::min(box[1], P.y[i]);
+    box[2] = std::max(box[2], P.x[i]);
+    box[3] = std::max(box[3], P.y[i]);
   }
   const std::vector<double> boxes = parallel::gatherAll({box[0], box[1], box[2], box[3]});
-  std::vector<int> procs;
-  std::vector<double> exports;
-  for (Index i = 0; i < owned.size(); ++i)
-    for (int q = 0; q < ranks(); ++q) {
-      if (q == rank()) continue;
-      const double* b = &boxes[4 * static_cast<std::size_t>(q)];
-      if (owned.x[i] >= b[0] - margin && owned.x[i] <= b[2] + margin && owned.y[i] >= b[1] - margin &&
-          owned.y[i] <= b[3] + margin) {
-        procs.push_back(q);
-        packParticle(owned, i, exports);
+  HaloSends sends;
+  for (int q = 0; q < ranks(); ++q) {
+    if (q == rank()) continue;
+    const double* b = &boxes[4 * static_cast<std::size_t>(q)];
+    for (Index i = 0; i < count; ++i)
+      if (P.x[i] >= b[0] - margin && P.x[i] <= b[2] + margin && P.y[i] >= b[1] - margin && P.y[i] <= b[3] + margin) {
+        sends.procs.push_back(q);
+        sends.index.push_back(i);
       }
-    }
-  const std::vector<double> imports = parallel::exchange(procs, exports, kParticlePacket);
+  }
+  return sends;
+}
+
+Particles Decomposition::halo(const Particles& owned, double margin) const {
+  const HaloSends sends = haloSends(owned, owned.size(), margin);
+  std::vector<double> exports;
+  for (const Index i : sends.index) packParticle(owned, i, exports);
+  const std::vector<double> imports = parallel::exchange(sends.procs, exports, kParticlePacket);
   Particles h;
   for (std::size_t k = 0; k < imports.size(); k += kParticlePacket) unpackParticle(imports.data() + k, h);
   sortByGid(h);

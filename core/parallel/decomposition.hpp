@@ -48,6 +48,15 @@ class Decomposition {
   // boxes, one of the particles). Collective.
   [[nodiscard]] Particles halo(const Particles& owned, double margin) const;
 
+  // What the halo needs sent: every one of the first `count` particles that lies within
+  // `margin` of another rank's bounding box (of its first `count`), to that rank; ordered by
+  // rank, each rank's in index order (the order a Distributor plan wants). Collective.
+  struct HaloSends {
+    std::vector<int> procs;
+    std::vector<Index> index;
+  };
+  [[nodiscard]] HaloSends haloSends(const Particles& particles, Index count, double margin) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -52,7 +52,7 @@ Index DistributedDomain::redistribute(Particles& P, Index owned, double margin) 
     // the load the kept boxes would give: every rank's count for every rank
     std::vector<double> counts(static_cast<std::size_t>(ranks()), 0.0);
     for (const int q : owner) counts[static_cast<std::size_t>(q)] += 1.0;
-    const std::vector<double> all = allGather(counts);
+    const std::span<const double> all = allGather(counts);
     std::vector<double> load(static_cast<std::size_t>(ranks()), 0.0);
     for (std::size_t k = 0; k < all.size(); ++k) load[k % load.size()] += all[k];
     double total = 0.0, most = 0.0;
@@ -97,28 +97,9 @@ std::vector<int> DistributedDomain::ownersByBoxes(const Particles& P) const {
 }
 
 void DistributedDomain::buildHalo(Particles& P, double margin) {
-  // every rank's bounding box [xlo, ylo, xhi, yhi] (an empty rank: an inverted box)
-  const double inf = std::numeric_limits<double>::infinity();
-  double box[4] = {inf, inf, -inf, -inf};
-  for (Index i = 0; i < owned_; ++i) {
-    box[0] = std::min(box[0], P.x[i]);
-    box[1] = std::min(box[1], P.y[i]);
-    box[2] = std::max(box[2], P.x[i]);
-    box[3] = std::max(box[3], P.y[i]);
-  }
-  const std::vector<double> boxes = allGather(std::span<const double>(box, 4));
-  // the sends, by destination rank (the plan wants them ordered so), each in index order
-  sendIndex_.clear();
-  std::vector<int> procs;
-  for (int q = 0; q < ranks(); ++q) {
-    if (q == rank()) continue;
-    const double* b = &boxes[4 * static_cast<std::size_t>(q)];
-    for (Index i = 0; i < owned_; ++i)
-      if (P.x[i] >= b[0] - margin && P.x[i] <= b[2] + margin && P.y[i] >= b[1] - margin && P.y[i] <= b[3] + margin) {
-        sendIndex_.push_back(i);
-        procs.push_back(q);
-      }
-  }
+  Decomposition::HaloSends sends = decomposition_.haloSends(P, owned_, margin);
+  sendIndex_ = std::move(sends.index);
+  const std::vector<int>& procs = sends.procs;
   const std::size_t arriving = plan_.create(procs);
   exports_.resize(sendIndex_.size() * parallel::kParticlePacket);
   for (std::size_t k = 0; k < sendIndex_.size(); ++k)
@@ -170,8 +151,10 @@ void DistributedDomain::refresh(std::initializer_list<std::span<double>> fields,
   traffic_.seconds += secondsSince(t0);
 }
 
-std::vector<double> DistributedDomain::allGather(std::span<const double> mine) const {
-  return parallel::gatherAll(std::vector<double>(mine.begin(), mine.end()));
+std::span<const double> DistributedDomain::allGather(std::span<const double> mine) const {
+  gathered_.resize(mine.size() * static_cast<std::size_t>(ranks()));
+  parallel::gatherAll(mine.data(), mine.size(), gathered_.data());
+  return gathered_;
 }
 
 }  // namespace fipsph

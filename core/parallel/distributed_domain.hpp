@@ -35,7 +35,7 @@ class DistributedDomain final : public ParticleDomain {
   static constexpr double kRepartitionImbalance = 1.10;
   void refresh(std::initializer_list<std::span<double>> fields,
                std::initializer_list<std::span<std::uint8_t>> bytes) override;
-  [[nodiscard]] std::vector<double> allGather(std::span<const double> mine) const override;
+  [[nodiscard]] std::span<const double> allGather(std::span<const double> mine) const override;
   [[nodiscard]] DomainTraffic traffic() const override { return traffic_; }
 
  private:
@@ -50,6 +50,7 @@ class DistributedDomain final : public ParticleDomain {
   std::vector<Index> sendIndex_;  // the owned particle of each outgoing halo packet (by rank)
   std::vector<Index> slotOf_;     // arriving packet k -> halo slot (halo sorted by global id)
   std::vector<double> exports_, imports_;
+  mutable std::vector<double> gathered_;  // allGather's result
   DomainTraffic traffic_;
 };
 

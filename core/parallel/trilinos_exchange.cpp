@@ -101,6 +101,10 @@ std::size_t ExchangePlan::sendRanks() const {
   return static_cast<std::size_t>(impl_->plan.getNumSends());
 }
 
+void gatherAll(const double* mine, std::size_t count, double* all) {
+  Teuchos::gatherAll(*comm(), static_cast<int>(count), mine, static_cast<int>(count * static_cast<std::size_t>(comm()->getSize())), all);
+}
+
 std::vector<double> gatherAll(const std::vector<double>& mine) {
   std::vector<double> all(mine.size() * static_cast<std::size_t>(comm()->getSize()));
   Teuchos::gatherAll(*comm(), static_cast<int>(mine.size()), mine.data(), static_cast<int>(all.size()), all.data());

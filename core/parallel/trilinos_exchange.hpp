@@ -51,5 +51,7 @@ class ExchangePlan {
 
 // Every rank's `count` values, rank after rank. Collective.
 std::vector<double> gatherAll(const std::vector<double>& mine);
+// The same into `all` (count * ranks values), without allocating.
+void gatherAll(const double* mine, std::size_t count, double* all);
 
 }  // namespace fipsph::parallel

@@ -64,11 +64,12 @@ std::vector<double> gatheredState(const IsphStepper& s) {
   // every rank's count first, then the rows padded to the largest count
   const ParticleDomain& d = *s.domain();
   const double mine = static_cast<double>(rows.size());
-  const std::vector<double> counts = d.allGather(std::span<const double>(&mine, 1));
+  const std::span<const double> gathered = d.allGather(std::span<const double>(&mine, 1));
+  const std::vector<double> counts(gathered.begin(), gathered.end());  // (the next call reuses the buffer)
   const auto most = static_cast<std::size_t>(*std::max_element(counts.begin(), counts.end()));
   std::vector<double> flat(most * 6, -1.0);
   for (std::size_t k = 0; k < rows.size(); ++k) std::copy(rows[k].begin(), rows[k].end(), flat.begin() + 6 * k);
-  const std::vector<double> all = d.allGather(flat);
+  const std::span<const double> all = d.allGather(flat);
   std::vector<std::vector<double>> each;
   for (std::size_t q = 0; q < counts.size(); ++q)
     for (std::size_t k = 0; k < static_cast<std::size_t>(counts[q]); ++k) {
@@ -144,7 +145,7 @@ void checkAgainstOneRank(const std::string& experiment, const std::string& model
 // The PPE tolerance: the bar is 1e-6 after 0.1 s, so the solve must be tighter than the
 // scene's 1e-8, which alone moves the one-rank answer by up to 9e-6 (max speed; one rank at
 // 1e-8 against one rank at 1e-12, measured); at 1e-10 two and three ranks differ from one
-// by 2.5e-7 at most and at 1e-12 positions agree to 1e-16 m (docs/parallel.md).
+// by 2.9e-7 at most and at 1e-12 positions agree to 1e-16 m (docs/parallel.md).
 TEST_CASE("distributed stepper: the dam break after 0.1 s agrees with one rank to 1e-6", "[mpi][stepper][np3]") {
   checkAgainstOneRank("dam_break", "single_phase", "0.1");
 }
