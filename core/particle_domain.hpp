@@ -28,7 +28,7 @@ struct DomainTraffic {
   std::int64_t refreshes = 0;        // halo refreshes (one exchange each)
   std::int64_t messages = 0;         // point-to-point messages this rank sent
   std::int64_t valuesSent = 0;       // doubles this rank sent (8 bytes each)
-  double seconds = 0.0;              // wall time in redistributions and refreshes [s]
+  // (their wall time is the stepper's "halo exchange" stage)
 };
 
 class ParticleDomain {

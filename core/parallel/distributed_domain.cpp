@@ -1,7 +1,6 @@
 #include "core/parallel/distributed_domain.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <limits>
 #include <numeric>
@@ -12,14 +11,6 @@
 #include "core/parallel/particle_packet.hpp"
 
 namespace fipsph {
-
-namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 DistributedDomain::DistributedDomain() = default;
 
@@ -43,7 +34,6 @@ Index DistributedDomain::distribute(Particles& P, double margin) {
 }
 
 Index DistributedDomain::redistribute(Particles& P, Index owned, double margin) {
-  const auto t0 = std::chrono::steady_clock::now();
   P.resize(static_cast<std::size_t>(owned));  // the halo copies go
   std::vector<int> owner;
   bool repartition = boxes_.empty();
@@ -71,7 +61,6 @@ Index DistributedDomain::redistribute(Particles& P, Index owned, double margin) 
   owned_ = P.size();
   buildHalo(P, margin);
   ++traffic_.redistributions;
-  traffic_.seconds += secondsSince(t0);
   return owned_;
 }
 
@@ -122,7 +111,6 @@ void DistributedDomain::buildHalo(Particles& P, double margin) {
 
 void DistributedDomain::refresh(std::initializer_list<std::span<double>> fields,
                                 std::initializer_list<std::span<std::uint8_t>> bytes) {
-  const auto t0 = std::chrono::steady_clock::now();
   const std::size_t packet = fields.size() + bytes.size();
   const std::size_t total = static_cast<std::size_t>(owned_) + slotOf_.size();
   for (const auto& f : fields)
@@ -148,7 +136,6 @@ void DistributedDomain::refresh(std::initializer_list<std::span<double>> fields,
   ++traffic_.refreshes;
   traffic_.messages += static_cast<std::int64_t>(plan_.sendRanks());
   traffic_.valuesSent += static_cast<std::int64_t>(exports_.size());
-  traffic_.seconds += secondsSince(t0);
 }
 
 std::span<const double> DistributedDomain::allGather(std::span<const double> mine) const {
