@@ -9,8 +9,9 @@ namespace fipsph {
 Diagnostics::Diagnostics(const StateView& state) {
   const Particles& P = state.particles;
   yRef_ = std::numeric_limits<double>::infinity();
-  for (Index i = 0; i < P.size(); ++i)
+  for (Index i = 0; i < state.owned; ++i)
     if (P.kind[i] == Kind::Fluid) yRef_ = std::min(yRef_, P.y[i]);
+  yRef_ = state.min(yRef_);
   e0_ = compute(state).total;
 }
 
@@ -24,7 +25,7 @@ StepDiagnostics Diagnostics::compute(const StateView& state) const {
   StepDiagnostics s;
   double umax2 = 0.0, volSum = 0.0;
   std::int64_t volCount = 0;
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     const double m = P.m[i];
     const double u2 = P.u[i] * P.u[i] + P.v[i] * P.v[i];
@@ -43,8 +44,36 @@ StepDiagnostics Diagnostics::compute(const StateView& state) const {
       ++volCount;
     }
   }
-  s.total = s.kinetic + s.potential;
   if (haveGeometry) countScatteredAndMixed(state, s);
+  if (state.distributed()) {
+    // every sum in one exchange, every maximum in another
+    constexpr int K = StepDiagnostics::kPhaseSlots;
+    std::array<double, 8 + 2 * K> sums{s.kinetic, s.potential, s.momentumX, s.momentumY, volSum,
+                                       static_cast<double>(volCount), static_cast<double>(s.scattered),
+                                       static_cast<double>(s.mixed)};
+    for (int f = 0; f < K; ++f) {
+      sums[8 + f] = s.kineticByPhase[f];
+      sums[8 + K + f] = static_cast<double>(s.scatteredByPhase[f]);
+    }
+    state.sum(sums);
+    std::array<double, 2> maxima{umax2, s.volumeErrorMax};
+    state.max(maxima);
+    s.kinetic = sums[0];
+    s.potential = sums[1];
+    s.momentumX = sums[2];
+    s.momentumY = sums[3];
+    volSum = sums[4];
+    volCount = static_cast<std::int64_t>(sums[5]);  // counts: exact below 2^53
+    s.scattered = static_cast<std::int64_t>(sums[6]);
+    s.mixed = static_cast<std::int64_t>(sums[7]);
+    for (int f = 0; f < K; ++f) {
+      s.kineticByPhase[f] = sums[8 + f];
+      s.scatteredByPhase[f] = static_cast<std::int64_t>(sums[8 + K + f]);
+    }
+    umax2 = maxima[0];
+    s.volumeErrorMax = maxima[1];
+  }
+  s.total = s.kinetic + s.potential;
   s.energyDrift = e0_ != 0.0 ? (s.total - e0_) / std::abs(e0_) : 0.0;
   s.volumeErrorMean = volCount > 0 ? volSum / static_cast<double>(volCount) : 0.0;
   s.maxSpeed = std::sqrt(umax2);
@@ -62,7 +91,7 @@ void Diagnostics::countScatteredAndMixed(const StateView& state, StepDiagnostics
   scattered = 0;
   mixed = 0;
   if (pairs.offsets.size() != static_cast<std::size_t>(P.size()) + 1) return;
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     double same = P.V[i] * w0, other = 0.0;
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {

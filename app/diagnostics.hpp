@@ -31,7 +31,8 @@ class Diagnostics {
   // Fixes the potential-energy datum (lowest fluid particle at the start) and E0.
   explicit Diagnostics(const StateView& state);
   [[nodiscard]] StepDiagnostics compute(const StateView& state) const;
-  // Scattered and mixed particles (one pass over the support pairs).
+  // Scattered and mixed particles (one pass over the support pairs) of this rank's own
+  // particles (compute() reduces them over the ranks).
   static void countScatteredAndMixed(const StateView& state, StepDiagnostics& s);
   [[nodiscard]] double initialEnergy() const { return e0_; }
 

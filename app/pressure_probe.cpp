@@ -1,5 +1,6 @@
 #include "app/pressure_probe.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -10,7 +11,7 @@ double PressureProbe::sample(const StateView& state) const {
   const Kernel& kernel = state.kernel;
   const double rs2 = kernel.supportRadius() * kernel.supportRadius();
   double sw = 0.0, swp = 0.0;
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] == Kind::Dummy) continue;
     const double dx = P.x[i] - x_, dy = P.y[i] - y_;
     const double r2 = dx * dx + dy * dy;
@@ -18,6 +19,12 @@ double PressureProbe::sample(const StateView& state) const {
     const double w = P.V[i] * kernel.w(std::sqrt(r2));
     sw += w;
     swp += w * P.p[i];
+  }
+  if (state.distributed()) {
+    std::array<double, 2> sums{sw, swp};
+    state.sum(sums);
+    sw = sums[0];
+    swp = sums[1];
   }
   return sw > 0.0 ? swp / sw : std::numeric_limits<double>::quiet_NaN();
 }

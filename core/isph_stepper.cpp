@@ -159,7 +159,9 @@ StateView::StateView(const IsphStepper& s)
       lattice(s.lattice()),
       bodyForce(s.bodyForce()),
       time(s.time()),
-      nextDt(s.nextDt()) {}
+      nextDt(s.nextDt()),
+      owned(s.ownedCount()),
+      domain(s.domain()) {}
 
 StepContext IsphStepper::context() const {
   StepContext ctx{P_,  pairs_, kernel_, lattice_, scene_.scheme, force_, dt_, n_, role_, row_,

@@ -102,6 +102,7 @@ class IsphStepper {
   // Several ranks: particles() holds this rank's [0, ownedCount()) and halo copies after them.
   [[nodiscard]] Index ownedCount() const { return domain_ ? owned_ : P_.size(); }
   [[nodiscard]] const ParticleDomain* domain() const { return domain_.get(); }
+  [[nodiscard]] bool distributed() const { return domain_ != nullptr; }
 
   // Per-particle fields of the last step (at x*): number density, free-surface flag, PPE role.
   [[nodiscard]] const std::vector<double>& numberDensity() const { return n_; }
@@ -159,7 +160,6 @@ class IsphStepper {
   void restoreState();
   [[nodiscard]] double largestDisplacement() const;
   // several ranks (domain_): the particles' share, the halo and the PPE's global numbering
-  [[nodiscard]] bool distributed() const { return domain_ != nullptr; }
   void redistribute();
   void resizeWork();
   void numberRowsGlobally();

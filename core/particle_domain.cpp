@@ -22,6 +22,23 @@ std::int64_t ParticleDomain::sum(std::int64_t v) const {
   return s;
 }
 
+void ParticleDomain::sum(std::span<double> values) const {
+  const std::span<const double> all = allGather(values);
+  const std::size_t n = values.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    double s = 0.0;
+    for (std::size_t r = 0; r * n < all.size(); ++r) s += all[r * n + k];
+    values[k] = s;
+  }
+}
+
+void ParticleDomain::max(std::span<double> values) const {
+  const std::span<const double> all = allGather(values);
+  const std::size_t n = values.size();
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t r = 0; r * n < all.size(); ++r) values[k] = std::max(values[k], all[r * n + k]);
+}
+
 bool ParticleDomain::any(bool v) const { return max(v ? 1.0 : 0.0) > 0.0; }
 
 std::int64_t ParticleDomain::exclusiveSum(std::int64_t v) const {

@@ -59,6 +59,11 @@ class ParticleDomain {
   // (the step reduces with it several times: it allocates nothing once warm). Collective.
   [[nodiscard]] virtual std::span<const double> allGather(std::span<const double> mine) const = 0;
 
+  // Every rank's values (the counts may differ), rank after rank: on the first rank, or on
+  // every rank with `everyRank`; the other ranks get an empty view. Valid until the next call.
+  // For what is read once or per frame (output, the references' set-up), not per step. Collective.
+  [[nodiscard]] virtual std::span<const double> gather(std::span<const double> mine, bool everyRank) const = 0;
+
   [[nodiscard]] virtual DomainTraffic traffic() const = 0;
 
   // Reductions built on allGather (summed in rank order: the same at a fixed rank count).
@@ -66,6 +71,9 @@ class ParticleDomain {
   [[nodiscard]] double sum(double v) const;
   [[nodiscard]] std::int64_t sum(std::int64_t v) const;
   [[nodiscard]] bool any(bool v) const;
+  // Element-wise over the ranks, in place: one exchange for all the values.
+  void sum(std::span<double> values) const;
+  void max(std::span<double> values) const;
   // The sum over the ranks before this one.
   [[nodiscard]] std::int64_t exclusiveSum(std::int64_t v) const;
 };

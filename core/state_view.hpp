@@ -2,6 +2,11 @@
 // particles and the geometry of the last step, read-only, and nothing that steps. Built from
 // the stepper wherever an observer is called (the conversion is implicit on purpose: an
 // observer's signature says it reads the state, the call site passes the stepper).
+//
+// On several MPI ranks (docs/parallel.md) `particles` holds this rank's particles [0, owned)
+// and halo copies after them: an observer sums, counts and maximises over the owned ones and
+// reduces over the ranks with sum()/max() below (the value itself on one rank, so the one-rank
+// numbers are unchanged); a pair loop over an owned particle may read its halo neighbours.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +15,7 @@
 #include "core/body_force.hpp"
 #include "core/kernel.hpp"
 #include "core/lattice_calibration.hpp"
+#include "core/particle_domain.hpp"
 #include "core/particles.hpp"
 #include "core/support_list.hpp"
 
@@ -29,6 +35,21 @@ struct StateView {
   const BodyForce& bodyForce;
   double time = 0.0;    // [s]
   double nextDt = 0.0;  // the step the stepper will take next [s]
+  Index owned = 0;      // particles [0, owned) are this rank's (all of them on one rank)
+  const ParticleDomain* domain = nullptr;  // several ranks: what the reductions go over
+
+  // Reductions over the ranks, collective (on one rank: the value itself).
+  [[nodiscard]] bool distributed() const { return domain != nullptr; }
+  [[nodiscard]] double sum(double v) const { return domain ? domain->sum(v) : v; }
+  [[nodiscard]] std::int64_t sum(std::int64_t v) const { return domain ? domain->sum(v) : v; }
+  [[nodiscard]] double max(double v) const { return domain ? domain->max(v) : v; }
+  [[nodiscard]] double min(double v) const { return domain ? -domain->max(-v) : v; }
+  void sum(std::span<double> v) const {
+    if (domain) domain->sum(v);
+  }
+  void max(std::span<double> v) const {
+    if (domain) domain->max(v);
+  }
 };
 
 }  // namespace fipsph

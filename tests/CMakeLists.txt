@@ -63,3 +63,28 @@ add_test(NAME mpi.distributed_stepper_np3
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${FIPSPH_MPIEXEC_FLAGS}
                  $<TARGET_FILE:mpi_solver_tests> [np3])
 set_tests_properties(mpi.distributed_stepper_np3 PROPERTIES LABELS validation TIMEOUT 600 RUN_SERIAL TRUE)
+
+# `fipsph run` on several ranks (docs/parallel.md, "output"): the one-rank answer to what the
+# PPE tolerance allows, one run folder with gathered frames, bit-identical when run again,
+# resume refused. The dam break at 2 and 3 ranks (PPE tolerance 1e-10), the two-fluid dam
+# break with plain multiphase (per-fluid columns, the density mismatch), the tank at rest.
+find_program(FIPSPH_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)  # with python3-numpy
+string(REPLACE ";" " " FIPSPH_MPIEXEC_LINE "${MPIEXEC_EXECUTABLE};${FIPSPH_MPIEXEC_FLAGS}")
+set(mpi_run_cases
+    "dam_break_np2@2@1e-6 1e-4@--set@time.end=0.1@--set@solver.tolerance=1e-10"
+    "dam_break_np3@3@1e-6 1e-4@--set@time.end=0.1@--set@solver.tolerance=1e-10"
+    "gas_liquid_plain_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/gas_liquid_dam_break/ci.yaml@--set@interface.model=plain_multiphase@--set@time.end=0.5@--set@solver.tolerance=1e-10"
+    "tank_at_rest_np2@2@1e-6 1e-4 1e-9@${CMAKE_SOURCE_DIR}/experiments/hydrostatic_tank/scene.yaml@--set@time.end=0.2")
+foreach(c ${mpi_run_cases})
+  string(REPLACE "@" ";" parts "${c}")
+  list(GET parts 0 name)
+  list(GET parts 1 ranks)
+  list(GET parts 2 tolerances)
+  list(REMOVE_AT parts 0 1 2)
+  add_test(NAME cli.mpi_run_${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_run_case.sh $<TARGET_FILE:fipsph> ${FIPSPH_DEBIAN_PYTHON}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_ranks.py ${CMAKE_SOURCE_DIR}/tests/tools/same_diagnostics.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli/cases/mpi_run_${name} ${ranks} "${FIPSPH_MPIEXEC_LINE}"
+                   "${tolerances}" ${parts})
+  set_tests_properties(cli.mpi_run_${name} PROPERTIES LABELS validation TIMEOUT 300 RUN_SERIAL TRUE)
+endforeach()

@@ -18,6 +18,7 @@
 #include "app/run/interrupt.hpp"
 #include "app/run/run.hpp"
 #include "app/io/manifest.hpp"
+#include "core/parallel/distributed_domain.hpp"
 #include "core/scene/builtin_scenes.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "solvers/pressure_solver.hpp"
@@ -32,13 +33,19 @@ constexpr int kSceneError = 1;
 constexpr int kUsageError = 2;
 constexpr int kRunBroke = 3;
 
+// Errors every rank meets alike (usage, the scene) are printed by the first rank only when
+// mpirun started several; a runtime error may be one rank's own and is printed by each.
+bool firstRank() { return DistributedDomain::launchedRank() == 0; }
+
 int usageError(const std::string& message, const std::string& topic) {
+  if (!firstRank()) return kUsageError;
   const std::string command = topic.empty() ? "fipsph" : "fipsph " + topic;
   fmt::print(stderr, "fipsph: {}\nTry '{} --help'.\n", message, command);
   return kUsageError;
 }
 
 int sceneError(const SceneError& e, const std::string& source) {
+  if (!firstRank()) return kSceneError;
   fmt::print(stderr, "{}\n", e.what());
   const std::size_t n = e.issues().size();
   fmt::print(stderr, "fipsph: {} error{} in scene {}\n", n, n == 1 ? "" : "s", source);
@@ -46,19 +53,31 @@ int sceneError(const SceneError& e, const std::string& source) {
 }
 
 // Text for stdout. A closed stdout (`| head`) loses the text, never the run: SIGPIPE is ignored
-// (app/run/interrupt.hpp) and a failed write is not an error of the run.
+// (app/run/interrupt.hpp) and a failed write is not an error of the run. Started on several
+// MPI ranks: the first rank prints, the others compute with it silently.
 void printOut(const std::string& text) {
+  if (DistributedDomain::launchedRank() != 0) return;
   (void)std::fwrite(text.data(), 1, text.size(), stdout);
   (void)std::fflush(stdout);
+}
+
+// Several MPI ranks: an error may be this rank's alone (a full disk on the writing rank), and
+// the others would wait for it in the next exchange: every rank is stopped with the code.
+int stopAllRanks(int code) {
+  if (DistributedDomain::launchedRanks() > 1) DistributedDomain::abortAll(code);
+  return code;
 }
 
 int runtimeError(const std::exception& e) {
   if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr)
     fmt::print(stderr, "fipsph: error: out of memory (std::bad_alloc): the scene needs more memory than this "
                        "machine has; use a coarser resolution or smaller fluid regions\n");
+  else if (DistributedDomain::launchedRanks() > 1)
+    fmt::print(stderr, "fipsph: error (rank {} of {}): {}\n", DistributedDomain::launchedRank(),
+               DistributedDomain::launchedRanks(), e.what());
   else
     fmt::print(stderr, "fipsph: error: {}\n", e.what());
-  return kSceneError;
+  return stopAllRanks(kSceneError);
 }
 
 // The scene named on the command line, or the built-in one. A missing file is a usage error
@@ -73,16 +92,18 @@ Scene loadRequestedScene(const cli::Arguments& args) {
 int runEnded(const RunSummary& summary) {
   printOut(formatSummary(summary));
   if (summary.interruptedBy != 0) {
-    fmt::print(stderr,
-               "fipsph: interrupted by {} at t = {} s (step {}); its frames, diagnostics.csv, checkpoint and "
-               "manifest (status: interrupted) are in {}{}\n",
-               signalName(summary.interruptedBy), summary.simulatedTime, summary.steps, summary.outDir,
-               summary.checkpointStep >= 0 ? fmt::format("; continue with: fipsph resume {}", summary.outDir)
-                                           : std::string());
+    if (summary.rank == 0)
+      fmt::print(stderr,
+                 "fipsph: interrupted by {} at t = {} s (step {}); its frames, diagnostics.csv, {}manifest (status: "
+                 "interrupted) are in {}{}\n",
+                 signalName(summary.interruptedBy), summary.simulatedTime, summary.steps,
+                 summary.checkpointStep >= 0 ? "checkpoint and " : "", summary.outDir,
+                 summary.checkpointStep >= 0 ? fmt::format("; continue with: fipsph resume {}", summary.outDir)
+                                             : std::string());
     return 128 + summary.interruptedBy;
   }
   if (!summary.breakReason.empty()) {
-    fmt::print(stderr, "fipsph: the run broke: {}\n", summary.breakReason);
+    if (summary.rank == 0) fmt::print(stderr, "fipsph: the run broke: {}\n", summary.breakReason);
     return kRunBroke;
   }
   return kOk;
@@ -106,7 +127,7 @@ int run(const cli::Arguments& args, const std::vector<std::string>& commandLine)
   try {
     summary = runScene(scene, options);
   } catch (const SceneError& e) {
-    return sceneError(e, source);
+    return stopAllRanks(sceneError(e, source));
   } catch (const std::exception& e) {
     return runtimeError(e);
   }
@@ -175,7 +196,8 @@ int ablate(const cli::Arguments& args, const std::vector<std::string>& commandLi
   const std::filesystem::path script =
       std::filesystem::path(FIPSPH_SOURCE_DIR) / "experiments" / "ablation" / "plot_ablation.py";
   std::error_code ec;
-  if (std::filesystem::exists("/usr/bin/python3", ec) && std::filesystem::exists(script, ec)) {
+  if (DistributedDomain::launchedRank() == 0 && std::filesystem::exists("/usr/bin/python3", ec) &&
+      std::filesystem::exists(script, ec)) {
     const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' > /dev/null 2>&1", script.string(), options.outDir);
     if (std::system(cmd.c_str()) == 0)
       printOut(fmt::format("figure: {}/ablation.png\n", options.outDir));
@@ -187,7 +209,8 @@ int ablate(const cli::Arguments& args, const std::vector<std::string>& commandLi
   for (const AblationRow& r : rows) {
     allRan = allRan && r.ran;
     if (r.ran && r.summary.interruptedBy != 0) {
-      fmt::print(stderr, "fipsph: interrupted by {} during {} at t = {} s; the treatments after it did not run\n",
+      if (r.summary.rank == 0)
+        fmt::print(stderr, "fipsph: interrupted by {} during {} at t = {} s; the treatments after it did not run\n",
                  signalName(r.summary.interruptedBy), r.model, r.summary.simulatedTime);
       return 128 + r.summary.interruptedBy;
     }
@@ -232,16 +255,6 @@ int main(int argc, char** argv) {
   const std::vector<std::string> commandLine(argv, argv + argc);
   const std::vector<std::string> args(commandLine.begin() + (argc > 0 ? 1 : 0), commandLine.end());
   installInterruptHandlers();
-  // Started by mpirun with several ranks: each rank would run the whole scene into the same
-  // folder. Until the program decomposes a run over ranks, it refuses.
-  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MV2_COMM_WORLD_SIZE"})
-    if (const char* n = std::getenv(var); n != nullptr && std::atoi(n) > 1) {
-      fmt::print(stderr,
-                 "fipsph: started on {} MPI ranks ({}={}): a run uses one process today (the PPE solver "
-                 "included); run it without mpirun, or with -np 1\n",
-                 n, var, n);
-      return kUsageError;
-    }
   try {
     cli::Arguments parsed;
     try {
@@ -260,6 +273,20 @@ int main(int argc, char** argv) {
       std::error_code ec;
       if (!std::filesystem::exists(parsed.scenePath, ec))
         return usageError(fmt::format("scene file '{}' not found", parsed.scenePath), topic);
+    }
+    // Started by mpirun with several ranks: `run` and `ablate` decompose the step over them
+    // (docs/parallel.md); the other commands are one-process work.
+    if (const int ranks = DistributedDomain::launchedRanks();
+        ranks > 1 && parsed.command != cli::Command::Run && parsed.command != cli::Command::Ablate &&
+        parsed.command != cli::Command::Help && parsed.command != cli::Command::Version) {
+      if (DistributedDomain::launchedRank() == 0)
+        fmt::print(stderr,
+                   "fipsph {}: started on {} MPI ranks: only 'run' and 'ablate' run on several ranks ('{}' "
+                   "{}); run it without mpirun\n",
+                   topic, ranks, topic,
+                   parsed.command == cli::Command::Resume ? "continues a checkpoint, which a run on several ranks does not write yet"
+                                                          : "is one-process work");
+      return kUsageError;
     }
     switch (parsed.command) {
       case cli::Command::Help:

@@ -188,6 +188,7 @@ std::string formatManifest(const RunManifest& m) {
 
   line("host", hostName());
   fmt::format_to(it, "pid: {}\n", ::getpid());
+  fmt::format_to(it, "mpi_ranks: {}\n", m.mpiRanks);
   std::error_code ec;
   line("working_directory", std::filesystem::current_path(ec).string());
   line("command_line", shellJoin(m.commandLine));

@@ -40,6 +40,7 @@ struct RunManifest {
   // the code is optimised and has assertions is recorded in any case.
   std::string buildType;
   std::vector<std::string> commandLine;  // argv, as given
+  int mpiRanks = 1;                      // the MPI ranks the run was decomposed over
   std::chrono::system_clock::time_point startTime = std::chrono::system_clock::now();
   std::optional<std::chrono::system_clock::time_point> endTime;  // unset while running
   RunStatus status = RunStatus::Running;

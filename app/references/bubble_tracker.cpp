@@ -13,8 +13,12 @@ namespace fipsph {
 BubbleTracker::BubbleTracker(const Scene& scene, const StateView& state) {
   if (scene.fluids.size() < 2)
     throw std::invalid_argument("reference.type = bubbles: needs a scene with two or more fluids");
+  if (state.distributed())
+    throw std::invalid_argument(
+        "reference.type = bubbles: runs on one MPI rank only (a bubble's particles are grouped by "
+        "connected neighbours, and a bubble may span ranks; docs/parallel.md): run it without mpirun");
   const Particles& P = state.particles;
-  heavy_ = densestPhase(P);
+  heavy_ = densestPhase(state);
   link2_ = 1.5 * scene.d * 1.5 * scene.d;
   (void)clusters(state);
   // the initial groups, ordered by the height of their centroid (bubble 1 is the lowest)

@@ -142,7 +142,7 @@ void DropEllipseReference::sample(const StateView& state, std::vector<double>& v
   const BodyForce& f = state.bodyForce;
   double sx2 = 0.0, sV = 0.0, energy = 0.0;
   std::int64_t outside = 0;
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     const double rx = P.x[i] - f.cx, ry = P.y[i] - f.cy;
     energy += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.v[i] * P.v[i] + f.omega2 * (rx * rx + ry * ry));
@@ -150,6 +150,14 @@ void DropEllipseReference::sample(const StateView& state, std::vector<double>& v
     sx2 += P.V[i] * rx * rx;
     sV += P.V[i];
     if ((rx / ain) * (rx / ain) + (ry / bin) * (ry / bin) > 1.0) ++outside;
+  }
+  if (state.distributed()) {
+    std::array<double, 4> sums{sx2, sV, energy, static_cast<double>(outside)};
+    state.sum(sums);
+    sx2 = sums[0];
+    sV = sums[1];
+    energy = sums[2];
+    outside = static_cast<std::int64_t>(sums[3]);
   }
   const double a = (R_ / r_) * 2.0 * std::sqrt(sx2 / sV);
   t_.push_back(state.time);

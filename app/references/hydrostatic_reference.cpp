@@ -1,6 +1,7 @@
 #include "app/references/hydrostatic_reference.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -19,14 +20,38 @@ HydrostaticReference::HydrostaticReference(const Scene& scene, const StateView& 
   yBottom_ = std::numeric_limits<double>::infinity();
   x0_.assign(static_cast<std::size_t>(P.size()), 0.0);
   y0_.assign(static_cast<std::size_t>(P.size()), 0.0);
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     ySurface_ = std::max(ySurface_, P.y[i]);
     yBottom_ = std::min(yBottom_, P.y[i]);
     xmin = std::min(xmin, P.x[i]);
     xmax = std::max(xmax, P.x[i]);
-    x0_[static_cast<std::size_t>(P.gid[i])] = P.x[i];
-    y0_[static_cast<std::size_t>(P.gid[i])] = P.y[i];
+    if (!state.distributed()) {
+      x0_[static_cast<std::size_t>(P.gid[i])] = P.x[i];
+      y0_[static_cast<std::size_t>(P.gid[i])] = P.y[i];
+    }
+  }
+  if (state.distributed()) {
+    std::array<double, 4> extent{ySurface_, -yBottom_, -xmin, xmax};
+    state.max(extent);
+    ySurface_ = extent[0];
+    yBottom_ = -extent[1];
+    xmin = -extent[2];
+    xmax = extent[3];
+    // the start position of every fluid particle by global id, on every rank (particles move
+    // between ranks): gathered once
+    std::vector<double> mine;
+    for (Index i = 0; i < state.owned; ++i)
+      if (P.kind[i] == Kind::Fluid) mine.insert(mine.end(), {static_cast<double>(P.gid[i]), P.x[i], P.y[i]});
+    const std::span<const double> all = state.domain->gather(mine, true);
+    double maxGid = 0.0;  // (every rank holds every fluid particle now: no reduction)
+    for (std::size_t k = 0; k < all.size(); k += 3) maxGid = std::max(maxGid, all[k]);
+    x0_.assign(static_cast<std::size_t>(maxGid) + 1, 0.0);
+    y0_.assign(x0_.size(), 0.0);
+    for (std::size_t k = 0; k < all.size(); k += 3) {
+      x0_[static_cast<std::size_t>(all[k])] = all[k + 1];
+      y0_[static_cast<std::size_t>(all[k])] = all[k + 2];
+    }
   }
   yBottom_ -= 0.5 * scene.d;  // the wall face
   layered_ = scene.fluids.size() > 1;
@@ -93,14 +118,16 @@ void HydrostaticReference::sample(const StateView& state, std::vector<double>& v
   double offset = 0.0;  // closed: the best constant, mean(p - p_exact)
   if (closed_) {
     std::int64_t count = 0;
-    for (Index i = 0; i < P.size(); ++i)
+    for (Index i = 0; i < state.owned; ++i)
       if (P.kind[i] == Kind::Fluid) {
         offset += P.p[i] - pressure(P.y[i]);
         ++count;
       }
+    offset = state.sum(offset);
+    count = state.sum(count);
     offset /= static_cast<double>(std::max<std::int64_t>(count, 1));
   }
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     const double pe = pressure(P.y[i]);
     num += (P.p[i] - offset - pe) * (P.p[i] - offset - pe);
@@ -109,6 +136,15 @@ void HydrostaticReference::sample(const StateView& state, std::vector<double>& v
     const auto g = static_cast<std::size_t>(P.gid[i]);
     const double dx = P.x[i] - x0_[g], dy = P.y[i] - y0_[g];
     disp2 = std::max(disp2, dx * dx + dy * dy);
+  }
+  if (state.distributed()) {
+    std::array<double, 2> sums{num, den}, maxima{umax2, disp2};
+    state.sum(sums);
+    state.max(maxima);
+    num = sums[0];
+    den = sums[1];
+    umax2 = maxima[0];
+    disp2 = maxima[1];
   }
   lastL2_ = den > 0.0 ? std::sqrt(num / den) : 0.0;
   maxL2_ = std::max(maxL2_, lastL2_);
@@ -121,11 +157,12 @@ void HydrostaticReference::sample(const StateView& state, std::vector<double>& v
   values.push_back(disp);
   if (layered_) {
     std::fill(columnTop_.begin(), columnTop_.end(), -std::numeric_limits<double>::infinity());
-    for (Index i = 0; i < P.size(); ++i) {
+    for (Index i = 0; i < state.owned; ++i) {
       if (P.kind[i] != Kind::Fluid || P.phase[i] != heavy_) continue;
       const auto c = static_cast<std::size_t>(std::clamp((P.x[i] - xmin_) / d_, 0.0, static_cast<double>(columnTop_.size() - 1)));
       columnTop_[c] = std::max(columnTop_[c], P.y[i]);
     }
+    state.max(columnTop_);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (double y : columnTop_)
       if (std::isfinite(y)) {

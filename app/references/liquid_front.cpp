@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <span>
 
 namespace fipsph {
 
@@ -12,7 +13,7 @@ double liquidFront(const StateView& state, std::uint8_t phase) {
   const double w0 = state.kernel.w(0.0);
   const bool havePairs = pairs.offsets.size() == static_cast<std::size_t>(P.size()) + 1;
   double front = -std::numeric_limits<double>::infinity();
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid || P.phase[i] != phase || P.x[i] <= front) continue;
     if (havePairs) {
       double same = P.V[i] * w0;
@@ -24,17 +25,29 @@ double liquidFront(const StateView& state, std::uint8_t phase) {
     }
     front = P.x[i];
   }
-  return front;
+  return state.max(front);
 }
 
-std::uint8_t densestPhase(const Particles& P) {
+std::uint8_t densestPhase(const StateView& state) {
+  const Particles& P = state.particles;
   std::uint8_t phase = 0;
   double rho = -1.0;
-  for (Index i = 0; i < P.size(); ++i)
+  for (Index i = 0; i < state.owned; ++i)
     if (P.kind[i] == Kind::Fluid && P.rho[i] > rho) {
       rho = P.rho[i];
       phase = P.phase[i];
     }
+  if (state.distributed()) {
+    // the densest over the ranks (the first rank's on a tie, as on one rank the first particle's)
+    const double mine[2] = {rho, static_cast<double>(phase)};
+    const std::span<const double> all = state.domain->allGather(mine);
+    rho = -1.0;
+    for (std::size_t r = 0; r < all.size(); r += 2)
+      if (all[r] > rho) {
+        rho = all[r];
+        phase = static_cast<std::uint8_t>(all[r + 1]);
+      }
+  }
   return phase;
 }
 

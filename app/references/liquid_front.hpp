@@ -9,10 +9,11 @@
 
 namespace fipsph {
 
-// x [m] of the front of phase `phase` (-inf when it has no supported particle).
+// x [m] of the front of phase `phase` (-inf when it has no supported particle), over every
+// rank.
 double liquidFront(const StateView& state, std::uint8_t phase);
 
-// The phase of the densest fluid among the particles.
-std::uint8_t densestPhase(const Particles& particles);
+// The phase of the densest fluid among the particles (of every rank).
+std::uint8_t densestPhase(const StateView& state);
 
 }  // namespace fipsph

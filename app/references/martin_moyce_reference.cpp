@@ -28,11 +28,11 @@ MartinMoyceReference::MartinMoyceReference(const Scene& scene, const StateView& 
   g_ = std::hypot(scene.effects.gravity->g.x, scene.effects.gravity->g.y);
   d_ = scene.d;
   const Particles& P = state.particles;
-  phase_ = densestPhase(P);
+  phase_ = densestPhase(state);
   xWall_ = std::numeric_limits<double>::infinity();
-  for (Index i = 0; i < P.size(); ++i)
+  for (Index i = 0; i < state.owned; ++i)
     if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) xWall_ = std::min(xWall_, P.x[i]);
-  xWall_ -= 0.5 * d_;
+  xWall_ = state.min(xWall_) - 0.5 * d_;
 }
 
 void MartinMoyceReference::sample(const StateView& state, std::vector<double>& values) {

@@ -9,6 +9,7 @@
 
 #include "app/io/atomic_file.hpp"
 #include "app/io/output_directory.hpp"
+#include "core/parallel/distributed_domain.hpp"
 
 namespace fipsph {
 
@@ -107,6 +108,7 @@ std::vector<AblationRow> runAblation(const Scene& scene, const AblationOptions& 
     rows.push_back(std::move(row));
     if (interrupted) break;  // a signal stops the ablation, not only this treatment
   }
+  if (DistributedDomain::launchedRank() != 0) return rows;  // several ranks: the first writes
   const std::filesystem::path dir(options.outDir);
   std::filesystem::create_directories(dir);
   io::writeFileAtomically(dir / "ablation.md", ablationMarkdown(scene, rows));

@@ -4,6 +4,7 @@
 #include "app/run/run.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
@@ -26,8 +27,10 @@
 #include "app/io/vtu_writer.hpp"
 #include "app/pressure_probe.hpp"
 #include "app/references/reference.hpp"
+#include "app/run/gathered_state.hpp"
 #include "app/run/run_guard.hpp"
 #include "core/isph_stepper.hpp"
+#include "core/parallel/distributed_domain.hpp"
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "app/run/interrupt.hpp"
@@ -64,50 +67,66 @@ void addParticleFields(io::VtuWriter& vtu, const Particles& P) {
   vtu.addScalar("gid", std::span<const std::int64_t>(P.gid));
 }
 
-// Writes one VTU frame of the stepper's state and records it in the series.
+// Writes one VTU frame of the stepper's state and records it in the series. Several ranks: the
+// frame is the owned particles of every rank gathered on the first, in global-id order (one
+// .vtu per frame, as on one rank: docs/parallel.md, "output"); only that rank writes (`out`
+// null on the others, which take part in the gather).
 class FrameWriter {
  public:
   // `enabled` false (output.vtu: false): writes nothing
-  FrameWriter(const io::OutputDirectory& out, const std::string& name, bool enabled)
-      : out_(out), name_(name), pvd_(out.path(name + ".pvd")), enabled_(enabled) {}
+  FrameWriter(const io::OutputDirectory* out, const std::string& name, bool enabled)
+      : out_(out), name_(name), enabled_(enabled) {
+    if (out_) pvd_.emplace(out_->path(name + ".pvd"));
+  }
 
   void write(const IsphStepper& s) {
     if (!enabled_) return;
-    const Particles& P = s.particles();
-    nOverN0_.resize(static_cast<std::size_t>(P.size()));
-    const auto& n = s.numberDensity();
-    for (Index i = 0; i < P.size(); ++i)
-      nOverN0_[i] = n.size() == nOverN0_.size() ? n[i] / s.lattice().n0 : 0.0;
-    addParticleFields(vtu_, P);
-    vtu_.addScalar("n_over_n0", std::span<const double>(nOverN0_));
-    if (s.freeSurface().size() == nOverN0_.size())
-      vtu_.addScalar("free_surface", std::span<const std::uint8_t>(s.freeSurface()));
-    if (s.roles().size() == nOverN0_.size()) vtu_.addScalar("ppe_role", s.roles());
-    vtu_.setTime(s.time());
-    const auto file = out_.path(fmt::format("frames/{}_{:06d}.vtu", name_, frame_++));
-    vtu_.write(file);
-    pvd_.add(s.time(), file);
+    if (s.distributed()) {
+      gathered_.gather(s);
+      if (out_) write(gathered_.particles, gathered_.nOverN0, gathered_.freeSurface, gathered_.roles, s.time());
+    } else {
+      const Particles& P = s.particles();
+      nOverN0_.resize(static_cast<std::size_t>(P.size()));
+      const auto& n = s.numberDensity();
+      for (Index i = 0; i < P.size(); ++i)
+        nOverN0_[i] = n.size() == nOverN0_.size() ? n[i] / s.lattice().n0 : 0.0;
+      write(P, nOverN0_, s.freeSurface(), s.roles(), s.time());
+    }
+    ++frame_;
     times_.push_back(s.time());
   }
   [[nodiscard]] int frames() const { return frame_; }
   [[nodiscard]] const std::vector<double>& times() const { return times_; }
   [[nodiscard]] std::filesystem::path file(int k) const {
-    return out_.path(fmt::format("frames/{}_{:06d}.vtu", name_, k));
+    return out_->path(fmt::format("frames/{}_{:06d}.vtu", name_, k));
   }
   // A resumed run: the frames the checkpointed run had written (linked into the folder by
   // the caller) are the start of the series.
   void resumeAt(const std::vector<double>& times) {
     times_ = times;
     frame_ = static_cast<int>(times.size());
-    for (int k = 0; k < frame_; ++k) pvd_.add(times_[static_cast<std::size_t>(k)], file(k), false);
+    for (int k = 0; k < frame_; ++k) pvd_->add(times_[static_cast<std::size_t>(k)], file(k), false);
   }
 
  private:
-  const io::OutputDirectory& out_;
+  void write(const Particles& P, std::span<const double> nOverN0, std::span<const std::uint8_t> surface,
+             std::span<const PpeRole> roles, double time) {
+    addParticleFields(vtu_, P);
+    vtu_.addScalar("n_over_n0", nOverN0);
+    if (surface.size() == nOverN0.size()) vtu_.addScalar("free_surface", surface);
+    if (roles.size() == nOverN0.size()) vtu_.addScalar("ppe_role", roles);
+    vtu_.setTime(time);
+    const auto name = file(frame_);
+    vtu_.write(name);
+    pvd_->add(time, name);
+  }
+
+  const io::OutputDirectory* out_;
   std::string name_;
-  io::PvdSeries pvd_;
+  std::optional<io::PvdSeries> pvd_;
   io::VtuWriter vtu_;
   std::vector<double> nOverN0_;
+  GatheredState gathered_;
   std::vector<double> times_;  // [s] of each frame written
   int frame_ = 0;
   bool enabled_ = true;
@@ -143,15 +162,22 @@ void writeState(const std::string& file, const Particles& P, double time) {
 
 // The state of a run that broke, with what a post-mortem needs: the acceleration of every
 // particle in the failing step by cause, and the PPE of that step (Matrix Market) when the
-// solve is what failed.
-void writeFailingState(const io::OutputDirectory& out, const IsphStepper& s, bool ppeFailed) {
+// solve is what failed. Several ranks: the particles alone, gathered on the first rank (the
+// split and the system are per rank; `out` null on the others).
+void writeFailingState(const io::OutputDirectory* out, const IsphStepper& s, bool ppeFailed) {
+  if (s.distributed()) {
+    GatheredState g;
+    g.gather(s);
+    if (out) writeState(out->path("failing.vtu").string(), g.particles, s.time());
+    return;
+  }
   io::VtuWriter vtu;
   addParticleFields(vtu, s.particles());
   const auto parts = s.accelerationSplit();
   for (const auto& a : parts) vtu.addVector(a.name, a.ax, a.ay);
   vtu.setTime(s.time());
-  vtu.write(out.path("failing.vtu"));
-  if (ppeFailed) writeMatrixMarket(out.path("failing_ppe.mtx"), out.path("failing_ppe_rhs.txt"), s.lastSystem());
+  vtu.write(out->path("failing.vtu"));
+  if (ppeFailed) writeMatrixMarket(out->path("failing_ppe.mtx"), out->path("failing_ppe_rhs.txt"), s.lastSystem());
 }
 
 // Everything a run builds before its first step; checkSceneSetup builds the same and stops.
@@ -160,19 +186,26 @@ struct Setup {
   std::string description;
 };
 
-Setup buildSetup(const Scene& scene) {
+// `distributed`: the step decomposed over the MPI ranks this process was started with
+Setup buildSetup(const Scene& scene, bool distributed = false) {
   Setup s;
   RunParts parts = buildRunParts(scene);
   const std::string modelName(parts.model->name());
   const std::string solverName = parts.solver->describe();
-  s.stepper = std::make_unique<IsphStepper>(scene, std::move(parts));
+  std::unique_ptr<ParticleDomain> domain;
+  if (distributed) domain = std::make_unique<DistributedDomain>();
+  s.stepper = std::make_unique<IsphStepper>(scene, std::move(parts), std::move(domain));
   const Particles& P = s.stepper->particles();
+  const StateView state(*s.stepper);
   std::int64_t fluid = 0, wall = 0, dummy = 0;
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     fluid += P.kind[i] == Kind::Fluid;
     wall += P.kind[i] == Kind::Wall;
     dummy += P.kind[i] == Kind::Dummy;
   }
+  fluid = state.sum(fluid);
+  wall = state.sum(wall);
+  dummy = state.sum(dummy);
   std::string effects;
   for (const auto& e : s.stepper->effects()) effects += fmt::format("{}{}", effects.empty() ? "" : ", ", e->name());
   const LatticeConstants& L = s.stepper->lattice();
@@ -180,7 +213,7 @@ Setup buildSetup(const Scene& scene) {
       "scene '{}': {} particles ({} fluid, {} wall, {} dummy), d = {} m, h = {} m\n"
       "lattice: n0 = {:.6f}, c_S = {:.6f}, c_K = {:.6f}\n"
       "effects: {}\ninterface model: {}\nsolver: {}\nreference: {}",
-      scene.name, P.size(), fluid, wall, dummy, scene.d, s.stepper->kernel().h(), L.n0, L.cS, L.cK,
+      scene.name, fluid + wall + dummy, fluid, wall, dummy, scene.d, s.stepper->kernel().h(), L.n0, L.cS, L.cK,
       effects.empty() ? "none" : effects, modelName, solverName, scene.reference.type);
   return s;
 }
@@ -248,10 +281,11 @@ double densityMismatch(const Scene& scene, const IsphStepper& stepper, std::vect
   const Particles& P = stepper.particles();
   rhoAvg.resize(static_cast<std::size_t>(P.size()));
   stepper.model().smoothedDensity(stepper.context(), rhoAvg);
-  for (Index i = 0; i < P.size(); ++i)
+  const StateView state(stepper);
+  for (Index i = 0; i < state.owned; ++i)
     if (P.kind[i] == Kind::Fluid)
       mismatch = std::max(mismatch, std::abs(rhoAvg[i] / (P.rho[i] * stepper.numberDensity()[i]) - 1.0));
-  return mismatch;
+  return state.max(mismatch);
 }
 
 // One line on stderr every output.progress_seconds of wall time: where the run is, how fast
@@ -312,16 +346,17 @@ void addToManifest(io::RunManifest& manifest, const RunSummary& summary) {
 }
 
 // diagnostics.csv: the columns of app/diagnostics_columns.hpp, the per-fluid ones (several
-// fluids only), the probe's and the reference's; one row per step.
+// fluids only), the probe's and the reference's; one row per step. Several ranks: every rank
+// samples (the samples are reductions), the first writes (`out` null on the others).
 class DiagnosticsTable {
  public:
   // `append`: continue the diagnostics.csv already in the folder (a resumed run)
-  DiagnosticsTable(const io::OutputDirectory& out, const Scene& scene, const Reference& reference, bool append)
+  DiagnosticsTable(const io::OutputDirectory* out, const Scene& scene, const Reference& reference, bool append)
       : scene_(scene),
         phaseColumns_(scene.fluids.size() > 1
                           ? static_cast<int>(std::min<std::size_t>(scene.fluids.size(), StepDiagnostics::kPhaseSlots))
-                          : 0),
-        csv_(out.path("diagnostics.csv"), columns(scene, reference, phaseColumns_), options(append)) {
+                          : 0) {
+    if (out) csv_.emplace(out->path("diagnostics.csv"), columns(scene, reference, phaseColumns_), options(append));
     if (scene.reference.hasProbe) probe_.emplace(scene.reference.probe.x, scene.reference.probe.y);
   }
 
@@ -330,17 +365,26 @@ class DiagnosticsTable {
     reference.sample(stepper, refValues_);
     const ModelReport model = stepper.model().report();
     const StepRecord record{rep, diag, model, densityMismatch(scene_, stepper, rhoAvg_), scene_.d};
-    const auto write = [&](const ColumnValue& v) { std::visit([&](auto x) { csv_.add(x); }, v); };
+    const double probe = probe_ ? probe_->sample(stepper) : 0.0;
+    ++rows_;
+    if (!csv_) return;
+    io::CsvWriter& csv = *csv_;
+    const auto write = [&](const ColumnValue& v) { std::visit([&](auto x) { csv.add(x); }, v); };
     for (const DiagnosticsColumn& c : diagnosticsColumns()) write(c.value(record));
     for (const PerFluidColumn& c : perFluidColumns())
       for (int f = 0; f < phaseColumns_; ++f) write(c.value(record, f));
-    if (probe_) csv_.add(probe_->sample(stepper));
-    for (double v : refValues_) csv_.add(v);
-    csv_.endRow();
+    if (probe_) csv.add(probe);
+    for (double v : refValues_) csv.add(v);
+    csv.endRow();
   }
-  void close() { csv_.close(); }
-  void flush() { csv_.flush(); }
-  [[nodiscard]] std::size_t rows() const { return csv_.rows(); }
+  void close() {
+    if (csv_) csv_->close();
+  }
+  void flush() {
+    if (csv_) csv_->flush();
+  }
+  // rows written (with those a resumed run kept); on the ranks that do not write, rows sampled
+  [[nodiscard]] std::size_t rows() const { return csv_ ? csv_->rows() : rows_; }
 
  private:
   static io::CsvWriter::Options options(bool append) {
@@ -360,7 +404,8 @@ class DiagnosticsTable {
 
   const Scene& scene_;
   int phaseColumns_;
-  io::CsvWriter csv_;
+  std::optional<io::CsvWriter> csv_;
+  std::size_t rows_ = 0;
   std::optional<PressureProbe> probe_;
   std::vector<double> refValues_, rhoAvg_;  // scratch, reused every row
 };
@@ -393,13 +438,25 @@ class FrameSchedule {
 };
 
 // The state after the last step that passed the guard, written if the next one breaks (copy
-// assignment reuses the buffers: no allocation after the first step).
+// assignment reuses the buffers: no allocation after the first step). Several ranks: each
+// keeps its own particles; write() gathers them on the first rank (`out` null elsewhere).
 struct LastGoodState {
   Particles particles;
+  Index owned = 0;
   double time = 0.0;
   void keep(const IsphStepper& s) {
     particles = s.particles();
+    owned = s.ownedCount();
     time = s.time();
+  }
+  void write(const io::OutputDirectory* out, const IsphStepper& s) const {
+    if (!s.distributed()) {
+      writeState(out->path("last_good.vtu").string(), particles, time);
+      return;
+    }
+    GatheredState g;
+    g.gather(particles, owned, *s.domain());
+    if (out) writeState(out->path("last_good.vtu").string(), g.particles, time);
   }
 };
 
@@ -408,16 +465,25 @@ RunSummary summarise(const IsphStepper& stepper, const Reference& reference, con
                      const std::string& breakReason, Clock::time_point wallStart) {
   RunSummary summary;
   const Particles& P = stepper.particles();
-  summary.particles = P.size();
-  for (Index i = 0; i < P.size(); ++i) summary.fluidParticles += P.kind[i] == Kind::Fluid;
+  const StateView state(stepper);
+  for (Index i = 0; i < state.owned; ++i) summary.fluidParticles += P.kind[i] == Kind::Fluid;
+  summary.particles = state.sum(static_cast<std::int64_t>(state.owned));
+  summary.fluidParticles = state.sum(summary.fluidParticles);
+  summary.ranks = state.distributed() ? state.domain->ranks() : 1;
+  summary.rank = state.distributed() ? state.domain->rank() : 0;
   summary.completed = breakReason.empty();
   summary.breakReason = breakReason;
   summary.steps = stepper.steps();
   summary.simulatedTime = stepper.time();
   summary.wallSeconds = seconds(wallStart, Clock::now());
+  // several ranks: the slowest rank's time of each stage, and of the whole loop
+  std::array<double, static_cast<std::size_t>(Stage::Count) + 1> times{};
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s) times[static_cast<std::size_t>(s)] = stepper.timer().seconds(static_cast<Stage>(s));
+  times.back() = stepper.timer().total();
+  state.max(times);
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
-    summary.stages.push_back({std::string(kStageNames[s]), stepper.timer().seconds(static_cast<Stage>(s))});
-  const double loopSeconds = stepper.timer().total();
+    summary.stages.push_back({std::string(kStageNames[s]), times[static_cast<std::size_t>(s)]});
+  const double loopSeconds = times.back();
   summary.particleStepsPerSecond =
       loopSeconds > 0.0 ? static_cast<double>(summary.fluidParticles) * static_cast<double>(summary.steps) / loopSeconds : 0.0;
   summary.errors = reference.errors();
@@ -482,6 +548,13 @@ void carryOverOutput(const ResumePoint& from, const io::OutputDirectory& out, co
                                  std::max<std::int64_t>(lines - 1, 0), rows));
 }
 
+// The signal that asked the run to stop (0: none); several ranks: any rank's, the same on
+// every rank (a signal may reach one rank only). Collective.
+int signalOnAnyRank(const IsphStepper& stepper) {
+  const int mine = interruptSignal();
+  return stepper.distributed() ? static_cast<int>(stepper.domain()->max(static_cast<double>(mine))) : mine;
+}
+
 // The run (from the scene's initial state, or from a checkpoint): set-up, the time loop,
 // checkpoints, the end.
 RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePoint* resume) {
@@ -489,8 +562,16 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   const auto startTime = std::chrono::system_clock::now();  // the manifest's start_time
   const std::string outDir = options.outDir.empty() ? "runs/" + scene.name : options.outDir;
   (void)io::checkOutputTarget(outDir, options.force);  // refuse a folder before building anything
-  Setup setup = buildSetup(scene);
+  // started by mpirun with several ranks: the step is decomposed over them (docs/parallel.md)
+  const int ranks = DistributedDomain::launchedRanks();
+  if (ranks > 1 && resume)
+    throw StateError(fmt::format("resume: started on {} MPI ranks; a run decomposed over ranks writes no checkpoint "
+                                 "yet, and a checkpoint is resumed on one rank (run fipsph resume without mpirun)",
+                                 ranks));
+  Setup setup = buildSetup(scene, ranks > 1);
   IsphStepper& stepper = *setup.stepper;
+  // several ranks: the first writes every file, the others compute with it
+  const bool writer = !stepper.distributed() || stepper.domain()->rank() == 0;
   stepper.refreshGeometry();
   // the reference and the diagnostics take their constants from the initial state, also in a
   // resumed run (which then restores what they accumulated)
@@ -510,22 +591,25 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
 
   // Nothing has been written before this point: a scene that fails to set up leaves any
   // earlier output untouched.
-  io::OutputDirectory out(outDir, options.force);
+  std::optional<io::OutputDirectory> outFolder;
+  if (writer) outFolder.emplace(outDir, options.force);
+  const io::OutputDirectory* out = outFolder ? &*outFolder : nullptr;
   io::RunManifest manifest;
   manifest.startTime = startTime;
   manifest.sceneYaml = toYaml(scene);
   manifest.libraryVersions = solverLibraryVersions();
   manifest.commandLine = options.commandLine;
+  manifest.mpiRanks = ranks > 1 ? ranks : 1;
 #ifdef FIPSPH_BUILD_TYPE
   manifest.buildType = FIPSPH_BUILD_TYPE;
 #endif
-  io::writeManifest(out.path("manifest.yaml"), manifest);
+  if (out) io::writeManifest(out->path("manifest.yaml"), manifest);
   FrameWriter frames(out, scene.name, scene.output.vtu);
   if (resume) {
     std::vector<double> times;
     resume->archive.get("run.frame_times", times);
     frames.resumeAt(times);
-    carryOverOutput(*resume, out, frames, scene.name, resume->archive.integer("run.rows"));
+    carryOverOutput(*resume, *out, frames, scene.name, resume->archive.integer("run.rows"));
   }
   DiagnosticsTable table(out, scene, *reference, resume != nullptr);
   if (!resume) {
@@ -553,7 +637,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
     a.put("run.checkpoint_next", checkpointNext);
     a.put("run.rows", static_cast<std::int64_t>(table.rows()));
     const CheckpointHeader h{checkpointProgram(), stepper.time(), stepper.steps()};
-    writeCheckpoint(out.path(kCheckpointFile), h, a);
+    writeCheckpoint(out->path(kCheckpointFile), h, a);
     checkpoint = h;
     lastCheckpointWall = Clock::now();
   };
@@ -568,7 +652,15 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   // checkpoints are taken after such steps only (the first state whose successor time.end
   // shortens is the last one, and a completed run's checkpoint).
   bool lastStepShortened = stepper.nextDtShapedByEnd();
+  // Several ranks: no checkpoint yet (the stepper's state lives on every rank; docs/parallel.md)
+  const bool checkpoints = !stepper.distributed();
+  if (!checkpoints && writer && (every > 0.0 || wallEvery > 0.0))
+    std::fprintf(stderr, "%s\n",
+                 fmt::format("fipsph: output.checkpoint_every / checkpoint_wall_seconds: a run on {} MPI ranks writes "
+                             "no checkpoint yet (this run cannot be resumed; run on one rank for that)", ranks)
+                     .c_str());
   const auto checkpointIfDue = [&](bool force) {
+    if (!checkpoints) return;
     if (lastStepShortened || (checkpoint && checkpoint->step == stepper.steps())) return;
     bool due = force;
     if (every > 0.0 && stepper.time() >= checkpointNext * every - schedule.tolerance()) {
@@ -602,10 +694,11 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
       frames.write(stepper);
     }
     checkpointIfDue(false);
-    if (options.progress && scene.output.progressSeconds > 0.0) progress.maybePrint(stepper, rep);
-    if (interruptSignal() != 0) break;  // SIGINT/TERM/HUP: stop after this step (app/run/interrupt.hpp)
+    if (writer && options.progress && scene.output.progressSeconds > 0.0) progress.maybePrint(stepper, rep);
+    // SIGINT/TERM/HUP: stop after this step (app/run/interrupt.hpp); on every rank when one got it
+    if (signalOnAnyRank(stepper) != 0) break;
   }
-  const int interrupted = breakReason.empty() ? interruptSignal() : 0;
+  const int interrupted = breakReason.empty() ? signalOnAnyRank(stepper) : 0;
   const bool stopped = breakReason.empty() && !interrupted && stepper.time() < scene.time.end - schedule.tolerance();
   if (interrupted || stopped) checkpointIfDue(true);  // before the extra frame below, which a continued run drops
   if ((interrupted || stopped) && !frameWritten) {
@@ -617,13 +710,13 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
     // keep the failing state as the last frame: it shows where and how the run broke
     auto t = stepper.timer().scope(Stage::Output);
     frames.write(stepper);
-    writeState(out.path("last_good.vtu"), lastGood.particles, lastGood.time);
+    lastGood.write(out, stepper);
     writeFailingState(out, stepper, !lastSolveConverged);
   }
   table.close();
 
   RunSummary summary = summarise(stepper, *reference, statistics, breakReason, wallStart);
-  summary.outDir = out.finalPath().string();
+  summary.outDir = out ? out->finalPath().string() : outDir;
   summary.referenceName = scene.reference.type;
   summary.interruptedBy = interrupted;
   summary.stoppedAtMaxSteps = stopped;
@@ -650,9 +743,10 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   // one wall time: the manifest's end_time - start_time (the whole run, set-up included)
   summary.wallSeconds = std::chrono::duration<double>(*manifest.endTime - manifest.startTime).count();
   addToManifest(manifest, summary);
-  io::writeManifest(out.path("manifest.yaml"), manifest);
-  out.publish();
-  if (resume && resume->source != out.finalPath()) {
+  if (!out) return summary;
+  io::writeManifest(out->path("manifest.yaml"), manifest);
+  outFolder->publish();
+  if (resume && resume->source != out->finalPath()) {
     // the staging folder a killed run left: its output is now in the run folder
     std::error_code ec;
     std::filesystem::remove_all(resume->source, ec);

@@ -40,6 +40,8 @@ struct RunSummary {
   // Run statistics from the per-step diagnostics (energy_drift_final, volume_error_max,
   // scattered_max, mixed_final, ppe_iterations_mean, extra_unknowns_mean, seconds_per_step, ...)
   std::vector<std::pair<std::string, double>> statistics;
+  int ranks = 1;                 // MPI ranks the run was decomposed over
+  int rank = 0;                  // this process's rank (only rank 0 wrote the output)
   std::string model;             // interface treatment that ran
   std::string outDir;
   // the last checkpoint in outDir (fipsph resume continues from it); NaN / -1: none

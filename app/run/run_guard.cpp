@@ -1,6 +1,7 @@
 #include "app/run/run_guard.hpp"
 
 #include <cmath>
+#include <span>
 #include <fmt/format.h>
 
 namespace fipsph {
@@ -15,12 +16,25 @@ std::string RunGuard::check(const StateView& state, const StepReport& rep,
     return broke(fmt::format("the PPE solve failed: {}", rep.solve.message.empty() ? "not converged" : rep.solve.message));
   const Particles& P = state.particles;
   const Point lo = scene_.domainMin, hi = scene_.domainMax;
-  for (Index i = 0; i < P.size(); ++i) {
+  // the first fluid particle outside the domain (several ranks: the lowest rank's first, so
+  // that every rank stops with the same message)
+  double outside[4] = {0.0, 0.0, 0.0, 0.0};  // found, global id, x, y
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
-    if (P.x[i] < lo.x || P.x[i] > hi.x || P.y[i] < lo.y || P.y[i] > hi.y)
-      return broke(fmt::format("particle {} left the domain [{}, {}] x [{}, {}] m at ({:.4g}, {:.4g}) m",
-                               P.gid[i], lo.x, hi.x, lo.y, hi.y, P.x[i], P.y[i]));
+    if (P.x[i] < lo.x || P.x[i] > hi.x || P.y[i] < lo.y || P.y[i] > hi.y) {
+      outside[0] = 1.0;
+      outside[1] = static_cast<double>(P.gid[i]);
+      outside[2] = P.x[i];
+      outside[3] = P.y[i];
+      break;
+    }
   }
+  std::span<const double> all(outside);
+  if (state.distributed()) all = state.domain->allGather(all);
+  for (std::size_t r = 0; r < all.size(); r += 4)
+    if (all[r] > 0.0)
+      return broke(fmt::format("particle {} left the domain [{}, {}] x [{}, {}] m at ({:.4g}, {:.4g}) m",
+                               static_cast<GlobalId>(all[r + 1]), lo.x, hi.x, lo.y, hi.y, all[r + 2], all[r + 3]));
   if (state.time < scene_.time.end * (1.0 - 1e-12) && state.nextDt < scene_.time.dtMin)
     return broke(fmt::format("the time step collapsed to {:.3e} s (time.dt_min = {:.3e} s); max |u| = {:.4g} m/s",
                              state.nextDt, scene_.time.dtMin, rep.maxSpeed));

@@ -20,6 +20,15 @@ int DistributedDomain::launchedRanks() {
   return 1;
 }
 
+int DistributedDomain::launchedRank() {
+  if (launchedRanks() <= 1) return 0;
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK", "MV2_COMM_WORLD_RANK"})
+    if (const char* n = std::getenv(var); n != nullptr) return std::atoi(n);
+  return 0;
+}
+
+void DistributedDomain::abortAll(int code) { parallel::abortAll(code); }
+
 Index DistributedDomain::distribute(Particles& P, double margin) {
   // every rank starts from the whole scene: keep every ranks-th particle, then let the
   // partition send each where it belongs
@@ -141,6 +150,11 @@ void DistributedDomain::refresh(std::initializer_list<std::span<double>> fields,
 std::span<const double> DistributedDomain::allGather(std::span<const double> mine) const {
   gathered_.resize(mine.size() * static_cast<std::size_t>(ranks()));
   parallel::gatherAll(mine.data(), mine.size(), gathered_.data());
+  return gathered_;
+}
+
+std::span<const double> DistributedDomain::gather(std::span<const double> mine, bool everyRank) const {
+  parallel::gatherVariable(mine.data(), mine.size(), gathered_, everyRank);
   return gathered_;
 }
 

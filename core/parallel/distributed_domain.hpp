@@ -21,6 +21,11 @@ class DistributedDomain final : public ParticleDomain {
   // The rank count mpirun/mpiexec started this process with, from its environment (Open MPI,
   // MPICH/PMI, PMIx, MVAPICH), without starting MPI: 1 when started alone.
   [[nodiscard]] static int launchedRanks();
+  // This process's rank among them, from the same environment (0 when started alone).
+  [[nodiscard]] static int launchedRank();
+  // An error on this rank: stops every rank with `code` (MPI_Abort) when MPI runs, so that no
+  // rank waits for this one in a collective; returns when it does not.
+  static void abortAll(int code);
 
   [[nodiscard]] int rank() const override { return decomposition_.rank(); }
   [[nodiscard]] int ranks() const override { return decomposition_.ranks(); }
@@ -36,6 +41,7 @@ class DistributedDomain final : public ParticleDomain {
   void refresh(std::initializer_list<std::span<double>> fields,
                std::initializer_list<std::span<std::uint8_t>> bytes) override;
   [[nodiscard]] std::span<const double> allGather(std::span<const double> mine) const override;
+  [[nodiscard]] std::span<const double> gather(std::span<const double> mine, bool everyRank) const override;
   [[nodiscard]] DomainTraffic traffic() const override { return traffic_; }
 
  private:

@@ -4,7 +4,10 @@
 #include <numeric>
 #include <string>
 
+#include <mpi.h>
+
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Distributor.hpp>
 #include <Zoltan2_BasicVectorAdapter.hpp>
 #include <Zoltan2_PartitioningProblem.hpp>
@@ -103,6 +106,35 @@ std::size_t ExchangePlan::sendRanks() const {
 
 void gatherAll(const double* mine, std::size_t count, double* all) {
   Teuchos::gatherAll(*comm(), static_cast<int>(count), mine, static_cast<int>(count * static_cast<std::size_t>(comm()->getSize())), all);
+}
+
+void abortAll(int code) {
+  int started = 0, finished = 0;
+  MPI_Initialized(&started);
+  MPI_Finalized(&finished);
+  if (started && !finished) MPI_Abort(MPI_COMM_WORLD, code);
+}
+
+void gatherVariable(const double* mine, std::size_t count, std::vector<double>& all, bool everyRank) {
+  const auto mpi = Teuchos::rcp_dynamic_cast<const Teuchos::MpiComm<int>>(comm());
+  if (mpi.is_null()) {  // one process without MPI: the gather is a copy
+    all.assign(mine, mine + count);
+    return;
+  }
+  MPI_Comm raw = (*mpi->getRawMpiComm())();
+  const int ranks = comm()->getSize();
+  const int n = static_cast<int>(count);
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), displs(static_cast<std::size_t>(ranks), 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, raw);
+  for (int r = 1; r < ranks; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  const std::size_t total = static_cast<std::size_t>(displs.back() + counts.back());
+  if (everyRank) {
+    all.resize(total);
+    MPI_Allgatherv(mine, n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, raw);
+    return;
+  }
+  all.resize(comm()->getRank() == 0 ? total : 0);
+  MPI_Gatherv(mine, n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, raw);
 }
 
 std::vector<double> gatherAll(const std::vector<double>& mine) {

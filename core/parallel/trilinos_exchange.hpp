@@ -53,5 +53,12 @@ class ExchangePlan {
 std::vector<double> gatherAll(const std::vector<double>& mine);
 // The same into `all` (count * ranks values), without allocating.
 void gatherAll(const double* mine, std::size_t count, double* all);
+// Stops every rank of MPI_COMM_WORLD with exit code `code` (MPI_Abort), so that an error on one
+// rank does not leave the others waiting in a collective; nothing when MPI is not running.
+void abortAll(int code);
+// Every rank's values (the counts may differ), rank after rank, into `all`: on rank 0 only
+// (`everyRank` false: the others get `all` empty) or on every rank (MPI_Gatherv /
+// MPI_Allgatherv; Teuchos has no gatherv for double). `all` keeps its capacity.
+void gatherVariable(const double* mine, std::size_t count, std::vector<double>& all, bool everyRank);
 
 }  // namespace fipsph::parallel
