@@ -94,6 +94,9 @@ Decomposition::HaloSends Decomposition::haloSends(const Particles& P, Index coun
   for (int q = 0; q < ranks(); ++q) {
     if (q == rank()) continue;
     const double* b = &boxes[4 * static_cast<std::size_t>(q)];
+    // a rank whose widened box misses this rank's box gets nothing: the particle loop runs for
+    // the neighbours only (O(particles x neighbours), not x ranks)
+    if (b[0] - margin > box[2] || b[2] + margin < box[0] || b[1] - margin > box[3] || b[3] + margin < box[1]) continue;
     for (Index i = 0; i < count; ++i)
       if (P.x[i] >= b[0] - margin && P.x[i] <= b[2] + margin && P.y[i] >= b[1] - margin && P.y[i] <= b[3] + margin) {
         sends.procs.push_back(q);

@@ -78,7 +78,15 @@ Index DistributedDomain::redistribute(Particles& P, Index owned, double margin) 
 std::vector<int> DistributedDomain::ownersByBoxes(const Particles& P) const {
   std::vector<int> owner(static_cast<std::size_t>(P.size()), 0);
   const int parts = static_cast<int>(boxes_.size() / 4);
+  const int me = rank();
+  const double* mine = me < parts ? &boxes_[4 * static_cast<std::size_t>(me)] : nullptr;
   for (Index i = 0; i < P.size(); ++i) {
+    // most particles stay strictly inside this rank's box (boxes tile the plane, so no other
+    // holds them): decided without the loop over every rank's box
+    if (mine && P.x[i] > mine[0] && P.x[i] < mine[2] && P.y[i] > mine[1] && P.y[i] < mine[3]) {
+      owner[static_cast<std::size_t>(i)] = me;
+      continue;
+    }
     double best = std::numeric_limits<double>::infinity();
     for (int q = 0; q < parts && best > 0.0; ++q) {
       const double* b = &boxes_[4 * static_cast<std::size_t>(q)];
