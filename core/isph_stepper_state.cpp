@@ -2,7 +2,11 @@
 // the stepper is rebuilt from the scene, exactly as at the start of the run).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <numeric>
+
 #include "core/isph_stepper.hpp"
+#include "core/parallel/particle_packet.hpp"
 
 namespace fipsph {
 
@@ -61,40 +65,88 @@ SolverState getSolver(const StateArchive& a, const std::string& p) {
   return s;
 }
 
+// Several ranks: every rank's owned particles and the positions of their last list build,
+// gathered on rank 0 in global-id order (`P`, `bx`, `by`; empty on the other ranks).
+void gatherOwned(const Particles& local, Index owned, std::span<const double> buildX, std::span<const double> buildY,
+                 const ParticleDomain& domain, Particles& P, std::vector<double>& bx, std::vector<double>& by) {
+  constexpr std::size_t packet = parallel::kParticlePacket, record = packet + 2;
+  std::vector<double> mine(static_cast<std::size_t>(owned) * record);
+  for (Index i = 0; i < owned; ++i) {
+    double* r = mine.data() + static_cast<std::size_t>(i) * record;
+    parallel::packParticle(local, i, r);
+    r[packet] = buildX[static_cast<std::size_t>(i)];
+    r[packet + 1] = buildY[static_cast<std::size_t>(i)];
+  }
+  const std::span<const double> all = domain.gather(mine, false);
+  const std::size_t count = all.size() / record;
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return all[x * record + packet - 1] < all[y * record + packet - 1];
+  });
+  P = Particles{};
+  P.reserve(count);
+  bx.resize(count);
+  by.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double* r = all.data() + order[k] * record;
+    parallel::unpackParticle(r, P);
+    bx[k] = r[packet];
+    by[k] = r[packet + 1];
+  }
+}
+
 }  // namespace
 
+// A checkpoint on several ranks holds what one rank's does, gathered: every particle in
+// global-id order with the positions of its last list build; not the solver's kept state (each
+// rank's part of a distributed preconditioner), so a resumed run builds its preconditioner anew
+// and continues within the PPE tolerance, not bit for bit (docs/parallel.md, checkpoints).
+// Collective; rank 0's archive is the one to write.
 void IsphStepper::saveState(StateArchive& a) const {
-  if (domain_) throw StateError("checkpoints of a run on several ranks are not written yet (issue 12)");
-  a.put("stepper.x", std::span<const double>(P_.x));
-  a.put("stepper.y", std::span<const double>(P_.y));
-  a.put("stepper.u", std::span<const double>(P_.u));
-  a.put("stepper.v", std::span<const double>(P_.v));
-  a.put("stepper.p", std::span<const double>(P_.p));
-  a.put("stepper.m", std::span<const double>(P_.m));
-  a.put("stepper.V", std::span<const double>(P_.V));
-  a.put("stepper.rho", std::span<const double>(P_.rho));
-  a.put("stepper.phase", std::span<const std::uint8_t>(P_.phase));
-  a.put("stepper.kind", std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(P_.kind.data()), P_.kind.size()));
-  a.put("stepper.gid", std::span<const std::int64_t>(P_.gid));
+  Particles gathered;
+  std::vector<double> gatheredX, gatheredY;
+  if (domain_)
+    gatherOwned(P_, owned_, search_.buildX(), search_.buildY(), *domain_, gathered, gatheredX, gatheredY);
+  const Particles& P = domain_ ? gathered : P_;
+  a.put("stepper.ranks", static_cast<std::int64_t>(domain_ ? domain_->ranks() : 1));
+  a.put("stepper.x", std::span<const double>(P.x));
+  a.put("stepper.y", std::span<const double>(P.y));
+  a.put("stepper.u", std::span<const double>(P.u));
+  a.put("stepper.v", std::span<const double>(P.v));
+  a.put("stepper.p", std::span<const double>(P.p));
+  a.put("stepper.m", std::span<const double>(P.m));
+  a.put("stepper.V", std::span<const double>(P.V));
+  a.put("stepper.rho", std::span<const double>(P.rho));
+  a.put("stepper.phase", std::span<const std::uint8_t>(P.phase));
+  a.put("stepper.kind", std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(P.kind.data()), P.kind.size()));
+  a.put("stepper.gid", std::span<const std::int64_t>(P.gid));
   a.put("stepper.time", time_);
   a.put("stepper.steps", steps_);
   a.put("stepper.last_dt", lastDt_);
   a.put("stepper.max_pressure_acceleration", maxPressureAcceleration_);
   a.put("stepper.rebuilds_since_reorder", rebuildsSinceReorder_);
-  a.put("stepper.search_x", std::span<const double>(search_.buildX()));
-  a.put("stepper.search_y", std::span<const double>(search_.buildY()));
+  a.put("stepper.search_x", domain_ ? std::span<const double>(gatheredX) : std::span<const double>(search_.buildX()));
+  a.put("stepper.search_y", domain_ ? std::span<const double>(gatheredY) : std::span<const double>(search_.buildY()));
   a.put("stepper.system_layout", static_cast<std::int64_t>(system_.layout));
   a.put("stepper.uniform_response", std::span<const double>(uniformResponse_));
   std::vector<double> stages;
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages.push_back(timer_.seconds(static_cast<Stage>(s)));
+  if (domain_) domain_->max(std::span<double>(stages));  // the slowest rank's, as the run reports
   a.put("stepper.stage_seconds", std::span<const double>(stages));
   model_->saveState(a, "model.");
-  putSolver(a, "solver.", solver_->saveState());
+  if (!domain_) putSolver(a, "solver.", solver_->saveState());
 }
 
+// A checkpoint of one rank restored on one rank continues bit for bit. Any other pairing (one
+// rank's on several, several ranks' on one or on several) continues within the PPE tolerance:
+// several ranks distribute the checkpoint's particles anew and every run builds its list and
+// its preconditioner from the restored state.
 void IsphStepper::restoreState(const StateArchive& a) {
-  if (domain_) throw StateError("a checkpoint cannot be restored on several ranks yet (issue 12)");
-  const std::size_t n = static_cast<std::size_t>(P_.size());
+  const std::int64_t savedRanks = a.has("stepper.ranks") ? a.integer("stepper.ranks") : 1;
+  // several ranks: every rank reads the whole checkpoint, then keeps its share
+  const std::size_t n = static_cast<std::size_t>(domain_ ? domain_->sum(static_cast<std::int64_t>(owned_)) : P_.size());
+  if (domain_) P_.resize(n);
   const auto same = [&](const char* name, std::size_t size) {
     if (size != n)
       throw StateError(fmt::format("checkpoint entry 'stepper.{}' has {} particles, the scene gives {}", name, size, n));
@@ -127,23 +179,38 @@ void IsphStepper::restoreState(const StateArchive& a) {
   a.get("stepper.search_y", by);
   same("search_x", bx.size());
   same("search_y", by.size());
-  P_.x.swap(bx);
-  P_.y.swap(by);
-  search_.rebuild(P_);
-  P_.x.swap(bx);
-  P_.y.swap(by);
+  if (domain_) {
+    // a share of the checkpoint's particles by the kept partition, a new halo, global rows,
+    // and a list built where the particles are (the build positions stay with one rank)
+    owned_ = domain_->distribute(P_, haloMargin_);
+    haloX0_.assign(P_.x.begin(), P_.x.end());
+    haloY0_.assign(P_.y.begin(), P_.y.end());
+    numberRowsGlobally();
+    resizeWork();
+    search_.rebuild(P_);
+  } else {
+    P_.x.swap(bx);
+    P_.y.swap(by);
+    search_.rebuild(P_);
+    P_.x.swap(bx);
+    P_.y.swap(by);
+  }
   system_.layout = static_cast<std::uint64_t>(a.integer("stepper.system_layout"));
-  reordered_ = false;
+  // a new preconditioner unless the solver's kept one comes back with it (one rank from one rank)
+  const bool solverKept = !domain_ && savedRanks == 1;
+  reordered_ = !solverKept;  // (the next system then gets a new layout number)
   a.get("stepper.uniform_response", uniformResponse_);
   std::vector<double> stages;
   a.get("stepper.stage_seconds", stages);
   for (int s = 0; s < static_cast<int>(Stage::Count) && s < static_cast<int>(stages.size()); ++s)
     timer_.set(static_cast<Stage>(s), stages[static_cast<std::size_t>(s)]);
   model_->restoreState(a, "model.");
-  try {
-    solver_->restoreState(getSolver(a, "solver."));
-  } catch (const std::invalid_argument& e) {
-    throw StateError(e.what());
+  if (solverKept) {
+    try {
+      solver_->restoreState(getSolver(a, "solver."));
+    } catch (const std::invalid_argument& e) {
+      throw StateError(e.what());
+    }
   }
   chooseNextDt();
 }

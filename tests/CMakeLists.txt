@@ -65,8 +65,7 @@ add_test(NAME mpi.distributed_stepper_np3
 set_tests_properties(mpi.distributed_stepper_np3 PROPERTIES LABELS validation TIMEOUT 600 RUN_SERIAL TRUE)
 
 # `fipsph run` on several ranks (docs/parallel.md, "output"): the one-rank answer to what the
-# PPE tolerance allows, one run folder with gathered frames, bit-identical when run again,
-# resume refused. The dam break at 2 and 3 ranks (PPE tolerance 1e-10), the two-fluid dam
+# PPE tolerance allows, one run folder with gathered frames, bit-identical when run again. The dam break at 2 and 3 ranks (PPE tolerance 1e-10), the two-fluid dam
 # break with plain multiphase (per-fluid columns, the density mismatch), the tank at rest.
 find_program(FIPSPH_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)  # with python3-numpy
 string(REPLACE ";" " " FIPSPH_MPIEXEC_LINE "${MPIEXEC_EXECUTABLE};${FIPSPH_MPIEXEC_FLAGS}")
@@ -88,3 +87,10 @@ foreach(c ${mpi_run_cases})
                    "${tolerances}" ${parts})
   set_tests_properties(cli.mpi_run_${name} PROPERTIES LABELS validation TIMEOUT 300 RUN_SERIAL TRUE)
 endforeach()
+# Checkpoints on several ranks: resumed on as many ranks, on one, and a one-rank checkpoint on
+# two, each within the PPE tolerance of the run that did not stop (tests/cli/mpi_resume_case.sh).
+add_test(NAME cli.mpi_resume_dam_break_np2
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_resume_case.sh $<TARGET_FILE:fipsph> ${FIPSPH_DEBIAN_PYTHON}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_ranks.py ${CMAKE_CURRENT_BINARY_DIR}/cli/cases/mpi_resume_dam_break
+                 2 "${FIPSPH_MPIEXEC_LINE}" 0.05 0.1 --set solver.tolerance=1e-10)
+set_tests_properties(cli.mpi_resume_dam_break_np2 PROPERTIES LABELS validation TIMEOUT 300 RUN_SERIAL TRUE)

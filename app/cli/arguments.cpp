@@ -60,8 +60,8 @@ checkpoint and the manifest, status interrupted) and when it ends; `fipsph resum
 continues it bit-identically (`fipsph resume --help`).
 
 Several MPI ranks: `mpirun -np N fipsph run ...` decomposes the run over N ranks (the same
-run folder as one rank, the answer to the PPE tolerance; FIP, closed domains and checkpoints
-run on one rank only: docs/parallel.md).
+run folder as one rank, the answer to the PPE tolerance, checkpoints gathered on rank 0; FIP
+and closed domains run on one rank only: docs/parallel.md).
 
 Exit codes: 0 completed, 1 scene or setup error, 2 usage error, 3 the run broke (the
 frames written so far are kept and the reason is printed), 128 + N interrupted by signal N.
@@ -75,6 +75,10 @@ are written anew, and the result is bit-identical to a run that had not stopped 
 diagnostics column but the timings, and every frame). DIR may be a run folder (interrupted,
 stopped at time.max_steps, or completed: then give a later time.end to extend it) or the
 staging folder DIR.partial-PID a killed run (kill -9, power loss) left behind.
+
+Several MPI ranks: `mpirun -np N fipsph resume DIR` continues a checkpoint of any rank count;
+bit-identical only one rank from one rank, otherwise within the PPE tolerance (the checkpoint
+holds every particle, not the distributed preconditioner; docs/parallel.md, section 5).
 
 Refused, with the reason: a folder without a checkpoint, a checkpoint written by another
 build of fipsph (bit-identity holds only in the build that wrote it) or holding another scene

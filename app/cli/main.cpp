@@ -274,18 +274,15 @@ int main(int argc, char** argv) {
       if (!std::filesystem::exists(parsed.scenePath, ec))
         return usageError(fmt::format("scene file '{}' not found", parsed.scenePath), topic);
     }
-    // Started by mpirun with several ranks: `run` and `ablate` decompose the step over them
-    // (docs/parallel.md); the other commands are one-process work.
+    // Started by mpirun with several ranks: `run`, `ablate` and `resume` decompose the step over
+    // them (docs/parallel.md); `validate` and `growth` are one-process work.
     if (const int ranks = DistributedDomain::launchedRanks();
-        ranks > 1 && parsed.command != cli::Command::Run && parsed.command != cli::Command::Ablate &&
-        parsed.command != cli::Command::Help && parsed.command != cli::Command::Version) {
+        ranks > 1 && (parsed.command == cli::Command::Validate || parsed.command == cli::Command::Growth)) {
       if (DistributedDomain::launchedRank() == 0)
         fmt::print(stderr,
-                   "fipsph {}: started on {} MPI ranks: only 'run' and 'ablate' run on several ranks ('{}' "
-                   "{}); run it without mpirun\n",
-                   topic, ranks, topic,
-                   parsed.command == cli::Command::Resume ? "continues a checkpoint, which a run on several ranks does not write yet"
-                                                          : "is one-process work");
+                   "fipsph {}: started on {} MPI ranks: only 'run', 'ablate' and 'resume' run on several ranks "
+                   "('{}' is one-process work); run it without mpirun\n",
+                   topic, ranks, topic);
       return kUsageError;
     }
     switch (parsed.command) {

@@ -105,7 +105,8 @@ class FrameWriter {
   void resumeAt(const std::vector<double>& times) {
     times_ = times;
     frame_ = static_cast<int>(times.size());
-    for (int k = 0; k < frame_; ++k) pvd_->add(times_[static_cast<std::size_t>(k)], file(k), false);
+    if (pvd_)
+      for (int k = 0; k < frame_; ++k) pvd_->add(times_[static_cast<std::size_t>(k)], file(k), false);
   }
 
  private:
@@ -564,10 +565,6 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   (void)io::checkOutputTarget(outDir, options.force);  // refuse a folder before building anything
   // started by mpirun with several ranks: the step is decomposed over them (docs/parallel.md)
   const int ranks = DistributedDomain::launchedRanks();
-  if (ranks > 1 && resume)
-    throw StateError(fmt::format("resume: started on {} MPI ranks; a run decomposed over ranks writes no checkpoint "
-                                 "yet, and a checkpoint is resumed on one rank (run fipsph resume without mpirun)",
-                                 ranks));
   Setup setup = buildSetup(scene, ranks > 1);
   IsphStepper& stepper = *setup.stepper;
   // several ranks: the first writes every file, the others compute with it
@@ -609,7 +606,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
     std::vector<double> times;
     resume->archive.get("run.frame_times", times);
     frames.resumeAt(times);
-    carryOverOutput(*resume, *out, frames, scene.name, resume->archive.integer("run.rows"));
+    if (out) carryOverOutput(*resume, *out, frames, scene.name, resume->archive.integer("run.rows"));
   }
   DiagnosticsTable table(out, scene, *reference, resume != nullptr);
   if (!resume) {
@@ -637,7 +634,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
     a.put("run.checkpoint_next", checkpointNext);
     a.put("run.rows", static_cast<std::int64_t>(table.rows()));
     const CheckpointHeader h{checkpointProgram(), stepper.time(), stepper.steps()};
-    writeCheckpoint(out->path(kCheckpointFile), h, a);
+    if (out) writeCheckpoint(out->path(kCheckpointFile), h, a);  // several ranks: the state gathered on rank 0
     checkpoint = h;
     lastCheckpointWall = Clock::now();
   };
@@ -652,22 +649,17 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   // checkpoints are taken after such steps only (the first state whose successor time.end
   // shortens is the last one, and a completed run's checkpoint).
   bool lastStepShortened = stepper.nextDtShapedByEnd();
-  // Several ranks: no checkpoint yet (the stepper's state lives on every rank; docs/parallel.md)
-  const bool checkpoints = !stepper.distributed();
-  if (!checkpoints && writer && (every > 0.0 || wallEvery > 0.0))
-    std::fprintf(stderr, "%s\n",
-                 fmt::format("fipsph: output.checkpoint_every / checkpoint_wall_seconds: a run on {} MPI ranks writes "
-                             "no checkpoint yet (this run cannot be resumed; run on one rank for that)", ranks)
-                     .c_str());
   const auto checkpointIfDue = [&](bool force) {
-    if (!checkpoints) return;
     if (lastStepShortened || (checkpoint && checkpoint->step == stepper.steps())) return;
     bool due = force;
     if (every > 0.0 && stepper.time() >= checkpointNext * every - schedule.tolerance()) {
       checkpointNext = std::floor((stepper.time() + schedule.tolerance()) / every) + 1.0;
       due = true;
     }
-    due = due || (wallEvery > 0.0 && seconds(lastCheckpointWall, Clock::now()) >= wallEvery);
+    // (wall time is each rank's own: several ranks decide together, the checkpoint is collective)
+    bool wallDue = wallEvery > 0.0 && seconds(lastCheckpointWall, Clock::now()) >= wallEvery;
+    if (stepper.distributed()) wallDue = stepper.domain()->any(wallDue);
+    due = due || wallDue;
     due = due || stepper.nextDtShapedByEnd();  // the last state a later time.end continues from
     if (due) writeCheckpointNow();
   };

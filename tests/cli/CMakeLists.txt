@@ -113,13 +113,13 @@ foreach(sig_rc INT:130 TERM:143 HUP:129)
   set_tests_properties(cli.interrupt_${sig} PROPERTIES LABELS unit TIMEOUT 60)
 endforeach()
 
-# On several MPI ranks only `run` and `ablate` run (decomposed; tests/CMakeLists.txt runs them
+# On several MPI ranks only `run`, `ablate` and `resume` run (decomposed; tests/CMakeLists.txt runs them
 # under mpiexec); the others refuse (each rank would do the whole one-process work); a stop at
 # time.max_steps is recorded as stopped, not completed.
 add_test(NAME cli.mpi_ranks_refused
          COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=2 $<TARGET_FILE:fipsph> validate ${valid})
 set_tests_properties(cli.mpi_ranks_refused PROPERTIES LABELS unit
-                     PASS_REGULAR_EXPRESSION "fipsph validate: started on 2 MPI ranks: only 'run' and 'ablate' run on several ranks")
+                     PASS_REGULAR_EXPRESSION "fipsph validate: started on 2 MPI ranks: only 'run', 'ablate' and 'resume' run on several ranks")
 fipsph_cli_test(max_steps_is_stopped 0 "stopped at time.max_steps: 2 steps"
                 ARGS run ${valid} --set time.end=1 --set time.max_steps=2 --out stopped --quiet)
 

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Does a run on several MPI ranks give the one-rank answer? (docs/parallel.md, "output")
+"""Do two runs of one scene on different MPI rank counts (or one resumed) give the same answer?
+(docs/parallel.md, sections 4 and 5)
 
-  compare_ranks.py ONE_RANK_RUN MANY_RANK_RUN RANKS TOLERANCE PARTICLE_VELOCITY_TOLERANCE [REST]
+  compare_ranks.py RUN_A RANKS_A RUN_B RANKS_B TOLERANCE PARTICLE_VELOCITY_TOLERANCE [REST]
 
 Checks, and prints each measured difference:
-- MANY_RANK_RUN/manifest.yaml says `mpi_ranks: RANKS`, ONE_RANK_RUN's says 1;
+- each run's manifest.yaml says `mpi_ranks:` its RANKS;
 - both took the same number of steps; diagnostics.csv has the same columns;
 - energies, momentum, max speed and the reference's columns agree over every step to
   TOLERANCE, relative to the column's largest magnitude over the run (the PPE tolerance is
@@ -40,9 +41,9 @@ def ranks_of(run):
 
 
 def main():
-    one, many, ranks, tol = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
-    velocity_tol = float(sys.argv[5])
-    rest = float(sys.argv[6]) if len(sys.argv) > 6 else None
+    one, ranks_one, many, ranks = sys.argv[1], int(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+    tol, velocity_tol = float(sys.argv[5]), float(sys.argv[6])
+    rest = float(sys.argv[7]) if len(sys.argv) > 7 else None
     failures = []
 
     def check(ok, what):
@@ -50,7 +51,7 @@ def main():
         if not ok:
             failures.append(what)
 
-    check(ranks_of(one) == 1, f"{one}: mpi_ranks {ranks_of(one)} (1 expected)")
+    check(ranks_of(one) == ranks_one, f"{one}: mpi_ranks {ranks_of(one)} ({ranks_one} expected)")
     check(ranks_of(many) == ranks, f"{many}: mpi_ranks {ranks_of(many)} ({ranks} expected)")
     a, b = read_diagnostics(one), read_diagnostics(many)
     check(list(a) == list(b), "the same diagnostics columns")

@@ -2,7 +2,7 @@
 # `fipsph run` on several MPI ranks (docs/parallel.md, "output"): one run folder with one
 # diagnostics.csv, one .pvd, one gathered .vtu per frame and a manifest with the rank count;
 # the one-rank answer to what the PPE tolerance allows (compare_ranks.py); bit-identical when
-# run again on as many ranks; `resume` and `validate` refused on several ranks.
+# run again on as many ranks (checkpoints and resume: mpi_resume_case.sh).
 #   mpi_run_case.sh FIPSPH PYTHON COMPARE_RANKS_PY SAME_DIAGNOSTICS_PY WORKDIR RANKS "MPIEXEC FLAGS"
 #                   "TOLERANCES" [SCENE] [--set K=V ...]
 # TOLERANCES: compare_ranks.py's, "TOLERANCE PARTICLE_VELOCITY_TOLERANCE [REST]".
@@ -19,10 +19,8 @@ $mpiexec -np "$ranks" "$fipsph" run "$@" --out again --quiet > again.txt 2>&1 ||
 ls -d ./*.partial-* > /dev/null 2>&1 && fail "a staging folder was left behind"
 [ "$(ls one/frames | wc -l)" -eq "$(ls many/frames | wc -l)" ] || fail "not one frame file per output time"
 # shellcheck disable=SC2086
-"$python" "$compare" one many "$ranks" $tolerances > compare.txt 2>&1 || fail "not the one-rank answer"
+"$python" "$compare" one 1 many "$ranks" $tolerances > compare.txt 2>&1 || fail "not the one-rank answer"
 cat compare.txt
 "$python" "$same" same-run many again > same.txt 2>&1 || fail "not bit-identical on $ranks ranks"
 cat same.txt
-$mpiexec -np "$ranks" "$fipsph" resume one > resume.txt 2>&1 && fail "resume on $ranks ranks was not refused"
-grep -q "only 'run' and 'ablate' run on several ranks" resume.txt || fail "resume: no reason given"
 echo "ok: $ranks ranks give the one-rank answer, bit-identical when run again"
