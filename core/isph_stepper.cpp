@@ -513,12 +513,8 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   {
     auto t = timer_.scope(Stage::Assembly);
     model_->assemblePressureSystem(ctx, system_);
-    if (domain_) {
-      keepOwnedRows();
-      rep.gaugeRow = -1;
-    } else {
-      rep.gaugeRow = applyGauge();
-    }
+    if (domain_) keepOwnedRows();
+    rep.gaugeRow = applyGauge();
   }
   solution_.resize(system_.numRows);
   if (scene_.solver.warmStart)
@@ -537,8 +533,8 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
     auto t = timer_.scope(Stage::Exchange);
     completeSolution();
   }
-  if (rep.gaugeRow >= 0 && rep.solve.converged) compatibleSolve(rep);
-  if (rep.gaugeRow >= 0 && rep.solve.converged) shiftToGauge();
+  if (closed_ && rep.solve.converged) compatibleSolve(rep);
+  if (closed_ && rep.solve.converged) shiftToGauge();
 }
 
 // 6. corrector: u = u* - (dt / rho) grad p, x = x* + dt (u - u*)
@@ -622,14 +618,6 @@ void IsphStepper::keepOwnedRows() {
   system_.rowGlobal.resize(static_cast<std::size_t>(r));
   for (std::int32_t k = 0; k < r; ++k) system_.rowGlobal[static_cast<std::size_t>(k)] = rowOffset_ + k;
   system_.haloGlobal.assign(haloRows_.begin(), haloRows_.end());
-  // a closed domain pins one pressure and solves twice (applyGauge): one rank only, yet
-  bool surface = false;
-  for (Index i = 0; i < owned_ && !surface; ++i)
-    surface = P_.kind[i] == Kind::Fluid && (role_[i] == PpeRole::Dirichlet || role_[i] == PpeRole::Surface);
-  if (!domain_->any(surface))
-    throw std::invalid_argument(
-        "several ranks: a closed domain (no free surface) pins its pressure level on one rank "
-        "(gauge) and is not distributed yet (issue 12); run it on one rank");
 }
 
 // Several ranks: the owned pressures to the halo copies, and solution_ extended over the
@@ -690,11 +678,19 @@ StepReport::Mover IsphStepper::describeOwnMover(double displacement, Index i) co
 //   lambda = ((A x1)_pin - b_pin) / ((A x2)_pin - w_pin),
 // which satisfies every original equation up to the uniform lambda. Returns the pinned row,
 // or -1 when the domain has a free surface.
+//
+// Several ranks: closed when no rank has a free-surface particle; the pinned particle is the
+// nearest to the gauge point over all ranks (ties: the lowest global id), and its rank alone
+// changes its row; every rank takes part in the second solve. Returns the local pinned row on
+// the rank that holds it, -1 elsewhere (closed_ says whether the system is closed).
 std::int32_t IsphStepper::applyGauge() {
-  const Index n = P_.size();
-  for (Index i = 0; i < n; ++i)
-    if (P_.kind[i] == Kind::Fluid && (role_[i] == PpeRole::Dirichlet || role_[i] == PpeRole::Surface))
-      return -1;
+  const Index n = ownedCount();  // several ranks: the rows this rank keeps are the owned ones
+  closed_ = false;
+  pinned_ = -1;
+  bool surface = false;
+  for (Index i = 0; i < n && !surface; ++i)
+    surface = P_.kind[i] == Kind::Fluid && (role_[i] == PpeRole::Dirichlet || role_[i] == PpeRole::Surface);
+  if (domain_ ? domain_->any(surface) : surface) return -1;
   // the pinned particle: nearest to the gauge point among interior fluid particles
   Index pin = -1;
   double best = std::numeric_limits<double>::infinity();
@@ -706,23 +702,40 @@ std::int32_t IsphStepper::applyGauge() {
       pin = i;
     }
   }
-  if (pin < 0) return -1;
-  pinned_ = pin;
-  const std::int32_t r = row_[pin];
-  // keep the original row, then replace it by  s p_pin = s p_guess  (s: its diagonal)
-  pinRowCols_.clear();
-  pinRowVals_.clear();
-  double diag = 0.0;
-  for (std::int64_t q = system_.rowPtr[r]; q < system_.rowPtr[r + 1]; ++q) {
-    pinRowCols_.push_back(system_.col[q]);
-    pinRowVals_.push_back(system_.val[q]);
-    if (system_.col[q] == r) diag = system_.val[q];
+  if (domain_) {
+    const double mine[2] = {best, pin >= 0 ? static_cast<double>(P_.gid[pin]) : -1.0};
+    const std::span<const double> all = domain_->allGather(mine);
+    std::size_t chosen = 0;
+    for (std::size_t q = 1; q < all.size() / 2; ++q)
+      if (all[2 * q] < all[2 * chosen] || (all[2 * q] == all[2 * chosen] && all[2 * q + 1] < all[2 * chosen + 1]))
+        chosen = q;
+    if (!(all[2 * chosen + 1] >= 0.0)) return -1;  // no interior fluid particle anywhere
+    closed_ = true;
+    pinRank_ = static_cast<int>(chosen);
+    if (static_cast<int>(chosen) != domain_->rank()) pin = -1;
+  } else {
+    if (pin < 0) return -1;
+    closed_ = true;
   }
-  if (!(diag > 0.0)) diag = 1.0;
-  pinRhs_ = system_.rhs[r];
-  for (std::int64_t q = system_.rowPtr[r]; q < system_.rowPtr[r + 1]; ++q)
-    system_.val[q] = system_.col[q] == r ? diag : 0.0;
-  system_.rhs[r] = diag * system_.guess[r];
+  pinned_ = pin;
+  std::int32_t r = -1;
+  if (pin >= 0) {
+    r = row_[pin];
+    // keep the original row, then replace it by  s p_pin = s p_guess  (s: its diagonal)
+    pinRowCols_.clear();
+    pinRowVals_.clear();
+    double diag = 0.0;
+    for (std::int64_t q = system_.rowPtr[r]; q < system_.rowPtr[r + 1]; ++q) {
+      pinRowCols_.push_back(system_.col[q]);
+      pinRowVals_.push_back(system_.val[q]);
+      if (system_.col[q] == r) diag = system_.val[q];
+    }
+    if (!(diag > 0.0)) diag = 1.0;
+    pinRhs_ = system_.rhs[r];
+    for (std::int64_t q = system_.rowPtr[r]; q < system_.rowPtr[r + 1]; ++q)
+      system_.val[q] = system_.col[q] == r ? diag : 0.0;
+    system_.rhs[r] = diag * system_.guess[r];
+  }
   // the uniform source: 1 on the unknown particle rows (0 on the pinned row, identity rows
   // and extra unknowns)
   uniformSource_.assign(static_cast<std::size_t>(system_.numRows), 0.0);
@@ -752,24 +765,40 @@ void IsphStepper::compatibleSolve(StepReport& rep) {
     return;
   }
   uniformResponse_ = gaugeSolution_;  // warm start of the next step's second solve
-  // the pinned row's original equation: sum_c a_c p_c = b_pin - lambda w_pin, w_pin = 1
-  double ax1 = 0.0, ax2 = 0.0;
-  for (std::size_t q = 0; q < pinRowCols_.size(); ++q) {
-    ax1 += pinRowVals_[q] * solution_[pinRowCols_[q]];
-    ax2 += pinRowVals_[q] * gaugeSolution_[pinRowCols_[q]];
+  if (domain_) {
+    // x2 on the halo copies' rows, as solution_ has them (the pinned row may read them)
+    auto t = timer_.scope(Stage::Exchange);
+    const Index n = P_.size();
+    uniformHalo_.resize(static_cast<std::size_t>(n));
+    for (Index i = 0; i < owned_; ++i)
+      uniformHalo_[i] = row_[i] >= 0 ? gaugeSolution_[static_cast<std::size_t>(row_[i])] : 0.0;
+    domain_->refresh({std::span<double>(uniformHalo_)});
+    gaugeSolution_.resize(solution_.size());
+    for (Index i = owned_; i < n; ++i)
+      if (row_[i] >= 0) gaugeSolution_[static_cast<std::size_t>(row_[i])] = uniformHalo_[i];
   }
-  const double denominator = ax2 - 1.0;
-  const double lambda = denominator != 0.0 ? (ax1 - pinRhs_) / denominator : 0.0;
+  // the pinned row's original equation: sum_c a_c p_c = b_pin - lambda w_pin, w_pin = 1
+  double lambda = 0.0;
+  if (r >= 0) {
+    double ax1 = 0.0, ax2 = 0.0;
+    for (std::size_t q = 0; q < pinRowCols_.size(); ++q) {
+      ax1 += pinRowVals_[q] * solution_[pinRowCols_[q]];
+      ax2 += pinRowVals_[q] * gaugeSolution_[pinRowCols_[q]];
+    }
+    const double denominator = ax2 - 1.0;
+    lambda = denominator != 0.0 ? (ax1 - pinRhs_) / denominator : 0.0;
+  }
+  if (domain_) lambda = domain_->allGather(std::span<const double>(&lambda, 1))[static_cast<std::size_t>(pinRank_)];
   for (std::size_t k = 0; k < solution_.size(); ++k) solution_[k] -= lambda * gaugeSolution_[k];
-  (void)r;
   rep.uniformSource = lambda;
 }
 
 void IsphStepper::shiftToGauge() {
-  const Index n = P_.size();
+  const Index n = ownedCount();
   double shift = 0.0;
   if (scene_.gauge.type == GaugeSpec::Type::Point) {
-    shift = scene_.gauge.pressure - solution_[row_[pinned_]];
+    if (pinned_ >= 0) shift = scene_.gauge.pressure - solution_[row_[pinned_]];
+    if (domain_) shift = domain_->allGather(std::span<const double>(&shift, 1))[static_cast<std::size_t>(pinRank_)];
   } else {
     double vp = 0.0, vs = 0.0;
     for (Index i = 0; i < n; ++i)
@@ -777,6 +806,10 @@ void IsphStepper::shiftToGauge() {
         vp += P_.V[i] * solution_[row_[i]];
         vs += P_.V[i];
       }
+    if (domain_) {
+      vp = domain_->sum(vp);
+      vs = domain_->sum(vs);
+    }
     shift = scene_.gauge.pressure - vp / vs;
   }
   // constants are in the null space of every row of a closed system (particle and extra rows)

@@ -216,7 +216,10 @@ class IsphStepper {
   double maxPressureAcceleration_ = 0.0;
   double lastDt_ = 0.0;  // of the last step [m/s^2]
   Point gaugePoint_;  // closed domains [m]
-  Index pinned_ = -1;
+  Index pinned_ = -1;  // several ranks: -1 on the ranks that do not hold it
+  int pinRank_ = 0;    // several ranks: the rank that holds the pinned particle
+  bool closed_ = false;  // the last system had no free surface (every rank knows)
+  std::vector<double> uniformHalo_;  // several ranks: x2 by particle, for its halo copies
   std::vector<std::int32_t> pinRowCols_;
   std::vector<double> pinRowVals_, uniformSource_, uniformResponse_, gaugeSolution_;
   double pinRhs_ = 0.0;

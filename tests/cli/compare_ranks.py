@@ -2,7 +2,7 @@
 """Do two runs of one scene on different MPI rank counts (or one resumed) give the same answer?
 (docs/parallel.md, sections 4 and 5)
 
-  compare_ranks.py RUN_A RANKS_A RUN_B RANKS_B TOLERANCE PARTICLE_VELOCITY_TOLERANCE [REST]
+  compare_ranks.py RUN_A RANKS_A RUN_B RANKS_B TOLERANCE PARTICLE_TOLERANCE [REST]
 
 Checks, and prints each measured difference:
 - each run's manifest.yaml says `mpi_ranks:` its RANKS;
@@ -13,12 +13,14 @@ Checks, and prints each measured difference:
 - the same frames at times that agree to TOLERANCE of the last (the time step follows the
   speed); the last frame holds every particle once (the same global ids), with the same kinds
   and phases, at the same positions to TOLERANCE of the largest coordinate, and the same
-  velocities to PARTICLE_VELOCITY_TOLERANCE of the largest velocity component: one particle's
-  velocity is more sensitive than the integrals (dam break, 0.1 s: one rank at PPE tolerance
-  1e-10 against one rank at 1e-12 differs by 2.1e-5 there, two ranks against one by 2.0e-5).
+  velocities and pressures to PARTICLE_TOLERANCE of the largest velocity component / pressure:
+  one particle's velocity or pressure is more sensitive than the integrals (dam break, 0.1 s:
+  one rank at PPE tolerance 1e-10 against one rank at 1e-12 differs by 2.1e-5 / 1.9e-5 there,
+  two ranks against one by 2.0e-5 / 1.8e-5).
 With REST (a scene at rest, the hydrostatic tank): the velocities are round-off, so instead of
-being compared with each other, both runs' hydrostatic columns (pressure_l2_error,
-speed_ratio, max_displacement_over_d) must stay below REST at every step.
+being compared with each other (the pressures still are), both runs' hydrostatic columns (pressure_l2_error,
+speed_ratio, max_displacement_over_d) must stay below REST at every step, and a column whose
+two runs differ by less than REST agrees (round-off columns, as a closed tank's volume error).
 Exit 0 when all hold, 1 otherwise. numpy (python3-numpy) and the repo's own readers.
 """
 import os
@@ -74,7 +76,13 @@ def main():
         finite = np.isfinite(x) & np.isfinite(y)
         check(np.array_equal(np.isfinite(x), np.isfinite(y)), f"{c}: finite at the same steps")
         scale = np.max(np.abs(x[finite])) if finite.any() else 0.0
-        diff = np.max(np.abs(x[finite] - y[finite])) / scale if scale > 0 else 0.0
+        absolute = np.max(np.abs(x[finite] - y[finite])) if finite.any() else 0.0
+        diff = absolute / scale if scale > 0 else 0.0
+        if rest is not None and absolute <= rest:
+            # at rest a column may be round-off (a closed tank's volume error, 1e-12): it agrees
+            # when both are below REST, whatever their ratio
+            check(True, f"{c}: largest difference {absolute:.2e} (at rest: below {rest:g})")
+            continue
         check(diff <= tol, f"{c}: largest difference {diff:.2e} of its largest magnitude (tolerance {tol:g})")
     sa, sb = read_series(one), read_series(many)
     end = max(abs(sa[-1][0]), 1e-300) if sa else 1.0
@@ -97,6 +105,9 @@ def main():
     if rest is None:
         check(vel <= velocity_tol,
               f"last frame: velocities differ by {vel:.2e} of the largest component (tolerance {velocity_tol:g})")
+    pressure = np.max(np.abs(fa["pressure"][ia] - fb["pressure"][ib])) / max(np.max(np.abs(fa["pressure"])), 1e-300)
+    check(pressure <= velocity_tol,
+          f"last frame: pressures differ by {pressure:.2e} of the largest pressure (tolerance {velocity_tol:g})")
     print("the same answer" if not failures else f"{len(failures)} check(s) failed")
     return 0 if not failures else 1
 

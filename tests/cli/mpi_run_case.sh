@@ -5,7 +5,7 @@
 # run again on as many ranks (checkpoints and resume: mpi_resume_case.sh).
 #   mpi_run_case.sh FIPSPH PYTHON COMPARE_RANKS_PY SAME_DIAGNOSTICS_PY WORKDIR RANKS "MPIEXEC FLAGS"
 #                   "TOLERANCES" [SCENE] [--set K=V ...]
-# TOLERANCES: compare_ranks.py's, "TOLERANCE PARTICLE_VELOCITY_TOLERANCE [REST]".
+# TOLERANCES: compare_ranks.py's, "TOLERANCE PARTICLE_TOLERANCE [REST]".
 set -u
 fipsph=$1 python=$2 compare=$3 same=$4 work=$5 ranks=$6 mpiexec=$7 tolerances=$8
 shift 8
