@@ -67,7 +67,9 @@ set_tests_properties(mpi.distributed_stepper_np3 PROPERTIES LABELS validation TI
 # `fipsph run` on several ranks (docs/parallel.md, "output"): the one-rank answer to what the
 # PPE tolerance allows, one run folder with gathered frames, bit-identical when run again. The dam break at 2 and 3 ranks (PPE tolerance 1e-10), the two-fluid dam
 # break with plain multiphase (per-fluid columns, the density mismatch), the tank at rest, the
-# closed Rayleigh-Taylor box (the gauge's pinned row on one rank, the second solve on all).
+# closed Rayleigh-Taylor box (the gauge's pinned row on one rank, the second solve on all), the
+# two rising bubbles with plain multiphase (the bubbles reference's groups over ranks; to 0.1 s:
+# later the flow itself amplifies the PPE tolerance, docs/parallel.md section 4).
 find_program(FIPSPH_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)  # with python3-numpy
 string(REPLACE ";" " " FIPSPH_MPIEXEC_LINE "${MPIEXEC_EXECUTABLE};${FIPSPH_MPIEXEC_FLAGS}")
 set(mpi_run_cases
@@ -76,6 +78,7 @@ set(mpi_run_cases
     "gas_liquid_plain_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/gas_liquid_dam_break/ci.yaml@--set@interface.model=plain_multiphase@--set@time.end=0.5@--set@solver.tolerance=1e-10"
     "tank_at_rest_np2@2@1e-6 1e-4 1e-9@${CMAKE_SOURCE_DIR}/experiments/hydrostatic_tank/scene.yaml@--set@time.end=0.2"
     "tank_closed_at_rest_np2@2@1e-6 1e-4 1e-9@${CMAKE_SOURCE_DIR}/experiments/hydrostatic_tank/scene.yaml@--set@walls.0.sides=[left, right, bottom, top]@--set@walls.0.box.max=[0.5, 0.5]@--set@time.end=0.2"
+    "rising_bubbles_plain_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/rising_bubbles/ci.yaml@--set@interface.model=plain_multiphase@--set@time.end=0.1@--set@solver.tolerance=1e-10"
     "rayleigh_taylor_closed_plain_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/rayleigh_taylor/closed.yaml@--set@resolution=0.04@--set@interface.model=plain_multiphase@--set@time.end=1.0@--set@solver.tolerance=1e-10")
 foreach(c ${mpi_run_cases})
   string(REPLACE "@" ";" parts "${c}")

@@ -13,13 +13,13 @@ namespace fipsph {
 BubbleTracker::BubbleTracker(const Scene& scene, const StateView& state) {
   if (scene.fluids.size() < 2)
     throw std::invalid_argument("reference.type = bubbles: needs a scene with two or more fluids");
-  if (state.distributed())
-    throw std::invalid_argument(
-        "reference.type = bubbles: runs on one MPI rank only (a bubble's particles are grouped by "
-        "connected neighbours, and a bubble may span ranks; docs/parallel.md): run it without mpirun");
   const Particles& P = state.particles;
   heavy_ = densestPhase(state);
   link2_ = 1.5 * scene.d * 1.5 * scene.d;
+  if (state.distributed()) {
+    initialGroupsOverRanks(state);
+    return;
+  }
   (void)clusters(state);
   // the initial groups, ordered by the height of their centroid (bubble 1 is the lowest)
   std::vector<double> cy(static_cast<std::size_t>(P.size()), 0.0);
@@ -78,6 +78,84 @@ int BubbleTracker::clusters(const StateView& state) {
   return big;
 }
 
+// Several ranks: the light particles (global id, y) and their links (pairs of global ids closer
+// than the link length, as each rank's support pairs have them) of every rank, on every rank;
+// then the groups as on one rank, by global id. One gather of the light phase per step: cheap
+// for bubbles (a few per cent of the particles), not for a large light phase.
+int BubbleTracker::clustersOverRanks(const StateView& state) {
+  const Particles& P = state.particles;
+  const SupportList& pairs = state.pairs;
+  const auto light = [&](Index i) { return P.kind[i] == Kind::Fluid && P.phase[i] != heavy_; };
+  mine_.clear();
+  links_.clear();
+  const bool havePairs = pairs.offsets.size() == static_cast<std::size_t>(P.size()) + 1;
+  for (Index i = 0; i < state.owned; ++i) {
+    if (!light(i)) continue;
+    mine_.push_back(static_cast<double>(P.gid[i]));
+    mine_.push_back(P.y[i]);
+    if (!havePairs) continue;
+    for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+      const Index j = pairs.j[k];
+      if (!light(j) || pairs.dx[k] * pairs.dx[k] + pairs.dy[k] * pairs.dy[k] > link2_) continue;
+      links_.push_back(static_cast<double>(P.gid[i]));
+      links_.push_back(static_cast<double>(P.gid[j]));
+    }
+  }
+  const std::span<const double> nodes = state.domain->gather(mine_, true);
+  nodes_.assign(nodes.begin(), nodes.end());  // (the next gather reuses the buffer)
+  const std::span<const double> links = state.domain->gather(links_, true);
+  // dense numbers by global id
+  const std::size_t count = nodes_.size() / 2;
+  order_.resize(count);
+  std::iota(order_.begin(), order_.end(), std::size_t{0});
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return nodes_[2 * a] < nodes_[2 * b]; });
+  GlobalId maxGid = 0;
+  for (std::size_t k = 0; k < count; ++k) maxGid = std::max(maxGid, static_cast<GlobalId>(nodes_[2 * k]));
+  denseOfGid_.assign(static_cast<std::size_t>(maxGid) + 1, -1);
+  for (std::size_t k = 0; k < count; ++k) denseOfGid_[static_cast<std::size_t>(nodes_[2 * order_[k]])] = static_cast<Index>(k);
+  parent_.resize(count);
+  std::iota(parent_.begin(), parent_.end(), Index{0});
+  for (std::size_t q = 0; q + 1 < links.size(); q += 2) {
+    const auto ga = static_cast<std::size_t>(links[q]), gb = static_cast<std::size_t>(links[q + 1]);
+    if (ga >= denseOfGid_.size() || gb >= denseOfGid_.size() || denseOfGid_[ga] < 0 || denseOfGid_[gb] < 0) continue;
+    const Index a = find(denseOfGid_[ga]), b = find(denseOfGid_[gb]);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+  sizes_.assign(count, 0);
+  for (std::size_t k = 0; k < count; ++k) ++sizes_[static_cast<std::size_t>(find(static_cast<Index>(k)))];
+  int big = 0;
+  for (std::size_t k = 0; k < count; ++k)
+    big += find(static_cast<Index>(k)) == static_cast<Index>(k) && sizes_[k] >= kMinClusterParticles;
+  return big;
+}
+
+// Several ranks: the initial groups from clustersOverRanks, ordered by the height of their
+// centroid as on one rank.
+void BubbleTracker::initialGroupsOverRanks(const StateView& state) {
+  (void)clustersOverRanks(state);
+  const std::size_t count = nodes_.size() / 2;
+  std::vector<double> cy(count, 0.0);
+  for (std::size_t k = 0; k < count; ++k) cy[static_cast<std::size_t>(find(static_cast<Index>(k)))] += nodes_[2 * order_[k] + 1];
+  std::vector<Index> roots;
+  for (std::size_t k = 0; k < count; ++k)
+    if (find(static_cast<Index>(k)) == static_cast<Index>(k)) roots.push_back(static_cast<Index>(k));
+  std::sort(roots.begin(), roots.end(), [&](Index a, Index b) { return cy[a] / sizes_[a] < cy[b] / sizes_[b]; });
+  if (roots.size() > kMaxBubbles)
+    throw std::invalid_argument(fmt::format(
+        "reference.type = bubbles: the light fluid forms {} separate groups at t = 0; at most {} "
+        "bubbles are tracked", roots.size(), kMaxBubbles));
+  bubbles_ = static_cast<int>(roots.size());
+  double maxGid = 0.0;
+  for (Index i = 0; i < state.owned; ++i) maxGid = std::max(maxGid, static_cast<double>(state.particles.gid[i]));
+  groupOfGid_.assign(static_cast<std::size_t>(state.max(maxGid)) + 1, -1);
+  for (std::size_t k = 0; k < count; ++k) {
+    const Index r = find(static_cast<Index>(k));
+    const auto it = std::find(roots.begin(), roots.end(), r);
+    groupOfGid_[static_cast<std::size_t>(nodes_[2 * order_[k]])] = static_cast<std::int8_t>(it - roots.begin());
+  }
+  for (int b = 0; b < bubbles_; ++b) y0_[b] = cy[roots[b]] / sizes_[roots[b]];
+}
+
 std::vector<std::string> BubbleTracker::columns() const {
   std::vector<std::string> c;
   for (int b = 1; b <= bubbles_; ++b) {
@@ -92,7 +170,7 @@ std::vector<std::string> BubbleTracker::columns() const {
 void BubbleTracker::sample(const StateView& state, std::vector<double>& values) {
   const Particles& P = state.particles;
   double sx[kMaxBubbles] = {}, sy[kMaxBubbles] = {}, sv[kMaxBubbles] = {}, sm[kMaxBubbles] = {};
-  for (Index i = 0; i < P.size(); ++i) {
+  for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid || static_cast<std::size_t>(P.gid[i]) >= groupOfGid_.size()) continue;
     const int b = groupOfGid_[P.gid[i]];
     if (b < 0) continue;
@@ -100,6 +178,22 @@ void BubbleTracker::sample(const StateView& state, std::vector<double>& values) 
     sy[b] += P.V[i] * P.y[i];
     sv[b] += P.V[i] * P.v[i];
     sm[b] += P.V[i];
+  }
+  if (state.distributed()) {
+    double sums[4 * kMaxBubbles];
+    for (int b = 0; b < kMaxBubbles; ++b) {
+      sums[4 * b] = sx[b];
+      sums[4 * b + 1] = sy[b];
+      sums[4 * b + 2] = sv[b];
+      sums[4 * b + 3] = sm[b];
+    }
+    state.sum(sums);
+    for (int b = 0; b < kMaxBubbles; ++b) {
+      sx[b] = sums[4 * b];
+      sy[b] = sums[4 * b + 1];
+      sv[b] = sums[4 * b + 2];
+      sm[b] = sums[4 * b + 3];
+    }
   }
   for (int b = 0; b < bubbles_; ++b) {
     const double m = sm[b] > 0.0 ? sm[b] : 1.0;
@@ -109,7 +203,7 @@ void BubbleTracker::sample(const StateView& state, std::vector<double>& values) 
     lastY_[b] = sy[b] / m;
     lastV_[b] = sv[b] / m;
   }
-  const int n = clusters(state);
+  const int n = state.distributed() ? clustersOverRanks(state) : clusters(state);
   values.push_back(n);
   if (mergeTime_ < 0.0 && bubbles_ > 1 && n < bubbles_) mergeTime_ = state.time;
   lastTime_ = state.time;

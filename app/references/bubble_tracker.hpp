@@ -32,6 +32,9 @@ class BubbleTracker final : public Reference {
   // connected groups of light particles (pairs closer than the link length) with at least
   // kMinClusterParticles members; parent_ and sizes_ hold the groups
   int clusters(const StateView& state);
+  // several ranks: the same groups by global id, from every rank's light particles and links
+  int clustersOverRanks(const StateView& state);
+  void initialGroupsOverRanks(const StateView& state);
   Index find(Index a);
 
   std::uint8_t heavy_ = 0;
@@ -40,6 +43,9 @@ class BubbleTracker final : public Reference {
   std::vector<std::int8_t> groupOfGid_;  // initial bubble of each global id, -1: not light
   std::vector<Index> parent_;
   std::vector<int> sizes_;
+  std::vector<double> mine_, links_, nodes_;  // several ranks: scratch of clustersOverRanks
+  std::vector<std::size_t> order_;            // gathered light particles by global id
+  std::vector<Index> denseOfGid_;             // global id -> its number among them (-1: none)
   double mergeTime_ = -1.0;
   double lastY_[kMaxBubbles] = {}, lastV_[kMaxBubbles] = {}, y0_[kMaxBubbles] = {};
   double lastTime_ = 0.0;

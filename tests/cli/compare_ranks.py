@@ -8,7 +8,8 @@ Checks, and prints each measured difference:
 - each run's manifest.yaml says `mpi_ranks:` its RANKS;
 - both took the same number of steps; diagnostics.csv has the same columns;
 - energies, momentum, max speed and the reference's columns agree over every step to
-  TOLERANCE, relative to the column's largest magnitude over the run (the PPE tolerance is
+  TOLERANCE, relative to the column's largest magnitude over the run (a momentum component:
+  to the larger component's, as one may vanish by symmetry) (the PPE tolerance is
   what the runs may differ by: docs/parallel.md, section 3);
 - the same frames at times that agree to TOLERANCE of the last (the time step follows the
   speed); the last frame holds every particle once (the same global ids), with the same kinds
@@ -63,7 +64,8 @@ def main():
         return 1
     # the reference's columns and the per-fluid ones
     reference = [c for c in a if c.startswith(("front_", "pressure_l2", "speed_ratio", "max_displacement", "drop_",
-                                               "interface_spread", "kinetic_energy_", "density_mismatch"))]
+                                               "interface_spread", "kinetic_energy_", "density_mismatch", "bubble",
+                                               "light_clusters"))]
     compared = COLUMNS + reference
     if rest is not None:
         moving = ("kinetic_energy", "momentum_", "max_speed", "speed_ratio", "max_displacement", "pressure_l2")
@@ -76,6 +78,9 @@ def main():
         finite = np.isfinite(x) & np.isfinite(y)
         check(np.array_equal(np.isfinite(x), np.isfinite(y)), f"{c}: finite at the same steps")
         scale = np.max(np.abs(x[finite])) if finite.any() else 0.0
+        if c.startswith("momentum_"):
+            # a component may be zero by symmetry (round-off): relative to the momentum's size
+            scale = max(np.max(np.abs(a["momentum_x"])), np.max(np.abs(a["momentum_y"])))
         absolute = np.max(np.abs(x[finite] - y[finite])) if finite.any() else 0.0
         diff = absolute / scale if scale > 0 else 0.0
         if rest is not None and absolute <= rest:

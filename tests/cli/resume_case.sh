@@ -4,7 +4,7 @@
 # .pvd as the run that did not stop (docs/output.md, "checkpoints and resume").
 #   resume_case.sh FIPSPH SAME_RUN_PY WORKDIR MODE SCENE T1 T2 [--set K=V ...]
 # MODE extend:    run to time.end = T1, then `resume --set time.end=T2`
-#      interrupt: run to T2, SIGINT once it is stepping past T1 / 4, then `resume`
+#      interrupt: run to T2, SIGINT once it has written its second frame, then `resume`
 #      kill:      run to T2 with a checkpoint every T1 / 2 of simulated time, kill -9 once the
 #                 staging folder has a checkpoint, then `resume` the staging folder
 # and compare with one run to T2.
@@ -25,7 +25,10 @@ case $mode in
       > part.txt 2>&1 &
     pid=$!
     i=0
-    until [ "$(cat part.partial-*/diagnostics.csv 2>/dev/null | wc -l)" -ge 3 ]; do
+    # stepping: its second frame is on disk (frames are written as they come; diagnostics.csv
+    # only every 100 rows or 5 s, which a short run on a fast machine never reaches)
+    until ls part.partial-*/frames/*_000001.vtu > /dev/null 2>&1 ||
+          [ "$(cat part.partial-*/diagnostics.csv 2>/dev/null | wc -l)" -ge 3 ]; do
       i=$((i + 1))
       [ $i -le 900 ] || { kill -9 $pid; fail "the run did not start stepping within 90 s"; }
       sleep 0.1
