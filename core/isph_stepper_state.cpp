@@ -2,11 +2,8 @@
 // the stepper is rebuilt from the scene, exactly as at the start of the run).
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <numeric>
-
 #include "core/isph_stepper.hpp"
-#include "core/parallel/particle_packet.hpp"
+#include "core/particle_gather.hpp"
 
 namespace fipsph {
 
@@ -65,37 +62,6 @@ SolverState getSolver(const StateArchive& a, const std::string& p) {
   return s;
 }
 
-// Several ranks: every rank's owned particles and the positions of their last list build,
-// gathered on rank 0 in global-id order (`P`, `bx`, `by`; empty on the other ranks).
-void gatherOwned(const Particles& local, Index owned, std::span<const double> buildX, std::span<const double> buildY,
-                 const ParticleDomain& domain, Particles& P, std::vector<double>& bx, std::vector<double>& by) {
-  constexpr std::size_t packet = parallel::kParticlePacket, record = packet + 2;
-  std::vector<double> mine(static_cast<std::size_t>(owned) * record);
-  for (Index i = 0; i < owned; ++i) {
-    double* r = mine.data() + static_cast<std::size_t>(i) * record;
-    parallel::packParticle(local, i, r);
-    r[packet] = buildX[static_cast<std::size_t>(i)];
-    r[packet + 1] = buildY[static_cast<std::size_t>(i)];
-  }
-  const std::span<const double> all = domain.gather(mine, false);
-  const std::size_t count = all.size() / record;
-  std::vector<std::size_t> order(count);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return all[x * record + packet - 1] < all[y * record + packet - 1];
-  });
-  P = Particles{};
-  P.reserve(count);
-  bx.resize(count);
-  by.resize(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    const double* r = all.data() + order[k] * record;
-    parallel::unpackParticle(r, P);
-    bx[k] = r[packet];
-    by[k] = r[packet + 1];
-  }
-}
-
 }  // namespace
 
 // A checkpoint on several ranks holds what one rank's does, gathered: every particle in
@@ -104,11 +70,11 @@ void gatherOwned(const Particles& local, Index owned, std::span<const double> bu
 // and continues within the PPE tolerance, not bit for bit (docs/parallel.md, checkpoints).
 // Collective; rank 0's archive is the one to write.
 void IsphStepper::saveState(StateArchive& a) const {
-  Particles gathered;
-  std::vector<double> gatheredX, gatheredY;
-  if (domain_)
-    gatherOwned(P_, owned_, search_.buildX(), search_.buildY(), *domain_, gathered, gatheredX, gatheredY);
-  const Particles& P = domain_ ? gathered : P_;
+  // several ranks: every rank's owned particles and the positions of their last list build,
+  // on rank 0 in global-id order (empty on the other ranks, whose archive is not written)
+  GatheredParticles gathered;
+  if (domain_) gatherOwnedByGid(*domain_, P_, owned_, {search_.buildX(), search_.buildY()}, gathered);
+  const Particles& P = domain_ ? gathered.particles : P_;
   a.put("stepper.ranks", static_cast<std::int64_t>(domain_ ? domain_->ranks() : 1));
   a.put("stepper.x", std::span<const double>(P.x));
   a.put("stepper.y", std::span<const double>(P.y));
@@ -126,8 +92,8 @@ void IsphStepper::saveState(StateArchive& a) const {
   a.put("stepper.last_dt", lastDt_);
   a.put("stepper.max_pressure_acceleration", maxPressureAcceleration_);
   a.put("stepper.rebuilds_since_reorder", rebuildsSinceReorder_);
-  a.put("stepper.search_x", domain_ ? std::span<const double>(gatheredX) : std::span<const double>(search_.buildX()));
-  a.put("stepper.search_y", domain_ ? std::span<const double>(gatheredY) : std::span<const double>(search_.buildY()));
+  a.put("stepper.search_x", domain_ ? std::span<const double>(gathered.fields[0]) : std::span<const double>(search_.buildX()));
+  a.put("stepper.search_y", domain_ ? std::span<const double>(gathered.fields[1]) : std::span<const double>(search_.buildY()));
   a.put("stepper.system_layout", static_cast<std::int64_t>(system_.layout));
   a.put("stepper.uniform_response", std::span<const double>(uniformResponse_));
   std::vector<double> stages;

@@ -6,17 +6,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/particle_gather.hpp"
 #include "core/particles.hpp"
 #include "core/step_context.hpp"
 
 namespace fipsph {
 
 class IsphStepper;
-class ParticleDomain;
 
 struct GatheredState {
-  Particles particles;                   // every rank's owned particles, sorted by global id
-  std::vector<double> nOverN0;           // n_i / n0 (0 before the first step)
+  Particles particles;                    // every rank's owned particles, sorted by global id
+  std::vector<double> nOverN0;            // n_i / n0 (0 before the first step)
   std::vector<std::uint8_t> freeSurface;  // free-surface flag of the last step
   std::vector<PpeRole> roles;             // PPE role of the last step
 
@@ -27,8 +27,8 @@ struct GatheredState {
   void gather(const Particles& P, Index owned, const ParticleDomain& domain);
 
  private:
-  std::vector<double> mine_;                 // this rank's records
-  std::vector<std::size_t> order_;           // records by global id
+  std::vector<double> nOverN0Local_, surfaceLocal_, roleLocal_;  // this rank's, as doubles
+  GatheredParticles gathered_;
 };
 
 }  // namespace fipsph

@@ -35,6 +35,7 @@
 #include <fmt/format.h>
 
 #include "app/io/vtu_writer.hpp"
+#include "app/run/gathered_state.hpp"
 #include "core/isph_stepper.hpp"
 #include "core/parallel/distributed_domain.hpp"
 #include "core/particle_generation.hpp"
@@ -220,13 +221,19 @@ StageRow measureStages(const Options& o, long n) {
   const std::string frame = (std::filesystem::temp_directory_path() / fmt::format("fipsph_bench_{}.vtu", n)).string();
   double iterations = 0.0;
   const DomainTraffic trafficBefore = stepper->domain() ? stepper->domain()->traffic() : DomainTraffic{};
+  GatheredState gathered;  // several ranks: the frame's particles on rank 0
   for (int k = 0; k < steps; ++k) {
     const StepReport r = stepper->step();
     if (!r.finite || !r.solve.converged) throw std::runtime_error(fmt::format("step {} failed", r.step));
     iterations += r.solve.iterations;
-    if (stepper->domain()) continue;  // (no frames on several ranks yet: the output row is 0)
     auto t = stepper->timer().scope(Stage::Output);  // one frame per step: the output row
-    const Particles& P = stepper->particles();
+    const Particles* written = &stepper->particles();
+    if (stepper->domain()) {  // several ranks: gathered on rank 0, which writes (as fipsph run)
+      gathered.gather(*stepper);
+      if (stepper->domain()->rank() != 0) continue;
+      written = &gathered.particles;
+    }
+    const Particles& P = *written;
     io::VtuWriter vtu;
     vtu.setPoints(P.x, P.y);
     vtu.addVector("velocity", P.u, P.v);
@@ -234,7 +241,7 @@ StageRow measureStages(const Options& o, long n) {
     vtu.addScalar("phase", std::span<const std::uint8_t>(P.phase));
     vtu.write(frame);
   }
-  std::filesystem::remove(frame);
+  if (!stepper->domain() || stepper->domain()->rank() == 0) std::filesystem::remove(frame);
   StageRow row;
   row.fluid = fluidCount(*stepper);
   row.total = stepper->particles().size();
