@@ -69,11 +69,10 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
     // less than a skin and a spacing).
     haloMargin_ = 2.0 * search_.listRadius() + scene.d;
     owned_ = domain_->distribute(P_, haloMargin_);
-    haloX0_.assign(P_.x.begin(), P_.x.end());
-    haloY0_.assign(P_.y.begin(), P_.y.end());
-    numberRowsGlobally();
+    shareChanged();
+  } else {
+    resizeWork();
   }
-  resizeWork();
   search_.rebuild(P_);
   chooseNextDt();
 }
@@ -115,12 +114,18 @@ void IsphStepper::numberRowsGlobally() {
     }
 }
 
-void IsphStepper::redistribute() {
-  owned_ = domain_->redistribute(P_, owned_, haloMargin_);
+// Several ranks, after this rank's share changed (distribute, redistribute): where the halo's
+// growth is measured from, the global row numbers, the work arrays at the new size.
+void IsphStepper::shareChanged() {
   haloX0_.assign(P_.x.begin(), P_.x.end());
   haloY0_.assign(P_.y.begin(), P_.y.end());
   numberRowsGlobally();
   resizeWork();
+}
+
+void IsphStepper::redistribute() {
+  owned_ = domain_->redistribute(P_, owned_, haloMargin_);
+  shareChanged();
   // the rows stand for other particles: a kept preconditioner no longer fits (the halo
   // alone changes only the column map, not the rows a preconditioner works on)
   if (domain_->ownersChanged()) reordered_ = true;

@@ -161,6 +161,7 @@ class IsphStepper {
   [[nodiscard]] double largestDisplacement() const;
   // several ranks (domain_): the particles' share, the halo and the PPE's global numbering
   void redistribute();
+  void shareChanged();
   void resizeWork();
   void numberRowsGlobally();
   bool updateNeighbours();  // the Verlet list, decided together on several ranks

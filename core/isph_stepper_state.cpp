@@ -149,10 +149,7 @@ void IsphStepper::restoreState(const StateArchive& a) {
     // a share of the checkpoint's particles by the kept partition, a new halo, global rows,
     // and a list built where the particles are (the build positions stay with one rank)
     owned_ = domain_->distribute(P_, haloMargin_);
-    haloX0_.assign(P_.x.begin(), P_.x.end());
-    haloY0_.assign(P_.y.begin(), P_.y.end());
-    numberRowsGlobally();
-    resizeWork();
+    shareChanged();
     search_.rebuild(P_);
   } else {
     P_.x.swap(bx);
