@@ -85,10 +85,19 @@ class InterfaceModel {
 
   [[nodiscard]] virtual ModelReport report() const = 0;
 
-  // Why the treatment cannot run on several MPI ranks yet (empty: it can). It then gets
+  // Why the treatment cannot run on several MPI ranks (empty: it can). It then gets
   // particles [0, ctx.owned) of its own and halo copies after them, writes rows for every
   // particle with a row (the stepper keeps the owned ones) and counts the owned ones only.
   [[nodiscard]] virtual std::string distributedLimitation() const { return {}; }
+
+  // Extra unknowns that belong to particles (FIP: a particle's interface pressure), for the
+  // stepper to number them across MPI ranks: the column of each particle's unknown in the
+  // last assembled system (-1: none), or nullptr when the treatment adds none. On several
+  // ranks the treatment writes rows for the unknowns of its owned particles only, as its extra
+  // rows; an unknown of a halo copy gets a column after them (ctx.particleRows + extra rows,
+  // +1, ... in particle order): the stepper asks its owner for its global number
+  // (docs/parallel.md section 7).
+  [[nodiscard]] virtual const std::vector<std::int32_t>* particleUnknowns() const { return nullptr; }
 
   // Checkpoints: what the treatment carries from one step to the next (FIP: its stable
   // rows and their last pressures), under names beginning with `prefix`. A treatment that

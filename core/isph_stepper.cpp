@@ -95,52 +95,6 @@ void IsphStepper::resizeWork() {
   }
 }
 
-// Several ranks: each owned particle row gets its global number (the rows of the ranks
-// before, then this rank's in particle order), and the halo copies learn their owners'.
-void IsphStepper::numberRowsGlobally() {
-  const Index n = P_.size();
-  globalRow_.assign(n, -1.0);
-  ownedRows_ = 0;
-  for (Index i = 0; i < owned_; ++i)
-    if (P_.kind[i] != Kind::Dummy) globalRow_[i] = ownedRows_++;  // the order updateGeometry numbers rows in
-  rowOffset_ = domain_->exclusiveSum(ownedRows_);
-  for (Index i = 0; i < owned_; ++i)
-    if (globalRow_[i] >= 0.0) globalRow_[i] += static_cast<double>(rowOffset_);
-  domain_->refresh({globalRow_});
-  haloRows_.clear();
-  for (Index i = owned_; i < n; ++i)
-    if (P_.kind[i] != Kind::Dummy) {
-      haloRows_.push_back(static_cast<std::int64_t>(globalRow_[i]));
-    }
-}
-
-// Several ranks, after this rank's share changed (distribute, redistribute): where the halo's
-// growth is measured from, the global row numbers, the work arrays at the new size.
-void IsphStepper::shareChanged() {
-  haloX0_.assign(P_.x.begin(), P_.x.end());
-  haloY0_.assign(P_.y.begin(), P_.y.end());
-  numberRowsGlobally();
-  resizeWork();
-}
-
-void IsphStepper::redistribute() {
-  owned_ = domain_->redistribute(P_, owned_, haloMargin_);
-  shareChanged();
-  // the rows stand for other particles: a kept preconditioner no longer fits (the halo
-  // alone changes only the column map, not the rows a preconditioner works on)
-  if (domain_->ownersChanged()) reordered_ = true;
-}
-
-bool IsphStepper::haloOutgrown() const {
-  const double halfSkin = 0.5 * (search_.listRadius() - search_.supportRadius());
-  for (Index i = 0; i < P_.size(); ++i) {
-    if (P_.kind[i] != Kind::Fluid) continue;
-    const double dx = P_.x[i] - haloX0_[i], dy = P_.y[i] - haloY0_[i];
-    if (dx * dx + dy * dy > halfSkin * halfSkin) return true;
-  }
-  return false;
-}
-
 bool IsphStepper::updateNeighbours() {
   if (!domain_) return search_.update(P_);
   // within a step the halo stays (its margin covers the motion): only the list is rebuilt
@@ -373,6 +327,18 @@ StepReport IsphStepper::step() {
   }
   rep.rejections = rejections;
   rep.neighbourRebuild = rep.neighbourRebuild || rebuilt;
+  modelReport_ = model_->report();
+  if (domain_) {  // the counts of every rank's owned particles
+    double counts[4] = {static_cast<double>(modelReport_.extraUnknowns),
+                        static_cast<double>(modelReport_.interfaceParticles),
+                        static_cast<double>(modelReport_.correctionFallbacks),
+                        modelReport_.renumberedExtraUnknowns ? 1.0 : 0.0};
+    domain_->sum(std::span<double>(counts));
+    modelReport_.extraUnknowns = static_cast<std::int64_t>(counts[0]);
+    modelReport_.interfaceParticles = static_cast<std::int64_t>(counts[1]);
+    modelReport_.correctionFallbacks = static_cast<std::int64_t>(counts[2]);
+    modelReport_.renumberedExtraUnknowns = counts[3] > 0.0;
+  }
   time_ += rep.dt;
   lastDt_ = rep.dt;
   ++steps_;
@@ -518,8 +484,15 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   {
     auto t = timer_.scope(Stage::Assembly);
     model_->assemblePressureSystem(ctx, system_);
-    if (domain_) keepOwnedRows();
     rep.gaugeRow = applyGauge();
+  }
+  if (domain_) {
+    if (const std::vector<std::int32_t>* unknowns = model_->particleUnknowns()) {
+      auto t = timer_.scope(Stage::Exchange);
+      numberParticleUnknowns(*unknowns);
+    }
+    auto t = timer_.scope(Stage::Assembly);
+    keepOwnedRows();
   }
   solution_.resize(system_.numRows);
   if (scene_.solver.warmStart)
@@ -536,7 +509,7 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   timer_.add(Stage::Solve, rep.solve.solveSeconds);
   if (domain_) {
     auto t = timer_.scope(Stage::Exchange);
-    completeSolution();
+    completeOnHalo(solution_);
   }
   if (closed_ && rep.solve.converged) compatibleSolve(rep);
   if (closed_ && rep.solve.converged) shiftToGauge();
@@ -599,42 +572,6 @@ void IsphStepper::stabilise(double dt, StepReport& rep) {
     rep.shiftingMax = describeMover(r.maxShift, r.maxParticle);
   }
   refreshKinematics();  // the next step starts from the owners' values
-}
-
-// Several ranks: the assembly wrote a row for every particle with one, halo copies included
-// (their rows are the last ones: owned particles come first). The owned rows are this rank's
-// part of the global system; a column of a halo copy's row names that unknown on its owner
-// (PressureSystem::haloGlobal), which keeps the column numbers as they are.
-void IsphStepper::keepOwnedRows() {
-  if (system_.numExtraRows > 0)
-    throw std::logic_error("several ranks: the treatment added unknowns of its own (not distributed yet)");
-  const auto halo = static_cast<std::int32_t>(haloRows_.size());
-  if (system_.numRows != ownedRows_ + halo)
-    throw std::logic_error(fmt::format("several ranks: {} PPE rows for {} owned and {} halo rows", system_.numRows,
-                                       ownedRows_, halo));
-  const std::int32_t r = ownedRows_;
-  const std::int64_t nnz = system_.rowPtr[static_cast<std::size_t>(r)];
-  system_.rowPtr.resize(static_cast<std::size_t>(r) + 1);
-  system_.col.resize(static_cast<std::size_t>(nnz));
-  system_.val.resize(static_cast<std::size_t>(nnz));
-  for (auto* a : {&system_.rhs, &system_.guess, &system_.coordX, &system_.coordY})
-    if (a->size() > static_cast<std::size_t>(r)) a->resize(static_cast<std::size_t>(r));
-  system_.numRows = r;
-  system_.rowGlobal.resize(static_cast<std::size_t>(r));
-  for (std::int32_t k = 0; k < r; ++k) system_.rowGlobal[static_cast<std::size_t>(k)] = rowOffset_ + k;
-  system_.haloGlobal.assign(haloRows_.begin(), haloRows_.end());
-}
-
-// Several ranks: the owned pressures to the halo copies, and solution_ extended over the
-// halo copies' rows (the gradient reads its neighbours' pressures by row).
-void IsphStepper::completeSolution() {
-  const Index n = P_.size();
-  for (Index i = 0; i < owned_; ++i)
-    if (row_[i] >= 0) P_.p[i] = solution_[static_cast<std::size_t>(row_[i])];
-  domain_->refresh({P_.p});
-  solution_.resize(static_cast<std::size_t>(ownedRows_) + haloRows_.size());
-  for (Index i = owned_; i < n; ++i)
-    if (row_[i] >= 0) solution_[static_cast<std::size_t>(row_[i])] = P_.p[i];
 }
 
 StepReport::Mover IsphStepper::describeMover(double displacement, Index i) const {
@@ -741,17 +678,17 @@ std::int32_t IsphStepper::applyGauge() {
       system_.val[q] = system_.col[q] == r ? diag : 0.0;
     system_.rhs[r] = diag * system_.guess[r];
   }
-  // the uniform source: 1 on the unknown particle rows (0 on the pinned row, identity rows
-  // and extra unknowns)
-  uniformSource_.assign(static_cast<std::size_t>(system_.numRows), 0.0);
-  for (Index i = 0; i < n; ++i)
-    if (row_[i] >= 0 && role_[i] == PpeRole::Solved && i != pin) uniformSource_[row_[i]] = 1.0;
   return r;
 }
 
 // The second solve of a closed domain (see applyGauge) and the combination p = x1 - lambda x2.
 void IsphStepper::compatibleSolve(StepReport& rep) {
   const std::int32_t r = rep.gaugeRow;
+  // the uniform source w: 1 on the unknown particle rows (0 on the pinned row, identity rows
+  // and extra unknowns)
+  uniformSource_.assign(static_cast<std::size_t>(system_.numRows), 0.0);
+  for (Index i = 0; i < ownedCount(); ++i)
+    if (row_[i] >= 0 && role_[i] == PpeRole::Solved && i != pinned_) uniformSource_[row_[i]] = 1.0;
   std::swap(system_.rhs, uniformSource_);  // rhs <- w, keeps b in uniformSource_
   std::swap(system_.guess, uniformResponse_);
   system_.guess.resize(static_cast<std::size_t>(system_.numRows), 0.0);
@@ -771,16 +708,9 @@ void IsphStepper::compatibleSolve(StepReport& rep) {
   }
   uniformResponse_ = gaugeSolution_;  // warm start of the next step's second solve
   if (domain_) {
-    // x2 on the halo copies' rows, as solution_ has them (the pinned row may read them)
+    // x2 in the layout solution_ has (the pinned row reads the halo's entries)
     auto t = timer_.scope(Stage::Exchange);
-    const Index n = P_.size();
-    uniformHalo_.resize(static_cast<std::size_t>(n));
-    for (Index i = 0; i < owned_; ++i)
-      uniformHalo_[i] = row_[i] >= 0 ? gaugeSolution_[static_cast<std::size_t>(row_[i])] : 0.0;
-    domain_->refresh({std::span<double>(uniformHalo_)});
-    gaugeSolution_.resize(solution_.size());
-    for (Index i = owned_; i < n; ++i)
-      if (row_[i] >= 0) gaugeSolution_[static_cast<std::size_t>(row_[i])] = uniformHalo_[i];
+    completeOnHalo(gaugeSolution_);
   }
   // the pinned row's original equation: sum_c a_c p_c = b_pin - lambda w_pin, w_pin = 1
   double lambda = 0.0;

@@ -95,6 +95,8 @@ class IsphStepper {
   [[nodiscard]] const LatticeConstants& lattice() const { return lattice_; }
   [[nodiscard]] const BodyForce& bodyForce() const { return force_; }
   [[nodiscard]] const InterfaceModel& model() const { return *model_; }
+  // The treatment's report of the last step; on several ranks its counts are every rank's.
+  [[nodiscard]] const ModelReport& modelReport() const { return modelReport_; }
   [[nodiscard]] const PressureSolver& solver() const { return *solver_; }
   [[nodiscard]] const StageTimer& timer() const { return timer_; }
   StageTimer& timer() { return timer_; }
@@ -166,8 +168,9 @@ class IsphStepper {
   void numberRowsGlobally();
   bool updateNeighbours();  // the Verlet list, decided together on several ranks
   [[nodiscard]] bool haloOutgrown() const;  // moved half a skin since the last redistribution
-  void keepOwnedRows();     // drops the halo copies' rows from system_
-  void completeSolution();  // the halo copies' pressures into solution_
+  void numberParticleUnknowns(const std::vector<std::int32_t>& column);  // the treatment's, globally
+  void keepOwnedRows();     // system_ in the solver's layout: the owned rows, columns renumbered
+  void completeOnHalo(std::vector<double>& x);  // a solution with its halo entries, as assembled
   void refreshKinematics();  // x, y, u, v of the halo copies
   void refreshGeometryHalo();  // flags, roles, phi, wall phase of the halo copies
   [[nodiscard]] double maxOverRanks(double v) const { return domain_ ? domain_->max(v) : v; }
@@ -182,6 +185,13 @@ class IsphStepper {
   std::vector<double> globalRow_;     // global PPE row of each particle (-1: none)
   std::vector<double> haloX0_, haloY0_;  // positions at the last redistribution [m]
   std::vector<std::int64_t> haloRows_;  // global rows of the halo copies' rows, in row order
+  std::int64_t globalParticleRows_ = 0;  // particle rows of all ranks (extra unknowns come after)
+  // the treatment's particle unknowns (FIP) in the last system: owned (its extra rows) and on
+  // halo copies; their global numbers (owned, then halo), and each particle's (-1: none)
+  std::int32_t ownedExtras_ = 0, haloExtras_ = 0;
+  std::vector<std::int64_t> extraGlobal_;
+  std::vector<double> extraGlobalOf_;
+  std::vector<double> haloValue_, haloExtraValue_;  // completeOnHalo's exchange
   Kernel kernel_;
   LatticeConstants lattice_;
   BodyForce force_;
@@ -196,6 +206,7 @@ class IsphStepper {
   SupportList pairs_;       // at x* (PPE positions)
   SupportList pairsStart_;  // at x^n, only when needed
   PressureSystem system_;
+  ModelReport modelReport_;
   Stabilisation stabilisation_;
   ParticleShifting shifting_;
   StageTimer timer_;
@@ -220,7 +231,6 @@ class IsphStepper {
   Index pinned_ = -1;  // several ranks: -1 on the ranks that do not hold it
   int pinRank_ = 0;    // several ranks: the rank that holds the pinned particle
   bool closed_ = false;  // the last system had no free surface (every rank knows)
-  std::vector<double> uniformHalo_;  // several ranks: x2 by particle, for its halo copies
   std::vector<std::int32_t> pinRowCols_;
   std::vector<double> pinRowVals_, uniformSource_, uniformResponse_, gaugeSolution_;
   double pinRhs_ = 0.0;

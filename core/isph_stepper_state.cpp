@@ -100,7 +100,8 @@ void IsphStepper::saveState(StateArchive& a) const {
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages.push_back(timer_.seconds(static_cast<Stage>(s)));
   if (domain_) domain_->max(std::span<double>(stages));  // the slowest rank's, as the run reports
   a.put("stepper.stage_seconds", std::span<const double>(stages));
-  model_->saveState(a, "model.");
+  // the treatment's and the solver's state are one rank's own (several ranks: built anew)
+  if (!domain_) model_->saveState(a, "model.");
   if (!domain_) putSolver(a, "solver.", solver_->saveState());
 }
 
@@ -167,7 +168,7 @@ void IsphStepper::restoreState(const StateArchive& a) {
   a.get("stepper.stage_seconds", stages);
   for (int s = 0; s < static_cast<int>(Stage::Count) && s < static_cast<int>(stages.size()); ++s)
     timer_.set(static_cast<Stage>(s), stages[static_cast<std::size_t>(s)]);
-  model_->restoreState(a, "model.");
+  if (solverKept) model_->restoreState(a, "model.");  // (several ranks: the treatment numbers its unknowns anew)
   if (solverKept) {
     try {
       solver_->restoreState(getSolver(a, "solver."));

@@ -89,9 +89,9 @@ void FipModel::prepare(const StepContext& ctx) {
   const Index n = P.size();
   if (correction_ == Correction::SamePhase)
     L_.compute(P, pairs, ctx.scheme.correctionMinDet,
-               [&](Index i, std::int64_t k) { return samePhase(P, i, pairs.j[k]); });
+               [&](Index i, std::int64_t k) { return samePhase(P, i, pairs.j[k]); }, ctx.ownedCount());
   else
-    L_.compute(P, pairs, ctx.scheme.correctionMinDet, [](Index, std::int64_t) { return true; });
+    L_.compute(P, pairs, ctx.scheme.correctionMinDet, [](Index, std::int64_t) { return true; }, ctx.ownedCount());
 
   fipRow_.assign(n, -1);
   aggLap_.assign(n, 0.0);
@@ -132,10 +132,14 @@ void FipModel::prepare(const StepContext& ctx) {
 // may move into; a slot whose particle has no FIP this step is an identity row. The matrix
 // then keeps its row map while the interface moves within the margin, and a preconditioner
 // can be reused over steps (with FIPs renumbered every step it had to be rebuilt every step).
+// Several ranks: a rank gives slots to its owned particles (the FIP belongs to the rank of its
+// real particle); a halo copy with a FIP gets a column after the slots, whose global number
+// the stepper asks its owner for. A slot's global number does not depend on the local
+// particle rows, so only a particle in need of a slot renumbers.
 void FipModel::assignSlots(const StepContext& ctx) {
   const Particles& P = ctx.particles;
   const SupportList& pairs = ctx.pairs;
-  const Index n = P.size();
+  const Index n = P.size(), owned = ctx.ownedCount();
   GlobalId maxGid = 0;
   for (Index i = 0; i < n; ++i) maxGid = std::max(maxGid, P.gid[i]);
   if (static_cast<GlobalId>(slotOfGid_.size()) <= maxGid) {
@@ -143,14 +147,14 @@ void FipModel::assignSlots(const StepContext& ctx) {
     slotGuess_.clear();
     slots_ = 0;
   }
-  bool renumber = ctx.particleRows != lastParticleRows_;
-  for (Index i = 0; i < n && !renumber; ++i)
+  bool renumber = ctx.owned < 0 && ctx.particleRows != lastParticleRows_;
+  for (Index i = 0; i < owned && !renumber; ++i)
     renumber = active_[i] && slotOfGid_[P.gid[i]] < 0;
   renumbered_ = renumber;
   if (renumber) {
     std::fill(slotOfGid_.begin(), slotOfGid_.end(), -1);
     slots_ = 0;
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = 0; i < owned; ++i) {
       if (P.kind[i] != Kind::Fluid) continue;
       bool near = active_[i] != 0;
       for (std::int64_t k = pairs.begin(i); k < pairs.end(i) && !near; ++k) {
@@ -166,7 +170,7 @@ void FipModel::assignSlots(const StepContext& ctx) {
   slotParticle_.assign(static_cast<std::size_t>(slots_), -1);
   slotActive_.resize(static_cast<std::size_t>(slots_), 0);
   fips_ = 0;
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     const std::int32_t slot = slotOfGid_[P.gid[i]];
     if (slot < 0) continue;
@@ -180,6 +184,9 @@ void FipModel::assignSlots(const StepContext& ctx) {
     if (slotActive_[slot] != active_[i]) renumbered_ = true;
     slotActive_[slot] = active_[i];
   }
+  haloFips_ = 0;
+  for (Index i = owned; i < n; ++i)
+    if (P.kind[i] == Kind::Fluid && active_[i]) fipRow_[i] = ctx.particleRows + slots_ + haloFips_++;
 }
 
 // The slots outlive a step (assignSlots), and so does each slot's last pressure (the next

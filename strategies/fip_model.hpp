@@ -76,10 +76,9 @@ class FipModel final : public InterfaceModel {
   void pressureGradient(const StepContext& ctx, std::span<const double> solution,
                         std::span<double> gradX, std::span<double> gradY) override;
   void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const override;
-  [[nodiscard]] std::string distributedLimitation() const override {
-    return "interface.model = fip: its interface unknowns (FIP pressures) are not numbered "
-           "across ranks yet (issue 12); run it on one rank";
-  }
+  // one FIP pressure per particle with other-phase neighbours (several ranks: the stepper
+  // numbers them across ranks)
+  [[nodiscard]] const std::vector<std::int32_t>* particleUnknowns() const override { return &fipRow_; }
   [[nodiscard]] ModelReport report() const override;
   void saveState(StateArchive& archive, const std::string& prefix) const override;
   void restoreState(const StateArchive& archive, const std::string& prefix) override;
@@ -127,6 +126,7 @@ class FipModel final : public InterfaceModel {
   std::vector<std::uint8_t> slotActive_;    // the slot had a FIP row in the last system
   std::vector<double> realDiagonal_;        // diagonal of each real row (scale of identity rows)
   std::int32_t slots_ = 0, lastParticleRows_ = -1;
+  std::int32_t haloFips_ = 0;               // several ranks: halo copies with a FIP (columns after the slots)
   bool renumbered_ = false;
   bool interfaceAware_ = false;
   CrossPhaseSource crossPhaseSource_ = CrossPhaseSource::NumberDensity;

@@ -79,7 +79,13 @@ set(mpi_run_cases
     "tank_at_rest_np2@2@1e-6 1e-4 1e-9@${CMAKE_SOURCE_DIR}/experiments/hydrostatic_tank/scene.yaml@--set@time.end=0.2"
     "tank_closed_at_rest_np2@2@1e-6 1e-4 1e-9@${CMAKE_SOURCE_DIR}/experiments/hydrostatic_tank/scene.yaml@--set@walls.0.sides=[left, right, bottom, top]@--set@walls.0.box.max=[0.5, 0.5]@--set@time.end=0.2"
     "rising_bubbles_plain_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/rising_bubbles/ci.yaml@--set@interface.model=plain_multiphase@--set@time.end=0.1@--set@solver.tolerance=1e-10"
-    "rayleigh_taylor_closed_plain_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/rayleigh_taylor/closed.yaml@--set@resolution=0.04@--set@interface.model=plain_multiphase@--set@time.end=1.0@--set@solver.tolerance=1e-10")
+    "rayleigh_taylor_closed_plain_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/rayleigh_taylor/closed.yaml@--set@resolution=0.04@--set@interface.model=plain_multiphase@--set@time.end=1.0@--set@solver.tolerance=1e-10"
+    # FIP: its interface pressures numbered across ranks (docs/parallel.md section 7)
+    "drop_fip_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/oscillating_drop/scene.yaml@--set@time.end=0.1"
+    "drop_fip_np3@3@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/oscillating_drop/scene.yaml@--set@time.end=0.1"
+    "column_fip_at_rest_np2@2@1e-6 1e-4 1e-9@${CMAKE_SOURCE_DIR}/experiments/hydrostatic_column/scene.yaml@--set@time.end=0.5"
+    "gas_liquid_fip_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/gas_liquid_dam_break/ci.yaml@--set@time.end=0.5@--set@solver.tolerance=1e-10"
+    "rayleigh_taylor_closed_fip_np2@2@1e-6 1e-4@${CMAKE_SOURCE_DIR}/experiments/rayleigh_taylor/closed.yaml@--set@resolution=0.04@--set@time.end=1.0@--set@solver.tolerance=1e-10")
 foreach(c ${mpi_run_cases})
   string(REPLACE "@" ";" parts "${c}")
   list(GET parts 0 name)
@@ -100,3 +106,9 @@ add_test(NAME cli.mpi_resume_dam_break_np2
                  ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_ranks.py ${CMAKE_CURRENT_BINARY_DIR}/cli/cases/mpi_resume_dam_break
                  2 "${FIPSPH_MPIEXEC_LINE}" 0.05 0.1 --set solver.tolerance=1e-10)
 set_tests_properties(cli.mpi_resume_dam_break_np2 PROPERTIES LABELS validation TIMEOUT 300 RUN_SERIAL TRUE)
+# the same with FIP: its slots and their last pressures are one rank's state, numbered anew
+add_test(NAME cli.mpi_resume_drop_fip_np2
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_resume_case.sh $<TARGET_FILE:fipsph> ${FIPSPH_DEBIAN_PYTHON}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_ranks.py ${CMAKE_CURRENT_BINARY_DIR}/cli/cases/mpi_resume_drop_fip
+                 2 "${FIPSPH_MPIEXEC_LINE}" 0.05 0.1 ${CMAKE_SOURCE_DIR}/experiments/oscillating_drop/scene.yaml)
+set_tests_properties(cli.mpi_resume_drop_fip_np2 PROPERTIES LABELS validation TIMEOUT 300 RUN_SERIAL TRUE)

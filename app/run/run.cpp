@@ -364,7 +364,7 @@ class DiagnosticsTable {
   void writeRow(const IsphStepper& stepper, Reference& reference, const StepReport& rep, const StepDiagnostics& diag) {
     refValues_.clear();
     reference.sample(stepper, refValues_);
-    const ModelReport model = stepper.model().report();
+    const ModelReport model = stepper.modelReport();
     const StepRecord record{rep, diag, model, densityMismatch(scene_, stepper, rhoAvg_), scene_.d};
     const double probe = probe_ ? probe_->sample(stepper) : 0.0;
     ++rows_;
@@ -672,7 +672,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
       diag = diagnostics.compute(stepper);
       table.writeRow(stepper, *reference, rep, diag);
     }
-    statistics.add(diag, rep, stepper.model().report());
+    statistics.add(diag, rep, stepper.modelReport());
     lastSolveConverged = rep.solve.converged;
     breakReason = guard.check(stepper, rep, diag);
     if (!breakReason.empty()) break;

@@ -182,7 +182,7 @@ class BelosPressureSolver final : public PressureSolver {
       if (build) {
         rebuiltLast_ = true;
         itersAfterBuild_ = -1;
-        prec_.build(matrix_, system);
+        prec_.build(matrix_, system, !allRanks(!system.oneSidedCouplings));
         havePrec_ = true;
         precRows_ = n;
         precLayout_ = system.layout;
@@ -331,7 +331,7 @@ class BelosPressureSolver final : public PressureSolver {
     const int buildSlot = refreshed_ ? 1 - precSlot_ : precSlot_;
     chooseComm(builtFrom_);
     matrix_ = builder_.build(builtFrom_, buildSlot);
-    prec_.build(matrix_, builtFrom_);
+    prec_.build(matrix_, builtFrom_, builtFrom_.oneSidedCouplings);
     if (refreshed_) {
       refreshedWith_ = s.systems[1];
       matrix_ = builder_.build(refreshedWith_, precSlot_);

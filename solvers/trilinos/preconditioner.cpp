@@ -143,7 +143,7 @@ Preconditioner::Preconditioner(const std::string& name, const ParamList& userPar
   }
 }
 
-void Preconditioner::build(const Teuchos::RCP<CrsMatrix>& A, const PressureSystem& system) {
+void Preconditioner::build(const Teuchos::RCP<CrsMatrix>& A, const PressureSystem& system, bool oneSidedCouplings) {
   if (name_ == "none") return;
   op_ = Teuchos::null;  // release the old one (and its matrix) before building anew
   try {
@@ -156,7 +156,7 @@ void Preconditioner::build(const Teuchos::RCP<CrsMatrix>& A, const PressureSyste
       op_ = prec;
     } else {
       Teuchos::ParameterList p = params_;  // MueLu writes into its list (user data, defaults)
-      if (system.oneSidedCouplings && !userChoseMultigrid_) {
+      if (oneSidedCouplings && !userChoseMultigrid_) {
         // Structurally non-symmetric (FIP flux-balance rows): smoothing the prolongator with
         // D^-1 A fails there (BiCGStab 2,000 iterations without convergence on the drop at
         // t = 1.3 s); the tentative prolongator with a symmetric Gauss-Seidel smoother

@@ -21,7 +21,9 @@ class Preconditioner {
 
   // Full setup on A. Coordinates come from system.coordX/coordY when both have numRows
   // entries (MueLu only; repartitioning needs them, trilinos-notes pitfall 4).
-  void build(const Teuchos::RCP<CrsMatrix>& A, const PressureSystem& system);
+  // `oneSidedCouplings`: system.oneSidedCouplings on any rank (the MueLu set-up is collective:
+  // every rank must choose the same aggregation).
+  void build(const Teuchos::RCP<CrsMatrix>& A, const PressureSystem& system, bool oneSidedCouplings);
 
   // A step between rebuilds (same row map). By default the old preconditioner is kept as it is,
   // built from the old matrix (a fixed operator, which is what CG needs): returns false. With

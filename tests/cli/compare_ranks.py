@@ -33,6 +33,9 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "experiments", "common"))
 from fipsph_output import read_diagnostics, read_series, read_vtu  # noqa: E402
 
+# a dimensionless ratio of sums over a support of ~50 particles that is exact up to rounding
+# lies within ~50 machine epsilons of its exact value; below this it is round-off
+ROUND_OFF = 1e-12
 COLUMNS = ["kinetic_energy", "potential_energy", "total_energy", "momentum_x", "momentum_y", "max_speed",
            "volume_error_mean", "volume_error_max"]
 
@@ -79,8 +82,16 @@ def main():
         check(np.array_equal(np.isfinite(x), np.isfinite(y)), f"{c}: finite at the same steps")
         scale = np.max(np.abs(x[finite])) if finite.any() else 0.0
         if c.startswith("momentum_"):
-            # a component may be zero by symmetry (round-off): relative to the momentum's size
-            scale = max(np.max(np.abs(a["momentum_x"])), np.max(np.abs(a["momentum_y"])))
+            # a component may be zero by symmetry (round-off): relative to the momentum's size,
+            # or, when both vanish (the drop), to the momentum the flow's kinetic energy has at
+            # its top speed, 2 E_k / u_max (<= M u_max)
+            scale = max(np.max(np.abs(a["momentum_x"])), np.max(np.abs(a["momentum_y"])),
+                        np.max(2.0 * a["kinetic_energy"] / np.maximum(a["max_speed"], 1e-300)))
+        if c == "density_mismatch_max" and max(np.max(np.abs(x)), np.max(np.abs(y))) <= ROUND_OFF:
+            # FIP's smoothed density is the particle's own by construction (FIP eq. 5): a ratio of
+            # sums over the support, round-off on both runs
+            check(True, f"{c}: round-off on both runs (below {ROUND_OFF:g})")
+            continue
         absolute = np.max(np.abs(x[finite] - y[finite])) if finite.any() else 0.0
         diff = absolute / scale if scale > 0 else 0.0
         if rest is not None and absolute <= rest:

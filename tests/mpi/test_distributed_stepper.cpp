@@ -125,14 +125,19 @@ void checkAgainstOneRank(const std::string& experiment, const std::string& model
   std::printf("%s %s: steps %ld %ld, relative differences: kinetic %.3e potential %.3e momentum %.3e %.3e max speed %.3e\n",
               experiment.c_str(), model.c_str(), (long)one.steps, (long)many.steps,
               relative(many.at.kinetic, one.at.kinetic), relative(many.at.potential, one.at.potential),
-              relative(many.at.momentumX, one.at.momentumX), relative(many.at.momentumY, one.at.momentumY),
+              relative(many.at.momentumX, one.at.momentumX), relative(many.at.momentumY, one.at.momentumY),  // (per component)
               relative(many.at.maxSpeed, one.at.maxSpeed));
   CHECK(many.steps == one.steps);
   CHECK(many.at.fluid == one.at.fluid);
   CHECK(relative(many.at.kinetic, one.at.kinetic) < 1e-6);
-  CHECK(relative(many.at.potential, one.at.potential) < 1e-6);
-  CHECK(relative(many.at.momentumX, one.at.momentumX) < 1e-6);
-  CHECK(relative(many.at.momentumY, one.at.momentumY) < 1e-6);
+  // (sum m g y vanishes by symmetry without gravity (the drop): then relative to the kinetic energy)
+  CHECK(std::abs(many.at.potential - one.at.potential) / std::max(std::abs(one.at.potential), one.at.kinetic) < 1e-6);
+  // a momentum component may vanish by symmetry (the drop: both, to round-off): relative to the
+  // momentum's size, or to the momentum its kinetic energy has at the top speed, 2 E_k / u_max
+  const double momentum = std::max({std::abs(one.at.momentumX), std::abs(one.at.momentumY),
+                                    2.0 * one.at.kinetic / std::max(one.at.maxSpeed, 1e-300)});
+  CHECK(std::abs(many.at.momentumX - one.at.momentumX) / momentum < 1e-6);
+  CHECK(std::abs(many.at.momentumY - one.at.momentumY) / momentum < 1e-6);
   CHECK(relative(many.at.maxSpeed, one.at.maxSpeed) < 1e-6);
   // at a fixed rank count, bit for bit
   const Run again = run(scene, true);
@@ -157,6 +162,19 @@ TEST_CASE("distributed stepper: the dam break after 0.1 s agrees with one rank t
 TEST_CASE("distributed stepper: the gas-liquid dam break, plain multiphase, after 0.5 s agrees with one rank to 1e-6",
           "[mpi][stepper]") {
   checkAgainstOneRank("gas_liquid_dam_break", "plain_multiphase", "0.5");
+}
+
+// FIP (docs/parallel.md section 7): its interface pressures are owned by the rank of their
+// particle and numbered after every rank's particle rows; a FIP row reads its other-phase
+// neighbours' FIPs, halo copies' included. The drop (1:1000, central force) to 0.1 s: 2 and 3
+// ranks differ from one by 1e-13 in energy and max speed (measured).
+TEST_CASE("distributed stepper: the FIP drop after 0.1 s agrees with one rank to 1e-6", "[mpi][stepper][np3]") {
+  checkAgainstOneRank("oscillating_drop", "fip", "0.1");
+}
+
+TEST_CASE("distributed stepper: the gas-liquid dam break, FIP, after 0.5 s agrees with one rank to 1e-6",
+          "[mpi][stepper]") {
+  checkAgainstOneRank("gas_liquid_dam_break", "fip", "0.5");
 }
 
 namespace {
@@ -196,6 +214,14 @@ TEST_CASE("distributed stepper: the tank and the 1:1000 column stay at rest", "[
     const double scale = std::sqrt(9.81 * 1.0);
     const double one = largestSpeed(scene, false) / scale, many = largestSpeed(scene, true) / scale;
     std::printf("column speed ratio one %.3e many %.3e\n", one, many);
+    CHECK(one < 1e-10);
+    CHECK(many < 1e-10);
+  }
+  SECTION("column 1:1000, FIP (flux_balance)") {
+    const Scene scene = sceneOf("hydrostatic_column", {"time.end=0.5", "interface.model=fip"});
+    const double scale = std::sqrt(9.81 * 1.0);
+    const double one = largestSpeed(scene, false) / scale, many = largestSpeed(scene, true) / scale;
+    std::printf("column (FIP) speed ratio one %.3e many %.3e\n", one, many);
     CHECK(one < 1e-10);
     CHECK(many < 1e-10);
   }
