@@ -208,6 +208,8 @@ struct StageRow {
   double refreshesPerStep = 0.0, messagesPerStep = 0.0, megabytesPerStep = 0.0, redistributionsPerStep = 0.0;
   double migrationsPerStep = 0.0, repartitionsPerStep = 0.0;
   long ownedMax = 0, haloMax = 0;
+  long fluidMin = 0, fluidMax = 0;  // owned fluid particles, smallest and largest rank
+  double busyImbalance = 1.0;       // largest rank's time outside exchanges / the mean
   bool printing = true;
 };
 
@@ -222,11 +224,18 @@ StageRow measureStages(const Options& o, long n) {
   double iterations = 0.0;
   const DomainTraffic trafficBefore = stepper->domain() ? stepper->domain()->traffic() : DomainTraffic{};
   GatheredState gathered;  // several ranks: the frame's particles on rank 0
+  // the steps without output: on several ranks a frame write (rank 0) would make the other
+  // ranks wait in their next exchange, and that wait would count as communication
+  const auto wallStart = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) {
     const StepReport r = stepper->step();
     if (!r.finite || !r.solve.converged) throw std::runtime_error(fmt::format("step {} failed", r.step));
     iterations += r.solve.iterations;
-    auto t = stepper->timer().scope(Stage::Output);  // one frame per step: the output row
+  }
+  double stepWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  // then as many frames of the last state: the output row, one frame per step
+  for (int k = 0; k < steps; ++k) {
+    auto t = stepper->timer().scope(Stage::Output);
     const Particles* written = &stepper->particles();
     if (stepper->domain()) {  // several ranks: gathered on rank 0, which writes (as fipsph run)
       gathered.gather(*stepper);
@@ -258,6 +267,7 @@ StageRow measureStages(const Options& o, long n) {
     row.ranks = d->ranks();
     for (double& sec : seconds) sec = d->max(sec);
     total = d->max(total);
+    stepWall = d->max(stepWall);
     const DomainTraffic after = d->traffic();
     row.refreshesPerStep = d->max(static_cast<double>(after.refreshes - trafficBefore.refreshes)) / steps;
     row.messagesPerStep = d->max(static_cast<double>(after.messages - trafficBefore.messages)) / steps;
@@ -267,12 +277,23 @@ StageRow measureStages(const Options& o, long n) {
     row.repartitionsPerStep = d->max(static_cast<double>(after.repartitions - trafficBefore.repartitions)) / steps;
     row.ownedMax = static_cast<long>(d->max(static_cast<double>(stepper->ownedCount())));
     row.haloMax = static_cast<long>(d->max(static_cast<double>(stepper->particles().size() - stepper->ownedCount())));
+    long fluid = 0;
+    for (Index i = 0; i < stepper->ownedCount(); ++i) fluid += stepper->particles().kind[i] == Kind::Fluid;
+    row.fluidMax = static_cast<long>(d->max(static_cast<double>(fluid)));
+    row.fluidMin = static_cast<long>(-d->max(-static_cast<double>(fluid)));
+    // (the stage times above are already every rank's largest: this rank's own, again)
+    double busy = 0.0;
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+      if (Stage(s) != Stage::Exchange && Stage(s) != Stage::Output)
+        busy += stepper->timer().seconds(Stage(s)) - before.seconds(Stage(s));
+    row.busyImbalance = d->max(busy) / (d->sum(busy) / d->ranks());
     row.total = static_cast<long>(d->sum(static_cast<std::int64_t>(stepper->ownedCount())));
   }
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
     row.usPerParticleStep[s] = 1e6 * seconds[static_cast<std::size_t>(s)] / ps;
   row.usTotal = 1e6 * total / ps;
-  row.usWithoutOutput = row.usTotal - row.usPerParticleStep[static_cast<int>(Stage::Output)];
+  // the wall time of the steps (every stage, and what no stage timer covers)
+  row.usWithoutOutput = 1e6 * stepWall / ps;
   row.printing = printingRank(*stepper);
   row.secondsPerStep = total / steps;
   row.iterations = iterations / steps;
@@ -322,6 +343,10 @@ int runStages(const Options& o) {
   if (ranks > 1) {
     fmt::print("\n| owned / halo particles (largest rank) |");
     for (const auto& r : rows) fmt::print(" {} / {} |", r.ownedMax, r.haloMax);
+    fmt::print("\n| owned fluid particles (smallest / largest rank) |");
+    for (const auto& r : rows) fmt::print(" {} / {} |", r.fluidMin, r.fluidMax);
+    fmt::print("\n| time outside exchanges and output, largest rank / mean |");
+    for (const auto& r : rows) fmt::print(" {:.3f} |", r.busyImbalance);
     fmt::print("\n| halo refreshes / step |");
     for (const auto& r : rows) fmt::print(" {:.2f} |", r.refreshesPerStep);
     fmt::print("\n| redistributions / migrations / repartitions per step |");
