@@ -85,11 +85,9 @@ class InterfaceModel {
 
   [[nodiscard]] virtual ModelReport report() const = 0;
 
-  // Why the treatment cannot run on several MPI ranks (empty: it can). It then gets
-  // particles [0, ctx.owned) of its own and halo copies after them, writes rows for every
-  // particle with a row (the stepper keeps the owned ones) and counts the owned ones only.
-  [[nodiscard]] virtual std::string distributedLimitation() const { return {}; }
-
+  // On several MPI ranks a treatment gets particles [0, ctx.owned) of its own and halo copies
+  // after them, writes rows for every particle with a row (the stepper keeps the owned ones)
+  // and counts the owned ones only.
   // Extra unknowns that belong to particles (FIP: a particle's interface pressure), for the
   // stepper to number them across MPI ranks: the column of each particle's unknown in the
   // last assembled system (-1: none), or nullptr when the treatment adds none. On several

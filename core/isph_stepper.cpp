@@ -60,8 +60,6 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
   // (everything above saw the whole scene; from here on a rank sees its share and halo)
   if (domain_ && domain_->ranks() == 1) domain_.reset();  // one rank: the one-core loops
   if (domain_) {
-    if (const std::string why = model_->distributedLimitation(); !why.empty())
-      throw std::invalid_argument(why);
     // The halo holds the neighbours of the neighbours of every owned particle until the
     // next redistribution, which comes once a particle moved half the skin (haloOutgrown):
     // a row reads its neighbours' roles, the gradient their correction matrices, so two

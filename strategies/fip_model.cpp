@@ -184,9 +184,9 @@ void FipModel::assignSlots(const StepContext& ctx) {
     if (slotActive_[slot] != active_[i]) renumbered_ = true;
     slotActive_[slot] = active_[i];
   }
-  haloFips_ = 0;
+  std::int32_t haloFips = 0;  // several ranks: halo copies with a FIP, columns after the slots
   for (Index i = owned; i < n; ++i)
-    if (P.kind[i] == Kind::Fluid && active_[i]) fipRow_[i] = ctx.particleRows + slots_ + haloFips_++;
+    if (P.kind[i] == Kind::Fluid && active_[i]) fipRow_[i] = ctx.particleRows + slots_ + haloFips++;
 }
 
 // The slots outlive a step (assignSlots), and so does each slot's last pressure (the next

@@ -126,7 +126,6 @@ class FipModel final : public InterfaceModel {
   std::vector<std::uint8_t> slotActive_;    // the slot had a FIP row in the last system
   std::vector<double> realDiagonal_;        // diagonal of each real row (scale of identity rows)
   std::int32_t slots_ = 0, lastParticleRows_ = -1;
-  std::int32_t haloFips_ = 0;               // several ranks: halo copies with a FIP (columns after the slots)
   bool renumbered_ = false;
   bool interfaceAware_ = false;
   CrossPhaseSource crossPhaseSource_ = CrossPhaseSource::NumberDensity;

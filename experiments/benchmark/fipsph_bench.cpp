@@ -182,9 +182,16 @@ std::unique_ptr<IsphStepper> makeStepper(const Scene& scene) {
 }
 
 // over every rank's owned particles
-long fluidCount(const IsphStepper& s) {
+// fluid particles this rank owns
+long ownedFluid(const IsphStepper& s) {
   long n = 0;
   for (Index i = 0; i < s.ownedCount(); ++i) n += s.particles().kind[i] == Kind::Fluid;
+  return n;
+}
+
+// fluid particles of every rank
+long fluidCount(const IsphStepper& s) {
+  const long n = ownedFluid(s);
   return s.domain() ? static_cast<long>(s.domain()->sum(static_cast<std::int64_t>(n))) : n;
 }
 
@@ -261,8 +268,11 @@ StageRow measureStages(const Options& o, long n) {
   std::vector<double> seconds(static_cast<std::size_t>(Stage::Count));
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
     seconds[static_cast<std::size_t>(s)] = stepper->timer().seconds(Stage(s)) - before.seconds(Stage(s));
-  double total = 0.0;
-  for (double sec : seconds) total += sec;
+  double total = 0.0, busy = 0.0;  // busy: outside exchanges and output
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
+    total += seconds[static_cast<std::size_t>(s)];
+    if (Stage(s) != Stage::Exchange && Stage(s) != Stage::Output) busy += seconds[static_cast<std::size_t>(s)];
+  }
   if (const ParticleDomain* d = stepper->domain()) {
     row.ranks = d->ranks();
     for (double& sec : seconds) sec = d->max(sec);
@@ -277,15 +287,9 @@ StageRow measureStages(const Options& o, long n) {
     row.repartitionsPerStep = d->max(static_cast<double>(after.repartitions - trafficBefore.repartitions)) / steps;
     row.ownedMax = static_cast<long>(d->max(static_cast<double>(stepper->ownedCount())));
     row.haloMax = static_cast<long>(d->max(static_cast<double>(stepper->particles().size() - stepper->ownedCount())));
-    long fluid = 0;
-    for (Index i = 0; i < stepper->ownedCount(); ++i) fluid += stepper->particles().kind[i] == Kind::Fluid;
-    row.fluidMax = static_cast<long>(d->max(static_cast<double>(fluid)));
-    row.fluidMin = static_cast<long>(-d->max(-static_cast<double>(fluid)));
-    // (the stage times above are already every rank's largest: this rank's own, again)
-    double busy = 0.0;
-    for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
-      if (Stage(s) != Stage::Exchange && Stage(s) != Stage::Output)
-        busy += stepper->timer().seconds(Stage(s)) - before.seconds(Stage(s));
+    const auto fluid = static_cast<double>(ownedFluid(*stepper));
+    row.fluidMax = static_cast<long>(d->max(fluid));
+    row.fluidMin = static_cast<long>(-d->max(-fluid));
     row.busyImbalance = d->max(busy) / (d->sum(busy) / d->ranks());
     row.total = static_cast<long>(d->sum(static_cast<std::int64_t>(stepper->ownedCount())));
   }
