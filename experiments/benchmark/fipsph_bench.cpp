@@ -31,6 +31,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include <sys/resource.h>
 
 #include <fmt/format.h>
 
@@ -203,6 +204,15 @@ void stepOrThrow(IsphStepper& s) {
     throw std::runtime_error(fmt::format("step {} failed: {}", r.step, r.finite ? r.solve.message : "non-finite state"));
 }
 
+// Minor page faults of this process so far: a step that touches fresh memory (an allocation
+// the hot path should not make) shows up here; first touch costs ~11 us per 4 KiB page on
+// these hosts (trilinos-notes pitfall 7).
+long minorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
 // ---- stages ---------------------------------------------------------------------------------
 struct StageRow {
   long fluid = 0, total = 0;
@@ -218,6 +228,7 @@ struct StageRow {
   long fluidMin = 0, fluidMax = 0;  // owned fluid particles, smallest and largest rank
   double busyImbalance = 1.0;       // largest rank's time outside exchanges / the mean
   bool printing = true;
+  double faultsPerStep = 0.0;  // page faults (fresh memory touched) per step, the largest rank's
 };
 
 StageRow measureStages(const Options& o, long n) {
@@ -233,6 +244,7 @@ StageRow measureStages(const Options& o, long n) {
   GatheredState gathered;  // several ranks: the frame's particles on rank 0
   // the steps without output: on several ranks a frame write (rank 0) would make the other
   // ranks wait in their next exchange, and that wait would count as communication
+  const long faultsBefore = minorFaults();
   const auto wallStart = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) {
     const StepReport r = stepper->step();
@@ -240,6 +252,7 @@ StageRow measureStages(const Options& o, long n) {
     iterations += r.solve.iterations;
   }
   double stepWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  double faults = static_cast<double>(minorFaults() - faultsBefore);
   // then as many frames of the last state: the output row, one frame per step
   for (int k = 0; k < steps; ++k) {
     auto t = stepper->timer().scope(Stage::Output);
@@ -275,6 +288,7 @@ StageRow measureStages(const Options& o, long n) {
   }
   if (const ParticleDomain* d = stepper->domain()) {
     row.ranks = d->ranks();
+    faults = d->max(faults);
     for (double& sec : seconds) sec = d->max(sec);
     total = d->max(total);
     stepWall = d->max(stepWall);
@@ -300,6 +314,7 @@ StageRow measureStages(const Options& o, long n) {
   row.usWithoutOutput = 1e6 * stepWall / ps;
   row.printing = printingRank(*stepper);
   row.secondsPerStep = total / steps;
+  row.faultsPerStep = faults / steps;
   row.iterations = iterations / steps;
   return row;
 }
@@ -361,6 +376,8 @@ int runStages(const Options& o) {
     fmt::print("\n| MB sent / step / rank |");
     for (const auto& r : rows) fmt::print(" {:.3f} |", r.megabytesPerStep);
   }
+  fmt::print("\n| page faults / step{} |", ranks > 1 ? " / rank (largest)" : "");
+  for (const auto& r : rows) fmt::print(" {:.0f} |", r.faultsPerStep);
   fmt::print("\n| timed steps |");
   for (const auto& r : rows) fmt::print(" {} |", r.steps);
   fmt::print("\n| PPE iterations / step |");
