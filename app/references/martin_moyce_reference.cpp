@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "app/references/liquid_front.hpp"
 
 namespace fipsph {
@@ -29,10 +31,43 @@ MartinMoyceReference::MartinMoyceReference(const Scene& scene, const StateView& 
   d_ = scene.d;
   const Particles& P = state.particles;
   phase_ = densestPhase(state);
-  xWall_ = std::numeric_limits<double>::infinity();
+  const double inf = std::numeric_limits<double>::infinity();
+  double box[4] = {inf, inf, -inf, -inf};  // the column's particles: x, y min and max [m]
   for (Index i = 0; i < state.owned; ++i)
-    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) xWall_ = std::min(xWall_, P.x[i]);
-  xWall_ = state.min(xWall_) - 0.5 * d_;
+    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) {
+      box[0] = std::min(box[0], P.x[i]);
+      box[1] = std::min(box[1], P.y[i]);
+      box[2] = std::max(box[2], P.x[i]);
+      box[3] = std::max(box[3], P.y[i]);
+    }
+  for (int k = 0; k < 2; ++k) box[k] = state.min(box[k]);
+  for (int k = 2; k < 4; ++k) box[k] = state.max(box[k]);
+  xWall_ = box[0] - 0.5 * d_;
+  checkColumn(box[2] - box[0] + d_, box[3] - box[1] + d_);
+}
+
+// The data are for a column twice as high as wide (Martin & Moyce's n^2 = 2; their square
+// column, n^2 = 1, is not in fipsph), and Z = x_front / a needs the column's own width: a
+// square column scored against the tall column's data, or a column_width that is not the
+// column's, would be a number about another experiment. Allowed: a within 2 % of the width,
+// the height / width within 5 % of 2, each widened by what the lattice rounds (one spacing).
+void MartinMoyceReference::checkColumn(double width, double height) const {
+  if (!(width > 0.0 && height > 0.0))
+    throw std::invalid_argument("reference.type = martin_moyce: the scene has no liquid column (no fluid particle)");
+  if (std::abs(width - a_) > 0.02 * width + d_)
+    throw std::invalid_argument(fmt::format(
+        "reference.column_width = {:g} m: the liquid column is {:.4g} m wide (its particles span {:.4g} m plus one "
+        "spacing d = {:g} m); Z = x_front / a needs the column's own width (allowed: {:.4g}..{:.4g} m)",
+        a_, width, width - d_, d_, 0.98 * width - d_, 1.02 * width + d_));
+  const double ratio = height / width;
+  const double slack = 0.1 + 3.0 * d_ / width;  // 5 % of 2, and one spacing in each dimension
+  if (std::abs(ratio - 2.0) > slack)
+    throw std::invalid_argument(fmt::format(
+        "reference.type = martin_moyce: the liquid column is {:.4g} m wide and {:.4g} m high (height / width "
+        "{:.3g}); Martin & Moyce's data in fipsph are for a column twice as high as wide (n^2 = 2: height / width "
+        "{:.3g}..{:.3g} at this spacing); for another column use reference.type = liquid_front (the front "
+        "without data)",
+        width, height, ratio, 2.0 - slack, 2.0 + slack));
 }
 
 void MartinMoyceReference::sample(const StateView& state, std::vector<double>& values) {

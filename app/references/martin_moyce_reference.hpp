@@ -3,6 +3,7 @@
 // column stands against to the leading edge of the densest fluid (liquid_front.hpp) plus d/2,
 // so Z(0) = 1. The
 // error is max |Z_sim - Z_MM| over the data points with T <= 2.5 that the run has reached.
+// A column that is not twice as high as wide, or whose width is not column_width, is refused.
 #pragma once
 
 #include "app/references/reference.hpp"
@@ -24,6 +25,8 @@ class MartinMoyceReference final : public Reference {
   [[nodiscard]] const std::vector<double>& sampledZ() const { return Z_; }
 
  private:
+  // Refuses a column the data are not for (std::invalid_argument naming the field).
+  void checkColumn(double width, double height) const;
   double a_ = 0.0, g_ = 9.81, xWall_ = 0.0, d_ = 0.0;
   std::uint8_t phase_ = 0;
   std::vector<double> T_, Z_;

@@ -37,7 +37,7 @@ const std::vector<ReferenceEntry>& references() {
       {"none", "no reference: the run reports no error", makeNone},
       {"hydrostatic", "pressure against p = rho g depth and the interface's flatness (docs/cases.md 3.1)",
        make<HydrostaticReference>},
-      {"martin_moyce", "the front of the densest fluid against Martin & Moyce's data; needs column_width (docs/cases.md 3.5)",
+      {"martin_moyce", "the front of the densest fluid against Martin & Moyce's data, for a column twice as high as wide (a column of another shape is refused); needs column_width, the column's own width (docs/cases.md 3.5)",
        make<MartinMoyceReference>},
       {"drop_ellipse", "the oscillating drop's semi-axes against the exact ODE (docs/cases.md 3.2)",
        make<DropEllipseReference>},

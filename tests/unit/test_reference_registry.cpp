@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/references/reference.hpp"
 #include "app/run/run.hpp"
@@ -47,5 +48,25 @@ TEST_CASE("an unknown reference is refused with where it was written, the names 
 TEST_CASE("martin_moyce without column_width is refused naming the field", "[reference]") {
   CHECK_THAT(setupError(kScene, {"reference.type=martin_moyce"}),
              Catch::StartsWith("reference.column_width: is missing") && Catch::Contains("martin_moyce"));
-  CHECK(setupError(kScene, {"reference.type=martin_moyce", "reference.column_width=0.2"}) == "(no error)");
+}
+
+// Martin & Moyce's data are for a column twice as high as wide (docs/cases.md 3.5): kScene's
+// 0.5 m square column is refused, the same fluid as a 0.25 m x 0.5 m column is accepted with
+// its own width only (d = 0.05 m: a may be off by 2 % of the width plus one spacing).
+TEST_CASE("martin_moyce refuses a column the data are not for", "[reference]") {
+  CHECK(setupError(kScene, {"reference.type=martin_moyce", "reference.column_width=0.5"}) ==
+        "reference.type = martin_moyce: the liquid column is 0.5 m wide and 0.5 m high (height / width 1); "
+        "Martin & Moyce's data in fipsph are for a column twice as high as wide (n^2 = 2: height / width "
+        "1.6..2.4 at this spacing); for another column use reference.type = liquid_front (the front without data)");
+  const std::vector<std::string> tall = {"reference.type=martin_moyce", "fluids.0.region.rectangle.max=[0.25,0.5]"};
+  auto with = [&](std::string width) {
+    std::vector<std::string> sets = tall;
+    sets.push_back("reference.column_width=" + width);
+    return setupError(kScene, sets);
+  };
+  CHECK(with("0.25") == "(no error)");
+  CHECK(with("0.2") == "(no error)");  // 0.05 m off: within 2 % of the width plus d
+  CHECK(with("0.15") ==
+        "reference.column_width = 0.15 m: the liquid column is 0.25 m wide (its particles span 0.2 m plus one "
+        "spacing d = 0.05 m); Z = x_front / a needs the column's own width (allowed: 0.195..0.305 m)");
 }
