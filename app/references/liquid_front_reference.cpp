@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "app/references/floor_front.hpp"
 #include "app/references/liquid_front.hpp"
 
 namespace fipsph {
@@ -27,7 +28,13 @@ LiquidFrontReference::LiquidFrontReference(const Scene& scene, const StateView& 
   // the far wall's first layer sits d/2 beyond its face, the last fluid column d/2 before it
   if (std::isfinite(xWallFar)) xFar_ = xWallFar - d_;
   xWall_ -= 0.5 * d_;
+  double yFloor = std::numeric_limits<double>::infinity();
+  for (Index i = 0; i < state.owned; ++i)
+    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) yFloor = std::min(yFloor, P.y[i]);
+  floor_ = std::make_unique<FloorFront>(xWall_, state.min(yFloor) - 0.5 * d_, scene.domainMax.x, d_, state.kernel, state.lattice.n0);
 }
+
+LiquidFrontReference::~LiquidFrontReference() = default;
 
 void LiquidFrontReference::sample(const StateView& state, std::vector<double>& values) {
   const double front = liquidFront(state, phase_);
@@ -36,6 +43,8 @@ void LiquidFrontReference::sample(const StateView& state, std::vector<double>& v
   if (impactTime_ < 0.0 && front >= xFar_ - d_) impactTime_ = state.time;
   values.push_back(front);
   values.push_back(a_ > 0.0 ? (front + 0.5 * d_ - xWall_) / a_ : std::numeric_limits<double>::quiet_NaN());
+  state.sum(floor_->kernelSums(state.particles, state.owned, phase_));
+  values.push_back(floor_->front() - 0.5 * d_);
 }
 
 std::vector<std::pair<std::string, double>> LiquidFrontReference::errors() const {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/references/liquid_front.hpp"
+#include "app/references/floor_front.hpp"
 
 namespace fipsph {
 
@@ -44,7 +45,10 @@ MartinMoyceReference::MartinMoyceReference(const Scene& scene, const StateView& 
   for (int k = 2; k < 4; ++k) box[k] = state.max(box[k]);
   xWall_ = box[0] - 0.5 * d_;
   checkColumn(box[2] - box[0] + d_, box[3] - box[1] + d_);
+  floor_ = std::make_unique<FloorFront>(xWall_, box[1] - 0.5 * d_, scene.domainMax.x, d_, state.kernel, state.lattice.n0);
 }
+
+MartinMoyceReference::~MartinMoyceReference() = default;
 
 // The data are for a column twice as high as wide (Martin & Moyce's n^2 = 2; their square
 // column, n^2 = 1, is not in fipsph), and Z = x_front / a needs the column's own width: a
@@ -74,45 +78,72 @@ void MartinMoyceReference::sample(const StateView& state, std::vector<double>& v
   const double front = liquidFront(state, phase_);
   const double Z = (front + 0.5 * d_ - xWall_) / a_;
   const double T = state.time * std::sqrt(2.0 * g_ / a_);
+  state.sum(floor_->kernelSums(state.particles, state.owned, phase_));
+  const double Zc = (floor_->front() - xWall_) / a_;
   T_.push_back(T);
   Z_.push_back(Z);
+  Zc_.push_back(Zc);
   values.push_back(T);
   values.push_back(Z);
+  values.push_back(Zc);
 }
 
-std::vector<std::pair<std::string, double>> MartinMoyceReference::errors() const {
-  double maxErr = 0.0, sumErr = 0.0;
+namespace {
+
+// max and mean |Z(T) - Z_MM| over the data points with T <= 2.5 the series has reached, and
+// their count (Z linear between samples)
+struct FrontError {
+  double max = 0.0, mean = 0.0;
   int count = 0;
-  for (const auto& [Td, Zd] : data()) {
-    if (Td > 2.5 || T_.empty() || Td > T_.back()) continue;
-    const auto it = std::lower_bound(T_.begin(), T_.end(), Td);
-    const std::size_t k = static_cast<std::size_t>(it - T_.begin());
-    double Z = Z_[k];
-    if (k > 0 && T_[k] > T_[k - 1]) {
-      const double t = (Td - T_[k - 1]) / (T_[k] - T_[k - 1]);
-      Z = (1.0 - t) * Z_[k - 1] + t * Z_[k];
+};
+
+FrontError frontError(const std::vector<double>& T, const std::vector<double>& Zs) {
+  FrontError r;
+  double sum = 0.0;
+  for (const auto& [Td, Zd] : MartinMoyceReference::data()) {
+    if (Td > 2.5 || T.empty() || Td > T.back()) continue;
+    const auto it = std::lower_bound(T.begin(), T.end(), Td);
+    const std::size_t k = static_cast<std::size_t>(it - T.begin());
+    double Z = Zs[k];
+    if (k > 0 && T[k] > T[k - 1]) {
+      const double t = (Td - T[k - 1]) / (T[k] - T[k - 1]);
+      Z = (1.0 - t) * Zs[k - 1] + t * Zs[k];
     }
     const double e = std::abs(Z - Zd);
-    maxErr = std::max(maxErr, e);
-    sumErr += e;
-    ++count;
+    r.max = std::max(r.max, e);
+    sum += e;
+    ++r.count;
   }
+  r.mean = r.count > 0 ? sum / r.count : 0.0;
+  return r;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, double>> MartinMoyceReference::errors() const {
+  const FrontError leading = frontError(T_, Z_), layer = frontError(T_, Zc_);
   // no data point reached yet: no error to report (NaN, not a misleading 0)
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  return {{"front_error_max", count > 0 ? maxErr : nan},
-          {"front_error_mean", count > 0 ? sumErr / count : nan},
-          {"front_points_compared", static_cast<double>(count)}};
+  const bool any = leading.count > 0;
+  return {{"front_error_max", any ? leading.max : nan},
+          {"front_error_mean", any ? leading.mean : nan},
+          {"front_points_compared", static_cast<double>(leading.count)},
+          {"front_error_max_continuous", any ? layer.max : nan},
+          {"front_error_mean_continuous", any ? layer.mean : nan}};
 }
 
 void MartinMoyceReference::saveState(StateArchive& archive, const std::string& prefix) const {
   archive.put(prefix + "T", std::span<const double>(T_));
   archive.put(prefix + "Z", std::span<const double>(Z_));
+  archive.put(prefix + "Z_continuous", std::span<const double>(Zc_));
 }
 
 void MartinMoyceReference::restoreState(const StateArchive& archive, const std::string& prefix) {
   archive.get(prefix + "T", T_);
   archive.get(prefix + "Z", Z_);
-  if (T_.size() != Z_.size()) throw StateError(prefix + "T, Z: series of different lengths");
+  archive.get(prefix + "Z_continuous", Zc_);
+  if (T_.size() != Z_.size() || T_.size() != Zc_.size())
+    throw StateError(prefix + "T, Z, Z_continuous: series of different lengths");
 }
 
 }  // namespace fipsph
