@@ -155,20 +155,23 @@ def main():
                 continue
             _, _, label, _, _ = CASES[case]
             front = set(pareto(cost_points(sel)))
-            f.write(f"\n**{case}** (error: {label})\n\n| variant | group | status | error | wall [s] | steps | s / step | Pareto |\n")
-            f.write("|---|---|---|---|---|---|---|---|\n")
+            f.write(f"\n**{case}** (error: {label})\n\n| # | variant | group | status | error | wall [s] | steps | s / step | Pareto |\n")
+            f.write("|---|---|---|---|---|---|---|---|---|\n")
             for k, r in enumerate(sel):
-                f.write(f"| {r['variant']} | {r['group']} | {r['status']} | {r['error']:.3g} | {r['wall_seconds']:.1f} | "
+                f.write(f"| {k + 1} | {r['variant']} | {r['group']} | {r['status']} | {r['error']:.3g} | {r['wall_seconds']:.1f} | "
                         f"{int(r['steps']) if math.isfinite(r['steps']) else '-'} | {r['seconds_per_step']:.4f} | "
                         f"{'yes' if k in front else ''} |\n")
     cases = [c for c in CASES if any(r["case"] == c for r in rows)]
     cols = 2 if len(cases) > 1 else 1
     rows_ = (len(cases) + cols - 1) // cols
-    fig, axes = plt.subplots(rows_, cols, figsize=(6.5 * cols, 5.0 * rows_), squeeze=False)
+    # Each point carries its row number (the "#" of accuracy_cost.md); the key beside the panel
+    # names the variants, so labels of clustered points cannot overlap.
+    fig, axes = plt.subplots(rows_, cols, figsize=(9.5 * cols, 5.0 * rows_), squeeze=False)
     for ax in axes.flat[len(cases):]:
         ax.set_visible(False)
     for ax, case in zip(axes.flat, cases):
         sel = [r for r in rows if r["case"] == case]
+        number = {id(r): k + 1 for k, r in enumerate(sel)}
         groups = sorted({r["group"] for r in sel})
         for g, marker in zip(groups, "osD^v<>p*h"):
             pts = [r for r in sel if r["group"] == g]
@@ -176,8 +179,11 @@ def main():
                        marker=marker, label=g, s=40)
             for r in pts:
                 e = r["error"] if math.isfinite(r["error"]) else 1e3
-                tag = r["variant"] + (" (broke)" if r["status"] == "broke" else "")
-                ax.annotate(tag, (r["wall_seconds"], max(e, 1e-12)), fontsize=7, xytext=(3, 3), textcoords="offset points")
+                ax.annotate(str(number[id(r)]), (r["wall_seconds"], max(e, 1e-12)), fontsize=7, xytext=(3, 3),
+                            textcoords="offset points")
+        key = "\n".join(f"{number[id(r)]:2d}  {r['variant']}" + (" (broke)" if r["status"] == "broke" else "")
+                         + (f"  {r['error']:.3g}" if math.isfinite(r["error"]) else "") for r in sel)
+        ax.text(1.02, 1.0, key, transform=ax.transAxes, fontsize=7, va="top", ha="left", family="monospace")
         pts = cost_points(sel)
         front = sorted(pareto(pts), key=lambda k: pts[k][0])
         ax.plot([pts[k][0] for k in front], [max(pts[k][1], 1e-12) for k in front], "k-", lw=0.8, label="Pareto front")
@@ -187,7 +193,7 @@ def main():
         ax.set_ylabel(CASES[case][2])
         ax.set_title(f"{case} (a broken run is drawn at error 1e3 if it has none)" if any(
             r["status"] == "broke" for r in sel) else case, fontsize=9)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="best")
     fig.tight_layout()
     out = os.path.join(figs, "accuracy_cost.png")
     fig.savefig(out, dpi=120)
