@@ -3,9 +3,10 @@
 // particles each), at spacing d. Its front is the column's face x = a; a tongue three layers thick
 // moves it to the tongue's face, a row one spacing thick to within half a spacing of its end; a
 // broken film (particles two spacings apart), a splash above the floor, a drop beyond a gap and
-// another fluid (air) filling the tank do not move it. The bound on the face, 0.05 d, is what the lattice's kernel sums allow: the
-// indicator is 1/2 at a straight face in the continuum, and the sums on a lattice differ from
-// their integral by ~1 % of n0 (LatticeConstants::n0 = 1.018 for Wendland C2, h = 1.2 d).
+// another fluid (air) filling the tank do not move it. The bound on the face, 0.05 d, is what
+// the lattice's kernel sums allow: the indicator is 1/2 at a straight face in the continuum, the
+// sums on a lattice differ from their integral by ~2 % (LatticeConstants::n0 = 1.018 against 1
+// for Wendland C2, h = 1.2 d), and C rises from 0 to 1 over about two kernel radii.
 #include <catch2/catch.hpp>
 
 #include <cmath>
