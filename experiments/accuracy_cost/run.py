@@ -10,9 +10,10 @@ Sweeps, one parameter at a time around each case's default (runs already in RUN_
   ko       the 1 m x 2 m dam break at d = 0.02 m (5,000 particles), 1 s: time to solution
            against the front error (Koshizuka & Oka's data are Martin & Moyce's at a = 1 m)
 over resolution d, Courant number, PPE tolerance, Laplacian and stabilisation variants and the
-interface treatment. Writes RUN_ROOT/accuracy_cost.csv, RUN_ROOT/accuracy_cost.md (the table
-of docs/results-accuracy-cost.md) and FIGURE_DIR/accuracy_cost.png (error against wall time,
-Pareto front per case). Needs ./build/fipsph; about 15 min on one core.
+interface treatment. Writes RUN_ROOT/accuracy_cost.csv, RUN_ROOT/accuracy_cost.md (the tables
+of docs/performance.md, "Accuracy-cost report") and FIGURE_DIR/accuracy_cost.png (error against
+wall time, Pareto front per case, numbered points with a key). Needs ./build/fipsph; about
+25 min on one core (2026-12-17).
 """
 import csv
 import math
