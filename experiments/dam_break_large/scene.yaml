@@ -1,6 +1,7 @@
 # Single-phase dam break at benchmark scale (Koshizuka & Oka 1996 geometry, 1 m x 2 m column in a
 # 4 m x 3 m tank). d = 0.005 m gives 200 x 400 = 80,000 fluid particles (~83,600 with walls);
-# use --set resolution=... to scale (1/225 m = 0.0044444: 101,250 fluid particles).
+# use --set resolution=... to scale (1/225 m: --set resolution=0.0044444444444, 101,250 fluid particles;
+# d must divide the 4 m x 3 m tank to ~1e-6, so give it to that many digits).
 # Used for per-stage timing (docs/performance.md); reference: the front against Martin & Moyce.
 name: dam_break_large
 description: "Dam break, a = 1 m, d = 0.005 m (80k fluid particles)"
