@@ -51,4 +51,18 @@ std::uint8_t densestPhase(const StateView& state) {
   return phase;
 }
 
+PhaseBox phaseBox(const StateView& state, std::uint8_t phase) {
+  const Particles& P = state.particles;
+  const double inf = std::numeric_limits<double>::infinity();
+  PhaseBox b{inf, inf, -inf, -inf};
+  for (Index i = 0; i < state.owned; ++i)
+    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase) {
+      b.xmin = std::min(b.xmin, P.x[i]);
+      b.ymin = std::min(b.ymin, P.y[i]);
+      b.xmax = std::max(b.xmax, P.x[i]);
+      b.ymax = std::max(b.ymax, P.y[i]);
+    }
+  return {state.min(b.xmin), state.min(b.ymin), state.max(b.xmax), state.max(b.ymax)};
+}
+
 }  // namespace fipsph

@@ -14,24 +14,20 @@ LiquidFrontReference::LiquidFrontReference(const Scene& scene, const StateView& 
   d_ = scene.d;
   const Particles& P = state.particles;
   phase_ = densestPhase(state);
-  xWall_ = std::numeric_limits<double>::infinity();
+  const PhaseBox box = phaseBox(state, phase_);
+  xWall_ = box.xmin;
   xFar_ = -std::numeric_limits<double>::infinity();
   double xWallFar = -std::numeric_limits<double>::infinity();
   for (Index i = 0; i < state.owned; ++i) {
-    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) xWall_ = std::min(xWall_, P.x[i]);
     if (P.kind[i] == Kind::Fluid) xFar_ = std::max(xFar_, P.x[i]);
     if (P.kind[i] == Kind::Wall) xWallFar = std::max(xWallFar, P.x[i]);
   }
-  xWall_ = state.min(xWall_);
   xFar_ = state.max(xFar_);
   xWallFar = state.max(xWallFar);
   // the far wall's first layer sits d/2 beyond its face, the last fluid column d/2 before it
   if (std::isfinite(xWallFar)) xFar_ = xWallFar - d_;
   xWall_ -= 0.5 * d_;
-  double yFloor = std::numeric_limits<double>::infinity();
-  for (Index i = 0; i < state.owned; ++i)
-    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) yFloor = std::min(yFloor, P.y[i]);
-  floor_ = std::make_unique<FloorFront>(xWall_, state.min(yFloor) - 0.5 * d_, scene.domainMax.x, d_, state.kernel, state.lattice.n0);
+  floor_ = std::make_unique<FloorFront>(xWall_, box.ymin - 0.5 * d_, scene.domainMax.x, d_, state.kernel, state.lattice.n0);
 }
 
 LiquidFrontReference::~LiquidFrontReference() = default;

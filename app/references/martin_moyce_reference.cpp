@@ -30,22 +30,11 @@ MartinMoyceReference::MartinMoyceReference(const Scene& scene, const StateView& 
   a_ = scene.reference.columnWidth;
   g_ = std::hypot(scene.effects.gravity->g.x, scene.effects.gravity->g.y);
   d_ = scene.d;
-  const Particles& P = state.particles;
   phase_ = densestPhase(state);
-  const double inf = std::numeric_limits<double>::infinity();
-  double box[4] = {inf, inf, -inf, -inf};  // the column's particles: x, y min and max [m]
-  for (Index i = 0; i < state.owned; ++i)
-    if (P.kind[i] == Kind::Fluid && P.phase[i] == phase_) {
-      box[0] = std::min(box[0], P.x[i]);
-      box[1] = std::min(box[1], P.y[i]);
-      box[2] = std::max(box[2], P.x[i]);
-      box[3] = std::max(box[3], P.y[i]);
-    }
-  for (int k = 0; k < 2; ++k) box[k] = state.min(box[k]);
-  for (int k = 2; k < 4; ++k) box[k] = state.max(box[k]);
-  xWall_ = box[0] - 0.5 * d_;
-  checkColumn(box[2] - box[0] + d_, box[3] - box[1] + d_);
-  floor_ = std::make_unique<FloorFront>(xWall_, box[1] - 0.5 * d_, scene.domainMax.x, d_, state.kernel, state.lattice.n0);
+  const PhaseBox box = phaseBox(state, phase_);
+  xWall_ = box.xmin - 0.5 * d_;
+  checkColumn(box.xmax - box.xmin + d_, box.ymax - box.ymin + d_);
+  floor_ = std::make_unique<FloorFront>(xWall_, box.ymin - 0.5 * d_, scene.domainMax.x, d_, state.kernel, state.lattice.n0);
 }
 
 MartinMoyceReference::~MartinMoyceReference() = default;

@@ -83,17 +83,11 @@ def main():
         err, steps = summary.get("error.front_error_max", float("nan")), summary.get("steps", float("nan"))
         note = f" ({reason.split(' because')[0]})" if status == "broke" else ""
         print(f"| {label} | {status}{note} | {err:.3f} | {steps:.0f} |")
-        if status != "completed" or not re.match(r"c0[14](_dist08|_ads)?$", name):
-            continue  # the figure: the Courant pair and the two changes that matter at 0.4
+        if status != "completed" or not re.match(r"c0[124]$|c04_(dist08|ads)$", name):
+            continue  # the figure: the Courant numbers and the two changes that matter at 0.4
         d = read_diagnostics(out)
         Z = np.interp(DATA[:, 0], d["front_T"], d["front_Z"])
-        ax.plot(DATA[:, 0], Z - DATA[:, 1], "o-", ms=3, label=f"{label}: max {err:.3f}")
-    for name, label, sets in RUNS[1:2]:  # Courant 0.2 too
-        out = os.path.join(root, name)
-        if os.path.exists(os.path.join(out, "manifest.yaml")) and read_manifest(out)[0] == "completed":
-            d = read_diagnostics(out)
-            Z = np.interp(DATA[:, 0], d["front_T"], d["front_Z"])
-            ax.plot(DATA[:, 0], Z - DATA[:, 1], "o--", ms=3, label=f"{label}: max {read_manifest(out)[2]['error.front_error_max']:.3f}")
+        ax.plot(DATA[:, 0], Z - DATA[:, 1], "o--" if name == "c02" else "o-", ms=3, label=f"{label}: max {err:.3f}")
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_xlabel("T = t sqrt(2 g / a)")
     ax.set_ylabel("Z - Z (Martin & Moyce)")
