@@ -6,7 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "app/references/liquid_front.hpp"
+#include "app/references/reference_phase.hpp"
 
 namespace fipsph {
 

@@ -7,8 +7,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "app/diagnostics.hpp"
 #include "app/references/series_extremum.hpp"
+#include "app/references/reference_phase.hpp"
 #include "core/particle_generation.hpp"
 
 namespace fipsph {
@@ -116,80 +119,102 @@ DropEllipseReference::DropEllipseReference(const Scene& scene, const StateView& 
   if (scene.fluids.size() < 1)
     throw std::invalid_argument("reference.type = drop_ellipse: needs a fluid");
   d_ = scene.d;
-  // R from the extent of all fluids, r from the densest one (both circles about the centre)
+  cx_ = state.bodyForce.cx;
+  cy_ = state.bodyForce.cy;
+  // R from the extent of all fluids (the outline the exact solution deforms), the outer radius
+  // of the drop's phase from its region (both circles about the centre)
   Point lo, hi;
   fluidBounds(scene, lo, hi);
   R_ = 0.5 * (hi.x - lo.x);
-  for (std::size_t f = 1; f < scene.fluids.size(); ++f)
-    if (scene.fluids[f].density > scene.fluids[heavy_].density) heavy_ = static_cast<std::uint8_t>(f);
+  phase_ = referencePhase(scene, state, "drop_ellipse");
   Point a, b;
-  scene.fluids[heavy_].region.bounds(a, b);
-  r_ = scene.fluids.size() > 1 ? 0.5 * (b.x - a.x) : R_;
+  scene.fluids[phase_].region.bounds(a, b);
+  rOut_ = 0.5 * (b.x - a.x);
   exact_ = DropEllipseSolution(scene.initialVelocity.rate, scene.effects.centralForce->omega, R_);
   exact_.characteristics(exactPeriod_, exactAMax_, exactTMax_);
+  double energy = 0.0;
+  std::int64_t outside = 0;
+  initial_ = moments(state, energy, outside, DropEllipseState{0.0, R_, R_});
+  if (!(initial_.centralXX() > 0.0) || !(initial_.centralYY() > 0.0))
+    throw std::invalid_argument(fmt::format(
+        "reference.type = drop_ellipse: the drop's fluid '{}' has {} particles, spread over no area; the "
+        "semi-axes need a drop of several particles (reference.phase names the drop)",
+        scene.fluids[phase_].name, initial_.m > 0.0 ? "its" : "no"));
   e0_ = Diagnostics(state).initialEnergy();
-  (void)state;
 }
 
 std::vector<std::string> DropEllipseReference::columns() const {
-  return {"drop_a", "drop_a_exact", "drop_heavy_outside", "drop_energy_drift"};
+  return {"drop_a", "drop_b", "drop_a_exact", "drop_b_exact", "drop_outside", "drop_energy_drift"};
 }
 
-void DropEllipseReference::sample(const StateView& state, std::vector<double>& values) {
+// The drop's moments about the centre, the energy of every fluid particle (kinetic plus the
+// central force's potential) [J], and the drop's particles outside the exact image of their
+// initial outline grown by 2 d, summed over the ranks.
+PhaseMoments DropEllipseReference::moments(const StateView& state, double& energy, std::int64_t& outside,
+                                           const DropEllipseState& ex) const {
   const Particles& P = state.particles;
-  const DropEllipseState ex = exact_.at(state.time);
-  const double ain = ex.a * r_ / R_ + 2.0 * d_, bin = ex.b * r_ / R_ + 2.0 * d_;
-  const BodyForce& f = state.bodyForce;
-  double sx2 = 0.0, sV = 0.0, energy = 0.0;
-  std::int64_t outside = 0;
+  const double ain = ex.a * rOut_ / R_ + 2.0 * d_, bin = ex.b * rOut_ / R_ + 2.0 * d_;  // [m]
+  const double omega2 = state.bodyForce.omega2;  // [1/s^2]
+  PhaseMoments M;
+  energy = 0.0;
+  outside = 0;
   for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
-    const double rx = P.x[i] - f.cx, ry = P.y[i] - f.cy;
-    energy += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.v[i] * P.v[i] + f.omega2 * (rx * rx + ry * ry));
-    if (P.phase[i] != heavy_) continue;
-    sx2 += P.V[i] * rx * rx;
-    sV += P.V[i];
+    const double rx = P.x[i] - cx_, ry = P.y[i] - cy_;
+    energy += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.v[i] * P.v[i] + omega2 * (rx * rx + ry * ry));
+    if (P.phase[i] != phase_) continue;
+    M.add(P.m[i], rx, ry);
     if ((rx / ain) * (rx / ain) + (ry / bin) * (ry / bin) > 1.0) ++outside;
   }
   if (state.distributed()) {
-    std::array<double, 4> sums{sx2, sV, energy, static_cast<double>(outside)};
+    const std::array<double, 5> v = M.values();
+    std::array<double, 7> sums{v[0], v[1], v[2], v[3], v[4], energy, static_cast<double>(outside)};
     state.sum(sums);
-    sx2 = sums[0];
-    sV = sums[1];
-    energy = sums[2];
-    outside = static_cast<std::int64_t>(sums[3]);
+    M = PhaseMoments::from(std::span<const double, 5>(sums.data(), 5));
+    energy = sums[5];
+    outside = static_cast<std::int64_t>(sums[6]);
   }
-  const double a = (R_ / r_) * 2.0 * std::sqrt(sx2 / sV);
+  return M;
+}
+
+void DropEllipseReference::sample(const StateView& state, std::vector<double>& values) {
+  const DropEllipseState ex = exact_.at(state.time);
+  double energy = 0.0;
+  std::int64_t outside = 0;
+  const SemiAxes s = semiAxes(moments(state, energy, outside, ex), initial_, R_);
   t_.push_back(state.time);
-  a_.push_back(a);
+  a_.push_back(s.a);
+  b_.push_back(s.b);
   maxOutside_ = std::max(maxOutside_, outside);
   lastDrift_ = (energy - e0_) / std::abs(e0_);
   maxAbsDrift_ = std::max(maxAbsDrift_, std::abs(lastDrift_));
-  values.push_back(a);
+  values.push_back(s.a);
+  values.push_back(s.b);
   values.push_back(ex.a);
+  values.push_back(ex.b);
   values.push_back(static_cast<double>(outside));
   values.push_back(lastDrift_);
 }
 
 std::vector<std::pair<std::string, double>> DropEllipseReference::errors() const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  // first maximum of a_sim, then the first minimum after it (parabolic refinement)
-  const auto refine = [&](std::size_t k, double& tk, double& vk) {
+  // the vertex of the parabola through samples k-1, k, k+1 of y (time and value)
+  const auto refine = [&](const std::vector<double>& y, std::size_t k, double& tk, double& vk) {
     tk = t_[k];
-    vk = a_[k];
-    if (k == 0 || k + 1 >= a_.size()) return;
+    vk = y[k];
+    if (k == 0 || k + 1 >= y.size()) return;
     const double t0 = t_[k - 1], t1 = t_[k], t2 = t_[k + 1];
-    const double y0 = a_[k - 1], y1 = a_[k], y2 = a_[k + 1];
-    const double d1 = (y1 - y0) / (t1 - t0), d2 = (y2 - y1) / (t2 - t1);
+    const double d1 = (y[k] - y[k - 1]) / (t1 - t0), d2 = (y[k + 1] - y[k]) / (t2 - t1);
     const double c = (d2 - d1) / (t2 - t0);  // second divided difference
     if (c == 0.0) return;
     const double tm = 0.5 * (t0 + t1) - d1 / (2.0 * c);
     if (tm < t0 || tm > t2) return;
     tk = tm;
-    vk = y1 + d1 * (tm - t1) + c * (tm - t0) * (tm - t1);
+    vk = y[k] + d1 * (tm - t1) + c * (tm - t0) * (tm - t1);
   };
-  std::size_t kMax = 0, kMin = 0;
-  bool haveMax = false, haveMin = false;
+  // first maximum of a, then the first minimum after it; the first minimum of b
+  std::size_t kMax = 0, kMin = 0, kBMin = 0;
+  bool haveMax = false, haveMin = false, haveBMin = false;
   for (std::size_t k = 1; k + 1 < a_.size(); ++k) {
     if (!haveMax && a_[k] >= a_[k - 1] && a_[k] > a_[k + 1] && a_[k] > R_) {
       kMax = k;
@@ -198,10 +223,15 @@ std::vector<std::pair<std::string, double>> DropEllipseReference::errors() const
       kMin = k;
       haveMin = true;
     }
+    if (!haveBMin && b_[k] <= b_[k - 1] && b_[k] < b_[k + 1] && b_[k] < R_) {
+      kBMin = k;
+      haveBMin = true;
+    }
   }
-  double tMax = nan, aMax = nan, tMin = nan, aMin = nan;
-  if (haveMax) refine(kMax, tMax, aMax);
-  if (haveMin) refine(kMin, tMin, aMin);
+  double tMax = nan, aMax = nan, tMin = nan, aMin = nan, tBMin = nan, bMin = nan;
+  if (haveMax) refine(a_, kMax, tMax, aMax);
+  if (haveMin) refine(a_, kMin, tMin, aMin);
+  if (haveBMin) refine(b_, kBMin, tBMin, bMin);
   // the times from a least-squares parabola over a tenth of the period on either side
   // (series_extremum.hpp); the three-point vertex is the fallback of a short series
   const double halfWidth = 0.1 * exactPeriod_;
@@ -210,20 +240,30 @@ std::vector<std::pair<std::string, double>> DropEllipseReference::errors() const
   if (haveMin)
     if (const auto e = fitExtremum(t_, a_, tMin, halfWidth)) tMin = e->t;
   const double period = haveMin ? 2.0 * (tMin - tMax) : nan;
+  const double exactBMin = R_ * R_ / exactAMax_;  // ab = R^2, and b is least where a is largest
+  // ab = R^2 holds for the exact motion of any set of material points: the drop's particles
+  // spreading out (or drawing in) across its outline move the product
+  double abErrorMax = 0.0;
+  for (std::size_t k = 0; k < a_.size(); ++k) abErrorMax = std::max(abErrorMax, std::abs(a_[k] * b_[k] / (R_ * R_) - 1.0));
   return {{"period", period},
           {"period_exact", exactPeriod_},
           {"period_error", haveMin ? std::abs(period - exactPeriod_) / exactPeriod_ : nan},
           {"a_max", aMax},
           {"a_max_exact", exactAMax_},
           {"a_max_error", haveMax ? std::abs(aMax - exactAMax_) / exactAMax_ : nan},
+          {"b_min", bMin},
+          {"b_min_exact", exactBMin},
+          {"b_min_error", haveBMin ? std::abs(bMin - exactBMin) / exactBMin : nan},
+          {"ab_error_max", abErrorMax},
           {"energy_drift_final", lastDrift_},
           {"energy_drift_max_abs", maxAbsDrift_},
-          {"heavy_outside_inner_ellipse_max", static_cast<double>(maxOutside_)}};
+          {"drop_outside_max", static_cast<double>(maxOutside_)}};
 }
 
 void DropEllipseReference::saveState(StateArchive& archive, const std::string& prefix) const {
   archive.put(prefix + "t", std::span<const double>(t_));
   archive.put(prefix + "a", std::span<const double>(a_));
+  archive.put(prefix + "b", std::span<const double>(b_));
   archive.put(prefix + "max_outside", maxOutside_);
   archive.put(prefix + "last_drift", lastDrift_);
   archive.put(prefix + "max_abs_drift", maxAbsDrift_);
@@ -232,10 +272,12 @@ void DropEllipseReference::saveState(StateArchive& archive, const std::string& p
 void DropEllipseReference::restoreState(const StateArchive& archive, const std::string& prefix) {
   archive.get(prefix + "t", t_);
   archive.get(prefix + "a", a_);
+  archive.get(prefix + "b", b_);
   maxOutside_ = archive.integer(prefix + "max_outside");
   lastDrift_ = archive.real(prefix + "last_drift");
   maxAbsDrift_ = archive.real(prefix + "max_abs_drift");
-  if (t_.size() != a_.size()) throw StateError(prefix + "t, a: series of different lengths");
+  if (t_.size() != a_.size() || t_.size() != b_.size())
+    throw StateError(prefix + "t, a, b: series of different lengths");
 }
 
 }  // namespace fipsph

@@ -8,16 +8,20 @@
 // of a located on the dense output to 1e-12 s; the table in docs/cases.md (period 4.8272 s and
 // a_max/R = 1.93185 at A0 = Omega = 1) is reproduced, tests/unit/test_drop_reference.cpp.
 //
-// Measured from the particles: a_sim = (R/r) 2 sqrt(<x^2>) over the heavy core (a uniform
-// ellipse has <x^2> = a^2/4), so the light phase, whose particles may scatter, does not bias
-// it; the period 2 (t_min - t_max) from the first maximum and minimum of a_sim, their times
-// from a least-squares parabola over +-T/10 (series_extremum.hpp); the first maximum a_max (the
-// three-point vertex); and the heavy particles outside the exact inner ellipse grown by 2 d.
+// Measured from the particles of the phase the scene names as the drop (reference.phase; the
+// densest fluid by default, the heavy core of Monaghan & Rafiee's drop): a and b from their
+// second moments normalised by their own initial moments (drop_shape.hpp), exact for particles
+// on the exact motion whatever the lattice and the phase's shape; the period 2 (t_min - t_max)
+// from the first maximum and minimum of a, their times from a least-squares parabola over
+// +-T/10 (series_extremum.hpp); the first maximum a_max of a and the first minimum b_min of b
+// (three-point vertices); and the drop's particles outside the exact image of their initial
+// outline grown by 2 d.
 #pragma once
 
 #include <array>
 #include <memory>
 
+#include "app/references/drop_shape.hpp"
 #include "app/references/reference.hpp"
 
 namespace fipsph {
@@ -56,11 +60,16 @@ class DropEllipseReference final : public Reference {
   void restoreState(const StateArchive& archive, const std::string& prefix) override;
 
  private:
+  [[nodiscard]] PhaseMoments moments(const StateView& state, double& energy, std::int64_t& outside,
+                                     const DropEllipseState& exact) const;
+
   DropEllipseSolution exact_;
-  double R_ = 1.0, r_ = 0.5, d_ = 0.0;
+  double R_ = 1.0, rOut_ = 0.5, d_ = 0.0;  // [m]: the drop's radius, the phase's outer radius
+  double cx_ = 0.0, cy_ = 0.0;             // the central force's centre [m]
   double exactPeriod_ = 0.0, exactAMax_ = 0.0, exactTMax_ = 0.0;
-  std::uint8_t heavy_ = 0;
-  std::vector<double> t_, a_;       // sampled time and a_sim
+  std::uint8_t phase_ = 0;              // the drop's phase
+  PhaseMoments initial_;                // its moments at t = 0
+  std::vector<double> t_, a_, b_;       // sampled time and measured a, b
   std::int64_t maxOutside_ = 0;
   double e0_ = 0.0, lastDrift_ = 0.0, maxAbsDrift_ = 0.0;
 };

@@ -28,29 +28,6 @@ double liquidFront(const StateView& state, std::uint8_t phase) {
   return state.max(front);
 }
 
-std::uint8_t densestPhase(const StateView& state) {
-  const Particles& P = state.particles;
-  std::uint8_t phase = 0;
-  double rho = -1.0;
-  for (Index i = 0; i < state.owned; ++i)
-    if (P.kind[i] == Kind::Fluid && P.rho[i] > rho) {
-      rho = P.rho[i];
-      phase = P.phase[i];
-    }
-  if (state.distributed()) {
-    // the densest over the ranks (the first rank's on a tie, as on one rank the first particle's)
-    const double mine[2] = {rho, static_cast<double>(phase)};
-    const std::span<const double> all = state.domain->allGather(mine);
-    rho = -1.0;
-    for (std::size_t r = 0; r < all.size(); r += 2)
-      if (all[r] > rho) {
-        rho = all[r];
-        phase = static_cast<std::uint8_t>(all[r + 1]);
-      }
-  }
-  return phase;
-}
-
 PhaseBox phaseBox(const StateView& state, std::uint8_t phase) {
   const Particles& P = state.particles;
   const double inf = std::numeric_limits<double>::infinity();

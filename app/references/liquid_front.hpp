@@ -13,9 +13,6 @@ namespace fipsph {
 // rank.
 double liquidFront(const StateView& state, std::uint8_t phase);
 
-// The phase of the densest fluid among the particles (of every rank).
-std::uint8_t densestPhase(const StateView& state);
-
 // The extent of the particle centres of fluid `phase` over every rank [m] (+-inf when it has
 // none): the initial column whose faces the fronts measure from.
 struct PhaseBox {

@@ -6,6 +6,7 @@
 
 #include "app/references/floor_front.hpp"
 #include "app/references/liquid_front.hpp"
+#include "app/references/reference_phase.hpp"
 
 namespace fipsph {
 
@@ -13,7 +14,7 @@ LiquidFrontReference::LiquidFrontReference(const Scene& scene, const StateView& 
   a_ = scene.reference.columnWidth;
   d_ = scene.d;
   const Particles& P = state.particles;
-  phase_ = densestPhase(state);
+  phase_ = referencePhase(scene, state, "liquid_front");
   const PhaseBox box = phaseBox(state, phase_);
   xWall_ = box.xmin;
   xFar_ = -std::numeric_limits<double>::infinity();

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/references/liquid_front.hpp"
+#include "app/references/reference_phase.hpp"
 #include "app/references/floor_front.hpp"
 
 namespace fipsph {
@@ -30,7 +31,7 @@ MartinMoyceReference::MartinMoyceReference(const Scene& scene, const StateView& 
   a_ = scene.reference.columnWidth;
   g_ = std::hypot(scene.effects.gravity->g.x, scene.effects.gravity->g.y);
   d_ = scene.d;
-  phase_ = densestPhase(state);
+  phase_ = referencePhase(scene, state, "martin_moyce");
   const PhaseBox box = phaseBox(state, phase_);
   xWall_ = box.xmin - 0.5 * d_;
   checkColumn(box.xmax - box.xmin + d_, box.ymax - box.ymin + d_);

@@ -177,6 +177,7 @@ struct ReferenceSpec {
   std::string type = "none";  // a registered reference (app/references/reference.cpp)
   std::string typeWhere;      // where `type` was written ("file:line:col", "--set ..."), for messages
   double columnWidth = 0.0;   // martin_moyce: a [m]
+  std::string phase;          // the fluid measured (the drop, the liquid); "" = the densest
   Point probe;                // optional pressure probe [m]
   bool hasProbe = false;
 };

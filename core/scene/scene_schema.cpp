@@ -643,6 +643,13 @@ const Block<ReferenceSpec>& referenceBlock() {
                "the initial column width a, for martin_moyce (which requires it)"),
         "none");
     width.write = [](const R& r) { return r.columnWidth > 0.0 ? yamlReal(r.columnWidth) : std::string(); };
+    Field<R> phase = defaultIs(
+        text("phase", &R::phase,
+             "the fluid (by name) that drop_ellipse measures as the drop and liquid_front and martin_moyce as "
+             "the liquid"),
+        "the densest fluid");
+    phase.allowed = "the name of one of the fluids (checked when the reference is built)";
+    phase.write = [](const R& r) { return r.phase.empty() ? std::string() : yamlQuote(r.phase); };
     Field<R> probe = field<R>("probe", "point", "m", "[x, y], two finite numbers, inside the domain",
         "optional pressure probe: adds the column probe_pressure to diagnostics.csv");
     probe.defaultText = "none";
@@ -656,6 +663,7 @@ const Block<ReferenceSpec>& referenceBlock() {
         registeredName("type", &R::type, &R::typeWhere, "reference",
                        "what the run's error is measured against: a registered reference (docs/scene-reference.md lists them)"),
         width,
+        phase,
         probe,
     };
     return k;

@@ -12,6 +12,7 @@
 #include "core/scene/scene_parser.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/generated_docs.hpp"
+#include "tests/support/run_case.hpp"
 #include "tests/support/setup_error.hpp"
 
 using namespace fipsph;
@@ -69,4 +70,18 @@ TEST_CASE("martin_moyce refuses a column the data are not for", "[reference]") {
   CHECK(with("0.15") ==
         "reference.column_width = 0.15 m: the liquid column is 0.25 m wide (its particles span 0.2 m plus one "
         "spacing d = 0.05 m); Z = x_front / a needs the column's own width (allowed: 0.195..0.305 m)");
+}
+
+// reference.phase names the fluid a reference measures; a name no fluid has is refused with
+// the scene's fluids (the drop of a light core in a heavy annulus is named, not guessed).
+TEST_CASE("reference.phase must name one of the scene's fluids", "[reference]") {
+  const std::string drop = testing::readWhole(testing::experimentScene("oscillating_drop"));
+  CHECK(setupError(drop, {"reference.phase=core"}) == "(no error)");
+  CHECK(setupError(drop, {"reference.phase=annulus"}) == "(no error)");
+  CHECK(setupError(drop, {"reference.phase=cor"}) ==
+        "reference.phase = 'cor': no fluid of this scene has that name (reference.type = drop_ellipse measures "
+        "the fluid it names; the fluids: core, annulus)");
+  CHECK(setupError(kScene, {"reference.type=liquid_front", "reference.phase=air"}) ==
+        "reference.phase = 'air': no fluid of this scene has that name (reference.type = liquid_front measures "
+        "the fluid it names; the fluids: water)");
 }

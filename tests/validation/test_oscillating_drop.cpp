@@ -3,13 +3,16 @@
 // (DropEllipseReference; its values are checked against docs/cases.md in
 // tests/unit/test_drop_reference.cpp). Bounds: period error < 1 % (measured 0.32 % FIP, 0.33 % plain, with the period's extrema
 // from a least-squares parabola, series_extremum.hpp), a_max error < 3 %, energy drift < 1 %,
-// no heavy particle outside the exact inner ellipse + 2 d.
+// no heavy particle outside the exact inner ellipse + 2 d. a and b are the core's, from its second
+// moments normalised by their initial values (exact for particles on the exact motion,
+// tests/unit/test_drop_shape.cpp).
 //
 // One test case per treatment (one run each). What holds is asserted; what does not is locked
 // at its measured value (docs/results-multiphase.md), so that a change of the scheme, better or worse,
 // turns it red: the energy bound fails for both multiphase treatments (FIP ends one period at
-// +1.84 %, its largest excursion +2.6 %, plain multiphase at -2.1 %) and FIP lets 4 heavy particles
-// (of about 490) out of the inner ellipse + 2 d.
+// +1.84 %, its largest excursion +2.6 %, plain multiphase at -2.1 %), FIP lets 4 heavy particles
+// (of about 490) out of the inner ellipse + 2 d, and the core's ab, exactly R^2 on the exact
+// motion, grows by up to 9.0 % (FIP) and 3.9 % (plain): its particles spread out.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
@@ -34,7 +37,7 @@ void report(const RunSummary& s) {
   WARN(s.model << ": period error " << testing::errorOf(s, "period_error") << ", a_max error "
                << testing::errorOf(s, "a_max_error") << ", energy drift "
                << testing::errorOf(s, "energy_drift_final") << ", heavy outside "
-               << testing::errorOf(s, "heavy_outside_inner_ellipse_max"));
+               << testing::errorOf(s, "drop_outside_max"));
 }
 }  // namespace
 
@@ -58,7 +61,8 @@ TEST_CASE("drop, FIP: period and a_max met, energy and clustering locked", "[val
   CHECK(testing::errorOf(s, "a_max_error") < 0.03);
   checkLocked(testing::errorOf(s, "energy_drift_final"), 0.0184);
   checkLocked(testing::errorOf(s, "energy_drift_max_abs"), 0.0263);
-  checkLocked(testing::errorOf(s, "heavy_outside_inner_ellipse_max"), 4.0);
+  checkLocked(testing::errorOf(s, "drop_outside_max"), 4.0);
+  checkLocked(testing::errorOf(s, "ab_error_max"), 0.0899);
   checkStability(s, 0.1428, 44.0, 0.0263);
 }
 
@@ -69,7 +73,8 @@ TEST_CASE("drop, plain multiphase: bounds met, energy and clustering locked", "[
   REQUIRE(s.completed);
   CHECK(testing::errorOf(s, "period_error") < 0.01);
   CHECK(testing::errorOf(s, "a_max_error") < 0.03);
-  CHECK(testing::errorOf(s, "heavy_outside_inner_ellipse_max") == 0.0);
+  CHECK(testing::errorOf(s, "drop_outside_max") == 0.0);
+  checkLocked(testing::errorOf(s, "ab_error_max"), 0.0394);
   checkLocked(testing::errorOf(s, "energy_drift_final"), -0.0211);
   checkStability(s, 0.1388, 24.0, 0.00567);
 }
