@@ -1,5 +1,7 @@
 #include "app/diagnostics.hpp"
 
+#include "app/scattered.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -87,13 +89,13 @@ void Diagnostics::countScatteredAndMixed(const StateView& state, StepDiagnostics
   const Particles& P = state.particles;
   const SupportList& pairs = state.pairs;
   const double w0 = state.kernel.w(0.0);
-  const double limit = 0.3 * state.lattice.n0;
+  const ScatteredTest isScattered(state.kernel, state.lattice);
   scattered = 0;
   mixed = 0;
   if (pairs.offsets.size() != static_cast<std::size_t>(P.size()) + 1) return;
   for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
-    double same = P.V[i] * w0, other = 0.0;
+    double same = 0.0, other = 0.0;  // the neighbours' support, by phase
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
       const Index j = pairs.j[k];
       const double w = P.V[j] * pairs.w[k];
@@ -101,9 +103,10 @@ void Diagnostics::countScatteredAndMixed(const StateView& state, StepDiagnostics
       if (P.kind[j] != Kind::Fluid || P.phase[j] == P.phase[i]) same += w;
       else other += w;
     }
-    scattered += same < limit;
-    if (same < limit && P.phase[i] < StepDiagnostics::kPhaseSlots) ++s.scatteredByPhase[P.phase[i]];
-    mixed += other > same;
+    const bool lost = isScattered(same);
+    scattered += lost;
+    if (lost && P.phase[i] < StepDiagnostics::kPhaseSlots) ++s.scatteredByPhase[P.phase[i]];
+    mixed += other > same + P.V[i] * w0;  // the particle's own weight is of its phase
   }
 }
 

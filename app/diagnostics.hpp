@@ -18,7 +18,7 @@ struct StepDiagnostics {
   double volumeErrorMax = 0.0;   // max |n/n0 - 1| over non-surface fluid [-]
   double momentumX = 0.0, momentumY = 0.0;  // sum m u [kg m/s per m]
   double maxSpeed = 0.0;     // [m/s]
-  std::int64_t scattered = 0;  // fluid particles whose same-phase n < 0.3 n0 (docs/output.md)
+  std::int64_t scattered = 0;  // fluid particles detached from their phase (app/scattered.hpp)
   std::int64_t mixed = 0;      // fluid particles with more than half their kernel weight in another phase
   // scattered particles of each phase (fluids 0 .. kPhaseSlots-1 of the scene)
   static constexpr int kPhaseSlots = 4;

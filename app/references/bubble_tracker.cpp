@@ -46,6 +46,12 @@ BubbleTracker::BubbleTracker(const Scene& scene, const StateView& state) {
   for (int b = 0; b < bubbles_; ++b) y0_[b] = cy[roots[b]] / sizes_[roots[b]];
 }
 
+std::uint8_t BubbleTracker::bubbleBit(GlobalId gid) const {
+  const auto g = static_cast<std::size_t>(gid);
+  if (g >= groupOfGid_.size() || groupOfGid_[g] < 0) return 0;  // not light at t = 0 (or before the groups exist)
+  return static_cast<std::uint8_t>(1u << groupOfGid_[g]);
+}
+
 Index BubbleTracker::find(Index a) {
   while (parent_[a] != a) {
     parent_[a] = parent_[parent_[a]];
@@ -75,6 +81,11 @@ int BubbleTracker::clusters(const StateView& state) {
     if (light(i)) ++sizes_[find(i)];
   int big = 0;
   for (Index i = 0; i < P.size(); ++i) big += light(i) && find(i) == i && sizes_[i] >= kMinClusterParticles;
+  // merged: a group holding members of two initial bubbles
+  bubblesIn_.assign(static_cast<std::size_t>(P.size()), 0);
+  for (Index i = 0; i < P.size(); ++i)
+    if (light(i)) bubblesIn_[static_cast<std::size_t>(find(i))] |= bubbleBit(P.gid[i]);
+  merged_ = std::any_of(bubblesIn_.begin(), bubblesIn_.end(), [](std::uint8_t m) { return (m & (m - 1)) != 0; });
   return big;
 }
 
@@ -126,6 +137,11 @@ int BubbleTracker::clustersOverRanks(const StateView& state) {
   int big = 0;
   for (std::size_t k = 0; k < count; ++k)
     big += find(static_cast<Index>(k)) == static_cast<Index>(k) && sizes_[k] >= kMinClusterParticles;
+  bubblesIn_.assign(count, 0);
+  for (std::size_t k = 0; k < count; ++k)
+    bubblesIn_[static_cast<std::size_t>(find(static_cast<Index>(k)))] |=
+        bubbleBit(static_cast<GlobalId>(nodes_[2 * order_[k]]));
+  merged_ = std::any_of(bubblesIn_.begin(), bubblesIn_.end(), [](std::uint8_t m) { return (m & (m - 1)) != 0; });
   return big;
 }
 
@@ -205,7 +221,7 @@ void BubbleTracker::sample(const StateView& state, std::vector<double>& values) 
   }
   const int n = state.distributed() ? clustersOverRanks(state) : clusters(state);
   values.push_back(n);
-  if (mergeTime_ < 0.0 && bubbles_ > 1 && n < bubbles_) mergeTime_ = state.time;
+  if (mergeTime_ < 0.0 && bubbles_ > 1 && merged_) mergeTime_ = state.time;
   lastTime_ = state.time;
 }
 

@@ -4,8 +4,11 @@
 //   - each bubble's centroid and mean vertical velocity, the bubble being the light particles
 //     that formed one connected group at t = 0 (membership follows the global id);
 //   - light_clusters: connected groups of light particles now (pairs closer than 1.5 d) with
-//     at least kMinClusterParticles members; the bubbles have merged when it first drops
-//     below the initial count.
+//     at least kMinClusterParticles members;
+//   - merge_time: the first sample at which one connected group of light particles holds
+//     members of two bubbles. (Before issue 14 it was the first time light_clusters fell below
+//     the initial count, which a bubble torn into pieces smaller than kMinClusterParticles
+//     also did: tests/unit/test_references.cpp.)
 #pragma once
 
 #include <cstdint>
@@ -36,6 +39,8 @@ class BubbleTracker final : public Reference {
   int clustersOverRanks(const StateView& state);
   void initialGroupsOverRanks(const StateView& state);
   Index find(Index a);
+  // the bit of the initial bubble a global id belonged to (0: none)
+  [[nodiscard]] std::uint8_t bubbleBit(GlobalId gid) const;
 
   std::uint8_t heavy_ = 0;
   double link2_ = 0.0;                 // (1.5 d)^2 [m^2]
@@ -46,6 +51,8 @@ class BubbleTracker final : public Reference {
   std::vector<double> mine_, links_, nodes_;  // several ranks: scratch of clustersOverRanks
   std::vector<std::size_t> order_;            // gathered light particles by global id
   std::vector<Index> denseOfGid_;             // global id -> its number among them (-1: none)
+  std::vector<std::uint8_t> bubblesIn_;      // the initial bubbles each group holds, a bit each
+  bool merged_ = false;                        // a group holds members of two bubbles
   double mergeTime_ = -1.0;
   double lastY_[kMaxBubbles] = {}, lastV_[kMaxBubbles] = {}, y0_[kMaxBubbles] = {};
   double lastTime_ = 0.0;

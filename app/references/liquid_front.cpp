@@ -4,24 +4,25 @@
 #include <limits>
 #include <span>
 
+#include "app/scattered.hpp"
+
 namespace fipsph {
 
 double liquidFront(const StateView& state, std::uint8_t phase) {
   const Particles& P = state.particles;
   const SupportList& pairs = state.pairs;
-  const double limit = 0.3 * state.lattice.n0;
-  const double w0 = state.kernel.w(0.0);
+  const ScatteredTest scattered(state.kernel, state.lattice);
   const bool havePairs = pairs.offsets.size() == static_cast<std::size_t>(P.size()) + 1;
   double front = -std::numeric_limits<double>::infinity();
   for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid || P.phase[i] != phase || P.x[i] <= front) continue;
     if (havePairs) {
-      double same = P.V[i] * w0;
+      double same = 0.0;  // the same-phase neighbours' support
       for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
         const Index j = pairs.j[k];
         if (P.kind[j] != Kind::Fluid || P.phase[j] == phase) same += P.V[j] * pairs.w[k];
       }
-      if (same < limit) continue;
+      if (scattered(same)) continue;
     }
     front = P.x[i];
   }

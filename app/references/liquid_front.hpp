@@ -1,7 +1,8 @@
-// The leading edge of the densest fluid: the largest x of one of its particles that is not
-// scattered (its same-phase kernel support, n over same-phase neighbours, walls included, is
-// at least 0.3 n0, docs/output.md). With a lighter fluid around it, the total n of a splash
-// droplet is that of the air it flies in; only the same-phase part says it is detached.
+// The leading edge of a fluid: the largest x of one of its particles that is not scattered
+// (app/scattered.hpp: its same-phase neighbours, walls included, fill at least a fifth of a
+// lattice support; a lone particle or a pair of a splash do not count, three in a row do).
+// With a lighter fluid around it, the total n of a splash droplet is that of the air it flies
+// in; only the same-phase part says it is detached.
 #pragma once
 
 #include "core/scene/scene.hpp"

@@ -42,7 +42,7 @@ std::string RunGuard::check(const StateView& state, const StepReport& rep,
     return broke(fmt::format("the volume error max |n/n0 - 1| = {:.3g} exceeds guard.max_volume_error = {:.3g}",
                              diag.volumeErrorMax, scene_.guard.maxVolumeError));
   if (diag.scattered > scene_.guard.maxScattered)
-    return broke(fmt::format("{} scattered particles (same-phase n < 0.3 n0) exceed guard.max_scattered = {}",
+    return broke(fmt::format("{} scattered particles (same-phase neighbours fill < 0.2 of a lattice support, app/scattered.hpp) exceed guard.max_scattered = {}",
                              diag.scattered, scene_.guard.maxScattered));
   if (diag.energyDrift > scene_.guard.maxEnergyGrowth)
     return broke(fmt::format("the total energy grew to {:.3g} E0 ((E - E0)/|E0| = {:.3g} exceeds guard.max_energy_growth = {:.3g})",

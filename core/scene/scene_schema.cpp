@@ -678,7 +678,7 @@ const Block<GuardSpec>& guardBlock() {
       {number("max_volume_error", &GuardSpec::maxVolumeError, orInfinity(positive("-")),
               "max |n/n0 - 1| over non-surface fluid particles; .inf switches the check off"),
        integer("max_scattered", &GuardSpec::maxScattered, atLeast(0, true),
-               "scattered fluid particles (same-phase n < 0.3 n0, any phase); .inf for no limit"),
+               "scattered fluid particles (same-phase neighbours fill < 0.2 of a lattice support, any phase); .inf for no limit"),
        number("max_energy_growth", &GuardSpec::maxEnergyGrowth, orInfinity(positive("-")),
               "(E - E0)/|E0| above which the run is broken (no scene has an energy source that "
               "multiplies its energy elevenfold; a blow-up does)")},

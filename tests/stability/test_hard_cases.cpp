@@ -5,7 +5,7 @@
 //   - volume error: the mean of |n/n0 - 1| over non-surface fluid particles stays below 5 %
 //     (what ISPH's incompressibility buys: a few per cent at these resolutions), its max below
 //     0.5 (a particle that has lost or gained half of its neighbourhood's volume);
-//   - scattered particles (same-phase n < 0.3 n0): nothing in the drop and the bubbles breaks
+//   - scattered particles (app/scattered.hpp): nothing in the drop and the bubbles breaks
 //     up physically, so at most 1 % of the fluid particles; the dam break splashes, 5 %;
 //   - energy: no case has an energy source, so E(t) <= E0 (1 + 1 %), the 1 % for the time
 //     integration and the particle regularisation.
