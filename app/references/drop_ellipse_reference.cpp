@@ -137,9 +137,9 @@ DropEllipseReference::DropEllipseReference(const Scene& scene, const StateView& 
   initial_ = moments(state, energy, outside, DropEllipseState{0.0, R_, R_});
   if (!(initial_.centralXX() > 0.0) || !(initial_.centralYY() > 0.0))
     throw std::invalid_argument(fmt::format(
-        "reference.type = drop_ellipse: the drop's fluid '{}' has {} particles, spread over no area; the "
-        "semi-axes need a drop of several particles (reference.phase names the drop)",
-        scene.fluids[phase_].name, initial_.m > 0.0 ? "its" : "no"));
+        "reference.type = drop_ellipse: the drop's fluid '{}' has {}; the semi-axes need a drop several "
+        "particles across in x and in y (reference.phase names the drop)",
+        scene.fluids[phase_].name, initial_.m > 0.0 ? "its particles on one line" : "no particles"));
   e0_ = Diagnostics(state).initialEnergy();
 }
 

@@ -45,6 +45,25 @@ RUNS = [
     ("c02_dist08", "C 0.2, d_DS = 0.8 d", ["time.courant=0.2", "scheme.stabilisation_distance=0.8"]),
     ("c04_ads", "C 0.4, ADS", ["time.courant=0.4", "scheme.stabilisation=ads"]),
     ("c04_tol10", "C 0.4, PPE tolerance 1e-10", ["time.courant=0.4", "solver.tolerance=1e-10"]),
+    # the rest of the step, one change at a time (2026-12-22)
+    ("c04_zero_half", "C 0.4, p = 0 half a spacing outside the surface", ["time.courant=0.4", "scheme.free_surface.zero_level=half_spacing"]),
+    ("c04_ecs", "C 0.4, error-compensating source (ECS)", ["time.courant=0.4", "scheme.ecs=true"]),
+    ("c04_cdiv", "C 0.4, corrected-divergence source", ["time.courant=0.4", "scheme.source=corrected_divergence"]),
+    ("c04_dinv", "C 0.4, density invariance 0.01", ["time.courant=0.4", "scheme.density_invariance=0.01"]),
+    ("c04_shift", "C 0.4, Fickian shifting", ["time.courant=0.4", "scheme.shifting=fickian"]),
+    ("c04_wallcopy", "C 0.4, wall pressure copied", ["time.courant=0.4", "scheme.wall_pressure=copy"]),
+    ("c04_antisym", "C 0.4, antisymmetric gradient", ["time.courant=0.4", "scheme.gradient=corrected_antisymmetric"]),
+    ("c01_ecs", "C 0.1, ECS", ["scheme.ecs=true"]),
+    ("c01_dinv", "C 0.1, density invariance 0.01", ["scheme.density_invariance=0.01"]),
+    ("c01_ads", "C 0.1, ADS", ["scheme.stabilisation=ads"]),
+    ("c04_ads_dinv", "C 0.4, ADS + density invariance 0.01", ["time.courant=0.4", "scheme.stabilisation=ads", "scheme.density_invariance=0.01"]),
+    ("c04_ads_ecs", "C 0.4, ADS + ECS", ["time.courant=0.4", "scheme.stabilisation=ads", "scheme.ecs=true"]),
+    ("c04_dinv03", "C 0.4, density invariance 0.03", ["time.courant=0.4", "scheme.density_invariance=0.03"]),
+    ("c04_ads_ecs_dinv", "C 0.4, ADS + ECS + density invariance 0.01",
+     ["time.courant=0.4", "scheme.stabilisation=ads", "scheme.ecs=true", "scheme.density_invariance=0.01"]),
+    ("c03", "Courant 0.3", ["time.courant=0.3"]),
+    ("c03_ads_ecs", "C 0.3, ADS + ECS", ["time.courant=0.3", "scheme.stabilisation=ads", "scheme.ecs=true"]),
+    ("c01_ads_ecs", "C 0.1, ADS + ECS", ["scheme.stabilisation=ads", "scheme.ecs=true"]),
 ]
 
 # Martin & Moyce (1952), a = 1 m column twice as high as wide: (T, Z), as in
@@ -83,8 +102,8 @@ def main():
         err, steps = summary.get("error.front_error_max", float("nan")), summary.get("steps", float("nan"))
         note = f" ({reason.split(' because')[0]})" if status == "broke" else ""
         print(f"| {label} | {status}{note} | {err:.3f} | {steps:.0f} |")
-        if status != "completed" or not re.match(r"c0[124]$|c04_(dist08|ads)$", name):
-            continue  # the figure: the Courant numbers and the two changes that matter at 0.4
+        if status != "completed" or not re.match(r"c0[124]$|c04_(dist08|ads|ads_ecs)$", name):
+            continue  # the figure: the Courant numbers and the changes that matter at 0.4
         d = read_diagnostics(out)
         Z = np.interp(DATA[:, 0], d["front_T"], d["front_Z"])
         ax.plot(DATA[:, 0], Z - DATA[:, 1], "o--" if name == "c02" else "o-", ms=3, label=f"{label}: max {err:.3f}")
