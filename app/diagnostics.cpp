@@ -95,18 +95,11 @@ void Diagnostics::countScatteredAndMixed(const StateView& state, StepDiagnostics
   if (pairs.offsets.size() != static_cast<std::size_t>(P.size()) + 1) return;
   for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
-    double same = 0.0, other = 0.0;  // the neighbours' support, by phase
-    for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
-      const Index j = pairs.j[k];
-      const double w = P.V[j] * pairs.w[k];
-      // walls and dummies support a particle like its own phase
-      if (P.kind[j] != Kind::Fluid || P.phase[j] == P.phase[i]) same += w;
-      else other += w;
-    }
-    const bool lost = isScattered(same);
+    const NeighbourSupport n = neighbourSupport(P, pairs, i);
+    const bool lost = isScattered(n.same);
     scattered += lost;
     if (lost && P.phase[i] < StepDiagnostics::kPhaseSlots) ++s.scatteredByPhase[P.phase[i]];
-    mixed += other > same + P.V[i] * w0;  // the particle's own weight is of its phase
+    mixed += n.other > n.same + P.V[i] * w0;  // the particle's own weight is of its phase
   }
 }
 

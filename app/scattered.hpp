@@ -15,18 +15,35 @@
 
 #include "core/kernel.hpp"
 #include "core/lattice_calibration.hpp"
+#include "core/particles.hpp"
+#include "core/support_list.hpp"
 
 namespace fipsph {
 
 constexpr double kScatteredShare = 0.2;  // [-] of the lattice's neighbour support
 
+// The support particle i's neighbours give it, sum_j V_j W_ij without itself [-]: from its own
+// phase (walls and dummies count as its own) and from the other fluids.
+struct NeighbourSupport {
+  double same = 0.0, other = 0.0;
+};
+inline NeighbourSupport neighbourSupport(const Particles& P, const SupportList& pairs, Index i) {
+  NeighbourSupport s;
+  for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+    const Index j = pairs.j[k];
+    const double w = P.V[j] * pairs.w[k];
+    if (P.kind[j] != Kind::Fluid || P.phase[j] == P.phase[i]) s.same += w;
+    else s.other += w;
+  }
+  return s;
+}
+
 class ScatteredTest {
  public:
   ScatteredTest(const Kernel& kernel, const LatticeConstants& lattice)
       : limit_(kScatteredShare * (lattice.n0 - lattice.d * lattice.d * kernel.w(0.0))) {}
-  // `neighbourSupport`: sum_j V_j W_ij over the particle's same-phase, wall and dummy
-  // neighbours, without itself [-]
-  [[nodiscard]] bool operator()(double neighbourSupport) const { return neighbourSupport < limit_; }
+  // `same`: NeighbourSupport::same of the particle
+  [[nodiscard]] bool operator()(double same) const { return same < limit_; }
 
  private:
   double limit_;

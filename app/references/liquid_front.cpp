@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <span>
 
 #include "app/scattered.hpp"
 
@@ -16,14 +15,7 @@ double liquidFront(const StateView& state, std::uint8_t phase) {
   double front = -std::numeric_limits<double>::infinity();
   for (Index i = 0; i < state.owned; ++i) {
     if (P.kind[i] != Kind::Fluid || P.phase[i] != phase || P.x[i] <= front) continue;
-    if (havePairs) {
-      double same = 0.0;  // the same-phase neighbours' support
-      for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
-        const Index j = pairs.j[k];
-        if (P.kind[j] != Kind::Fluid || P.phase[j] == phase) same += P.V[j] * pairs.w[k];
-      }
-      if (scattered(same)) continue;
-    }
+    if (havePairs && scattered(neighbourSupport(P, pairs, i).same)) continue;
     front = P.x[i];
   }
   return state.max(front);

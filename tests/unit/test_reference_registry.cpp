@@ -81,6 +81,10 @@ TEST_CASE("reference.phase must name one of the scene's fluids", "[reference]") 
   CHECK(setupError(drop, {"reference.phase=cor"}) ==
         "reference.phase = 'cor': no fluid of this scene has that name (reference.type = drop_ellipse measures "
         "the fluid it names; the fluids: core, annulus)");
+  // a drop phase one particle row thick has no semi-axis to measure
+  CHECK(setupError(drop, {"reference.phase=core", "fluids.0.region={rectangle: {min: [1.5, 0.0], max: [2.0, 0.04]}}"}) ==
+        "reference.type = drop_ellipse: the drop's fluid 'core' has its particles on one line; the semi-axes need a "
+        "drop several particles across in x and in y (reference.phase names the drop)");
   CHECK(setupError(kScene, {"reference.type=liquid_front", "reference.phase=air"}) ==
         "reference.phase = 'air': no fluid of this scene has that name (reference.type = liquid_front measures "
         "the fluid it names; the fluids: water)");
