@@ -21,12 +21,13 @@ namespace fipsph {
 
 struct SupportList {
   std::vector<std::int64_t> offsets;  // CSR over particles, size N + 1
+  // pair data; entries past pairCount() are stale (the arrays keep the Verlet list's capacity)
   std::vector<Index> j;
   std::vector<double> dx, dy, w, f;
 
   [[nodiscard]] std::int64_t begin(Index i) const { return offsets[i]; }
   [[nodiscard]] std::int64_t end(Index i) const { return offsets[i + 1]; }
-  [[nodiscard]] std::int64_t pairCount() const { return static_cast<std::int64_t>(j.size()); }
+  [[nodiscard]] std::int64_t pairCount() const { return offsets.empty() ? 0 : offsets.back(); }
 
   // Fills the list from the Verlet list at the particles' current positions.
   void build(const Particles& particles, const NeighbourSearch& search, const Kernel& kernel);
