@@ -38,7 +38,6 @@ void NeighbourSearch::rebuild(const Particles& P) {
   x0_.assign(P.x.begin(), P.x.end());
   y0_.assign(P.y.begin(), P.y.end());
   offsets_.assign(n + 1, 0);
-  indices_.clear();
   if (n == 0) {
     sorted_.clear();
     return;
@@ -92,7 +91,12 @@ void NeighbourSearch::rebuild(const Particles& P) {
     cellStart_[0] = 0;
   }
 
+  // Each candidate is written at slot k and kept by advancing k, without a branch: whether a
+  // candidate of the 3 x 3 cells is inside the list radius is unpredictable, and the branch
+  // cost more than the distance test (docs/performance.md). indices_ only grows; its entries
+  // past pairCount() are stale.
   const double r2 = listRadius_ * listRadius_;
+  std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::Dummy) {
       const double xi = P.x[i], yi = P.y[i];
@@ -103,16 +107,18 @@ void NeighbourSearch::rebuild(const Particles& P) {
         // cells gx0..gx1 of row gy are contiguous in the sorted order
         const std::int32_t begin = cellStart_[static_cast<std::size_t>(gy * nx + gx0)];
         const std::int32_t end = cellStart_[static_cast<std::size_t>(gy * nx + gx1) + 1];
+        const std::size_t room = k + static_cast<std::size_t>(end - begin);
+        if (indices_.size() < room) indices_.resize(std::max(room, 2 * indices_.size()));
         for (std::int32_t s = begin; s < end; ++s) {
           const Index j = sorted_[static_cast<std::size_t>(s)];
-          if (static_cast<std::size_t>(j) == i) continue;
           const double dx = xi - P.x[static_cast<std::size_t>(j)];
           const double dy = yi - P.y[static_cast<std::size_t>(j)];
-          if (dx * dx + dy * dy < r2) indices_.push_back(j);
+          indices_[k] = j;
+          k += (dx * dx + dy * dy < r2) & (static_cast<std::size_t>(j) != i) ? 1 : 0;
         }
       }
     }
-    offsets_[i + 1] = static_cast<std::int64_t>(indices_.size());
+    offsets_[i + 1] = static_cast<std::int64_t>(k);
   }
 }
 

@@ -39,7 +39,8 @@ class NeighbourSearch {
                                      offsets_[static_cast<std::size_t>(i)])};
   }
   [[nodiscard]] const std::vector<std::int64_t>& offsets() const { return offsets_; }
-  [[nodiscard]] const std::vector<Index>& indices() const { return indices_; }
+  // the number of pairs in the list (indices_ keeps its capacity: entries past it are stale)
+  [[nodiscard]] std::int64_t pairCount() const { return offsets_.empty() ? 0 : offsets_.back(); }
   [[nodiscard]] double listRadius() const { return listRadius_; }
   [[nodiscard]] double supportRadius() const { return supportRadius_; }
   [[nodiscard]] std::int64_t builds() const { return builds_; }

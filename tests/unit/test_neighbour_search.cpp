@@ -48,3 +48,23 @@ TEST_CASE("skin: no rebuild for small moves, exact lists after a large one", "[n
   CHECK(s.update(P));
   checkAgainstBruteForce(P, s);
 }
+
+TEST_CASE("a rebuild with fewer pairs than the last leaves no stale pair", "[neighbours]") {
+  // The list keeps its capacity from one rebuild to the next (entries past pairCount() are
+  // stale): spreading the block apart halves the pairs, and every list must still be exact.
+  const double d = 0.01;
+  Particles P = testing::latticeBlock(25, 25, d, 0.3);
+  NeighbourSearch s(0.024, 0.0288);
+  s.rebuild(P);
+  const std::int64_t dense = s.pairCount();
+  for (Index i = 0; i < P.size(); ++i) {
+    P.x[i] *= 1.4;
+    P.y[i] *= 1.4;
+  }
+  s.rebuild(P);
+  CHECK(s.pairCount() < dense / 2 + dense / 4);
+  std::int64_t total = 0;
+  for (Index i = 0; i < P.size(); ++i) total += static_cast<std::int64_t>(s.neighbours(i).size());
+  CHECK(total == s.pairCount());
+  checkAgainstBruteForce(P, s);
+}
