@@ -167,6 +167,7 @@ void Preconditioner::build(const Teuchos::RCP<CrsMatrix>& A, const PressureSyste
         p.sublist("smoother: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
       }
       const auto n = static_cast<std::size_t>(system.numRows);
+      Teuchos::RCP<CoordMultiVector> coords;
       if (system.coordX.size() == n && system.coordY.size() == n) {
         if (coords_.is_null() || !coords_->getMap()->isSameAs(*A->getRowMap()))
           coords_ = Teuchos::rcp(new CoordMultiVector(A->getRowMap(), 2, false));
@@ -176,9 +177,9 @@ void Preconditioner::build(const Teuchos::RCP<CrsMatrix>& A, const PressureSyste
           x[i] = system.coordX[i];
           y[i] = system.coordY[i];
         }
-        p.sublist("user data").set("Coordinates", coords_);
+        coords = coords_;
       }
-      op_ = createMueLu(A, p);
+      op_ = mueluBuilder_.build(A, p, coords);
     }
   } catch (const std::invalid_argument&) {
     throw;

@@ -8,6 +8,7 @@
 
 #include "solvers/param_tree.hpp"
 #include "solvers/pressure_system.hpp"
+#include "solvers/trilinos/muelu_setup.hpp"
 #include "solvers/trilinos/tpetra_types.hpp"
 
 namespace fipsph::tpetra {
@@ -46,6 +47,7 @@ class Preconditioner {
   Teuchos::ParameterList params_;
   Teuchos::RCP<Operator> op_;
   Teuchos::RCP<CoordMultiVector> coords_;
+  MueLuBuilder mueluBuilder_;         // keeps MueLu's parameter interpreter between builds
   bool mueluRefresh_ = false;
   bool userChoseMultigrid_ = false;  // the scene set the MueLu algorithm or smoother itself
 };

@@ -322,6 +322,38 @@ TEST_CASE("a reused preconditioner still solves the next step's matrix", "[solve
   }
 }
 
+TEST_CASE("a MueLu hierarchy from the kept parameter interpreter is a fresh one's", "[solvers]") {
+  // The solver keeps MueLu's parameter interpreter between rebuilds (solvers/trilinos/
+  // muelu_setup.hpp) and makes it again when the list changes (the one-sided couplings of FIP
+  // rows switch the smoother). Every rebuild must solve bit for bit as a fresh solver does,
+  // also after a smaller system whose hierarchy had fewer levels (MueLu's interpreter caps
+  // its levels at its last set-up's unless told otherwise).
+  test::LatticePpe small;
+  small.nx = 12;
+  small.ny = 12;
+  const Reference tiny = test::makeReference(small);
+  test::LatticePpe next;
+  next.move = 0.05;
+  const Reference step2 = test::makeReference(next);
+  const Reference& step1 = test::symmetricReference();
+  Reference oneSided = step2;
+  oneSided.system.oneSidedCouplings = true;  // the same matrix, the other MueLu list
+  for (const char* method : {"CG", "BICGSTAB"}) {
+    INFO(method << " + muelu, rebuilt every solve");
+    SolverSpec s = spec(method, "muelu");
+    s.preconditionerReuse = 1;
+    auto kept = makePressureSolver(s);
+    for (const Reference* ref : std::vector<const Reference*>{&tiny, &step1, &step2, &step1, &oneSided, &step1}) {
+      std::vector<double> viaKept(ref->system.numRows, 0.0), viaFresh(ref->system.numRows, 0.0);
+      const SolveStats a = kept->solve(ref->system, viaKept);
+      const SolveStats b = makePressureSolver(s)->solve(ref->system, viaFresh);
+      REQUIRE(a.converged);
+      CHECK(a.iterations == b.iterations);
+      CHECK(viaKept == viaFresh);
+    }
+  }
+}
+
 TEST_CASE("edge cases: no rows, zero right-hand side, malformed CSR", "[solvers]") {
   for (const std::string method : {"CG", "direct"}) {
     INFO(method);
