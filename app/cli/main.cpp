@@ -18,6 +18,7 @@
 #include "app/run/interrupt.hpp"
 #include "app/run/run.hpp"
 #include "app/io/manifest.hpp"
+#include "core/memory_policy.hpp"
 #include "core/parallel/distributed_domain.hpp"
 #include "core/scene/builtin_scenes.hpp"
 #include "core/scene/scene_parser.hpp"
@@ -255,6 +256,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> commandLine(argv, argv + argc);
   const std::vector<std::string> args(commandLine.begin() + (argc > 0 ? 1 : 0), commandLine.end());
   installInterruptHandlers();
+  keepFreedMemoryMapped();
   try {
     cli::Arguments parsed;
     try {

@@ -38,6 +38,7 @@
 #include "app/io/vtu_writer.hpp"
 #include "app/run/gathered_state.hpp"
 #include "core/isph_stepper.hpp"
+#include "core/memory_policy.hpp"
 #include "core/parallel/distributed_domain.hpp"
 #include "core/particle_generation.hpp"
 #include "core/scene/scene_parser.hpp"
@@ -454,6 +455,7 @@ int runSolvers(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fipsph::keepFreedMemoryMapped();  // as the fipsph program does (core/memory_policy.hpp)
   const Options o = parseOptions(argc, argv);
   try {
     return o.command == "stages" ? runStages(o) : runSolvers(o);

@@ -1,0 +1,19 @@
+// How the process hands freed memory back to the operating system.
+//
+// MueLu rebuilds its hierarchy every few solves, and each rebuild frees and allocates
+// tens of megabytes at 262k particles. glibc serves blocks above its mmap threshold (128 KiB
+// at first, adapting up to 32 MiB) by fresh mmaps and trims the heap top above 128 KiB, so
+// each rebuild page-faults its buffers in again (about 4 us a page here). Keeping freed
+// memory in the heap trades a slightly higher resident high-water mark (+1.2 % at 262k) for
+// a cheaper set-up (measured: docs/performance.md, "The 262k step").
+#pragma once
+
+namespace fipsph {
+
+// Serves every allocation from the heap (no per-block mmap) and returns the heap's top to the
+// system only above 1 GiB free. Call once at the start of main, before anything allocates
+// much. A user's MALLOC_MMAP_MAX_ / MALLOC_TRIM_THRESHOLD_ environment variables are
+// overridden; FIPSPH_MALLOC_DEFAULT=1 in the environment keeps glibc's own policy instead.
+void keepFreedMemoryMapped();
+
+}  // namespace fipsph
