@@ -68,6 +68,7 @@ CASES = {
             ("courant", "Courant 0.05", ["time.courant=0.05"]),
             ("courant", "Courant 0.2", ["time.courant=0.2"]),
             ("courant", "Courant 0.4", ["time.courant=0.4"]),
+            ("courant", "Courant 0.4, ADS + ECS", ["time.courant=0.4", "scheme.stabilisation=ads", "scheme.ecs=true"]),
             ("tolerance", "tol 1e-4", ["solver.tolerance=1e-4"]),
             ("tolerance", "tol 1e-6", ["solver.tolerance=1e-6"]),
             ("laplacian", "surface_diagonal", ["scheme.laplacian_correction=surface_diagonal"]),
@@ -84,6 +85,7 @@ CASES = {
             ("solver", "direct (Eigen LU)", ["solver.method=direct"]),
             ("courant", "Courant 0.2", ["time.courant=0.2"]),
             ("courant", "Courant 0.4", ["time.courant=0.4"]),
+            ("courant", "Courant 0.4, ADS + ECS", ["time.courant=0.4", "scheme.stabilisation=ads", "scheme.ecs=true"]),
             ("resolution", "d = 0.04 m", ["resolution=0.04"])]),
 }
 
