@@ -13,7 +13,8 @@ namespace fipsph {
 // Serves every allocation from the heap (no per-block mmap) and returns the heap's top to the
 // system only above 1 GiB free. Call once at the start of main, before anything allocates
 // much. A user's MALLOC_MMAP_MAX_ / MALLOC_TRIM_THRESHOLD_ environment variables are
-// overridden; FIPSPH_MALLOC_DEFAULT=1 in the environment keeps glibc's own policy instead.
+// overridden; FIPSPH_MALLOC_DEFAULT=1 in the environment keeps glibc's own policy instead (0 or
+// unset: this one). Throws std::invalid_argument, naming the variable, for any other value.
 void keepFreedMemoryMapped();
 
 }  // namespace fipsph

@@ -256,7 +256,11 @@ int main(int argc, char** argv) {
   const std::vector<std::string> commandLine(argv, argv + argc);
   const std::vector<std::string> args(commandLine.begin() + (argc > 0 ? 1 : 0), commandLine.end());
   installInterruptHandlers();
-  keepFreedMemoryMapped();
+  try {
+    keepFreedMemoryMapped();
+  } catch (const std::invalid_argument& e) {
+    return usageError(e.what(), "");
+  }
   try {
     cli::Arguments parsed;
     try {

@@ -455,9 +455,9 @@ int runSolvers(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  fipsph::keepFreedMemoryMapped();  // as the fipsph program does (core/memory_policy.hpp)
   const Options o = parseOptions(argc, argv);
   try {
+    fipsph::keepFreedMemoryMapped();  // as the fipsph program does (core/memory_policy.hpp)
     return o.command == "stages" ? runStages(o) : runSolvers(o);
   } catch (const std::exception& e) {
     fmt::print(stderr, "fipsph_bench: {}\n", e.what());

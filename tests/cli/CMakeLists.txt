@@ -3,9 +3,10 @@
 # that a failing run leaves an existing output directory untouched. Label: unit.
 set(FIPSPH_CLI_SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 
-# fipsph_cli_test(<name> <exit code> <regex or ""> [MARKER | FOREIGN] [REJECT <regex>] ARGS <arg>...)
+# fipsph_cli_test(<name> <exit code> <regex or ""> [MARKER | FOREIGN] [REJECT <regex>]
+#                 [ENV <NAME=value>] ARGS <arg>...)
 function(fipsph_cli_test name rc expect)
-  cmake_parse_arguments(T "MARKER;FOREIGN" "REJECT" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "MARKER;FOREIGN" "REJECT;ENV" "ARGS" ${ARGN})
   string(REPLACE ";" "@@" joined "${T_ARGS}")
   set(defs -DFIPSPH=$<TARGET_FILE:fipsph> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cases/${name}
            -DEXPECT_RC=${rc} "-DARGS=${joined}")
@@ -17,6 +18,9 @@ function(fipsph_cli_test name rc expect)
   endif()
   if(T_MARKER)
     list(APPEND defs -DMARKER=ON)
+  endif()
+  if(T_ENV)
+    list(APPEND defs "-DSET_ENV=${T_ENV}")
   endif()
   if(T_FOREIGN)
     list(APPEND defs -DFOREIGN=ON)
@@ -38,6 +42,8 @@ fipsph_cli_test(version 0 "^fipsph [^\n]+\\(git [^\n]+\\)" ARGS --version)
 # Usage errors: exit 2 with a message and a hint.
 fipsph_cli_test(no_command 2 "no command given.*Try 'fipsph --help'" ARGS)
 fipsph_cli_test(unknown_command 2 "unknown command 'frobnicate'.*Try 'fipsph --help'" ARGS frobnicate)
+fipsph_cli_test(bad_malloc_policy 2 "FIPSPH_MALLOC_DEFAULT='yes': allowed 0 .* or 1" ENV FIPSPH_MALLOC_DEFAULT=yes ARGS --version)
+fipsph_cli_test(glibc_malloc_policy 0 "^fipsph [^\n]+\\(git" ENV FIPSPH_MALLOC_DEFAULT=1 ARGS --version)
 fipsph_cli_test(unknown_option 2 "unknown option '--fast' for 'run'.*Try 'fipsph run --help'"
                 ARGS run ${valid} --fast)
 fipsph_cli_test(out_needs_value 2 "option --out needs a value" ARGS run ${valid} --out)

@@ -22,6 +22,13 @@ if(MARKER)
 endif()
 
 string(REPLACE "@@" ";" args "${ARGS}")
+if(DEFINED SET_ENV)
+  string(FIND "${SET_ENV}" "=" eq)
+  string(SUBSTRING "${SET_ENV}" 0 ${eq} env_name)
+  math(EXPR value_start "${eq} + 1")
+  string(SUBSTRING "${SET_ENV}" ${value_start} -1 env_value)
+  set(ENV{${env_name}} "${env_value}")
+endif()
 execute_process(COMMAND "${FIPSPH}" ${args}
                 WORKING_DIRECTORY "${WORK}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
