@@ -62,10 +62,11 @@ Teuchos::RCP<Operator> MueLuBuilder::build(const Teuchos::RCP<CrsMatrix>& A,
   Teuchos::RCP<Hierarchy> H = cache_->interpreter->CreateHierarchy();
   H->setlib(Ax->getDomainMap()->lib());
   if (!coordinates.is_null()) {
-    Teuchos::ParameterList userData;
-    userData.set<Teuchos::RCP<XpetraCoords>>(
+    // as MueLu's own entry point hands them on: level 0's "user data"
+    Teuchos::ParameterList nonSerial;
+    nonSerial.sublist("user data").set<Teuchos::RCP<XpetraCoords>>(
         "Coordinates", MueLu::TpetraMultiVector_To_XpetraMultiVector<double, LO, GO, Node>(coordinates));
-    MueLu::HierarchyUtils<double, LO, GO, Node>::AddNonSerializableDataToHierarchy(*cache_->interpreter, *H, userData);
+    MueLu::HierarchyUtils<double, LO, GO, Node>::AddNonSerializableDataToHierarchy(*cache_->interpreter, *H, nonSerial);
   }
   H->GetLevel(0)->Set("A", Ax);
   H->SetProcRankVerbose(comm->getRank());

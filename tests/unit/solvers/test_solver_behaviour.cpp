@@ -354,6 +354,21 @@ TEST_CASE("a MueLu hierarchy from the kept parameter interpreter is a fresh one'
   }
 }
 
+TEST_CASE("MueLu gets the system's coordinates (repartitioning needs them)", "[solvers]") {
+  // MueLu's repartitioning asks level 0 for "Coordinates" and throws without them
+  // (trilinos-notes pitfall 4). The kept-interpreter builder must hand them on as MueLu's own
+  // entry point does, in level 0's user data; measured: handed on at the top level of the list
+  // they were silently not found, and a two-rank K&O run with repartitioning broke in its
+  // first solve.
+  const Reference& ref = test::symmetricReference();
+  REQUIRE(ref.system.coordX.size() == static_cast<std::size_t>(ref.system.numRows));
+  SolverSpec s = spec("CG", "muelu");
+  s.preconditionerParams.set("repartition: enable", ParamValue{true});
+  auto solver = makePressureSolver(s);
+  std::vector<double> p(ref.system.numRows, 0.0);
+  solveAndCheck(*solver, ref, p);
+}
+
 TEST_CASE("edge cases: no rows, zero right-hand side, malformed CSR", "[solvers]") {
   for (const std::string method : {"CG", "direct"}) {
     INFO(method);
