@@ -18,6 +18,7 @@ using InterpreterBase = MueLu::ParameterListInterpreter<double, LO, GO, Node>;
 class Interpreter : public InterpreterBase {
  public:
   using InterpreterBase::InterpreterBase;
+  // (the type spelled out: inside this class MueLu's private alias `Hierarchy` hides ours)
   void setUp(MueLu::Hierarchy<double, tpetra::LO, tpetra::GO, tpetra::Node>& H) const {
     const int levels = this->numDesiredLevel_;
     this->SetupHierarchy(H);
