@@ -52,11 +52,28 @@ constexpr std::array kColumns{
                       [](R r) { return count(r.step.shiftingMax.samePhaseNeighbours); }},
     DiagnosticsColumn{"max_pressure_acceleration", "m/s^2", [](R r) { return real(r.step.maxPressureAcceleration); }},
     DiagnosticsColumn{"step_rejections", "-", [](R r) { return count(r.step.rejections); }},
+    // the energy ledger (core/energy_ledger.hpp): this step's change of E by stage
+    DiagnosticsColumn{"energy_change", "J/m", [](R r) { return real(r.step.energy.total()); }},
+    DiagnosticsColumn{"energy_body_force", "J/m", [](R r) { return real(r.step.energy.stage(LedgerStage::BodyForce)); }},
+    DiagnosticsColumn{"energy_viscosity", "J/m", [](R r) { return real(r.step.energy.stage(LedgerStage::Viscosity)); }},
+    DiagnosticsColumn{"energy_other_effects", "J/m", [](R r) { return real(r.step.energy.stage(LedgerStage::OtherEffects)); }},
+    DiagnosticsColumn{"energy_pressure", "J/m", [](R r) { return real(r.step.energy.stage(LedgerStage::Pressure)); }},
+    DiagnosticsColumn{"energy_pressure_source", "J/m", [](R r) { return real(r.step.energy.stage(LedgerStage::PressureSource)); }},
+    DiagnosticsColumn{"energy_pressure_rest", "J/m", [](R r) { return real(r.step.energy.pressureRest()); }},
+    DiagnosticsColumn{"energy_stabilisation", "J/m", [](R r) { return real(r.step.energy.stage(LedgerStage::Stabilisation)); }},
+    DiagnosticsColumn{"energy_shifting", "J/m", [](R r) { return real(r.step.energy.stage(LedgerStage::Shifting)); }},
 };
 
 constexpr std::array kPerFluid{
     PerFluidColumn{"scattered_", "-", [](R r, int f) { return count(r.diag.scatteredByPhase[f]); }},
     PerFluidColumn{"kinetic_energy_", "J/m", [](R r, int f) { return real(r.diag.kineticByPhase[f]); }},
+    PerFluidColumn{"energy_change_", "J/m", [](R r, int f) { return real(r.step.energy.total(f)); }},
+    PerFluidColumn{"energy_body_force_", "J/m", [](R r, int f) { return real(r.step.energy.stage(LedgerStage::BodyForce, f)); }},
+    PerFluidColumn{"energy_viscosity_", "J/m", [](R r, int f) { return real(r.step.energy.stage(LedgerStage::Viscosity, f)); }},
+    PerFluidColumn{"energy_pressure_", "J/m", [](R r, int f) { return real(r.step.energy.stage(LedgerStage::Pressure, f)); }},
+    PerFluidColumn{"energy_pressure_source_", "J/m", [](R r, int f) { return real(r.step.energy.stage(LedgerStage::PressureSource, f)); }},
+    PerFluidColumn{"energy_stabilisation_", "J/m", [](R r, int f) { return real(r.step.energy.stage(LedgerStage::Stabilisation, f)); }},
+    PerFluidColumn{"energy_shifting_", "J/m", [](R r, int f) { return real(r.step.energy.stage(LedgerStage::Shifting, f)); }},
 };
 
 }  // namespace

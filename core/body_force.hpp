@@ -32,6 +32,13 @@ struct BodyForce {
     const double mx = 0.5 * (xa + xb), my = 0.5 * (ya + yb);
     return rho * (fx(mx) * (xb - xa) + fy(my) * (yb - ya));
   }
+
+  // Phi(b) - Phi(a) per unit mass [m^2/s^2] for the displacement (dx, dy) = b - a, with
+  // Phi = -g . x + 1/2 Omega^2 |x - c|^2 (f = -grad Phi); written in the displacement so that a
+  // small move keeps its digits.
+  [[nodiscard]] double potentialDifference(double xa, double ya, double dx, double dy) const {
+    return -(gx * dx + gy * dy) + 0.5 * omega2 * (dx * (2.0 * (xa - cx) + dx) + dy * (2.0 * (ya - cy) + dy));
+  }
 };
 
 }  // namespace fipsph

@@ -399,7 +399,10 @@ StepReport IsphStepper::advance(double dt) {
   }();
   pressureSolve(ctx, rep);
   corrector(ctx, dt, rep);
+  bookPredictorAndCorrector(dt, rep.energy);
+  bookPressureSource(dt, rep.energy);
   stabilise(dt, rep);
+  if (domain_) domain_->sum(rep.energy.flat());
 
   double umax2 = 0.0;
   bool finite = true;
@@ -490,6 +493,7 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
       numberParticleUnknowns(*unknowns);
     }
     auto t = timer_.scope(Stage::Assembly);
+    ledgerSource_.assign(system_.source.begin(), system_.source.end());
     keepOwnedRows();
   }
   solution_.resize(system_.numRows);
@@ -541,6 +545,65 @@ void IsphStepper::corrector(const StepContext& ctx, double dt, StepReport& rep) 
   maxPressureAcceleration_ = rep.maxPressureAcceleration;
 }
 
+// The energy ledger's stages of the predictor and the corrector (core/energy_ledger.hpp), for
+// this rank's fluid particles: every velocity change weighed with ubar = (u^n + u^{n+1}) / 2,
+// u^n = u* - dt a, and the potential energy of the motion x^{n+1} - x^n = dt u^{n+1}.
+void IsphStepper::bookPredictorAndCorrector(double dt, EnergyLedger& ledger) const {
+  for (Index i = 0; i < ownedCount(); ++i) {
+    if (P_.kind[i] != Kind::Fluid) continue;
+    const double m = P_.m[i];
+    const int phase = P_.phase[i];
+    const double ubx = 0.5 * (us_[i] - dt * ax_[i] + P_.u[i]), uby = 0.5 * (vs_[i] - dt * ay_[i] + P_.v[i]);
+    for (std::size_t e = 0; e < effects_.size(); ++e)
+      ledger.add(effects_[e]->ledgerStage(), phase, m * dt * (effectAx_[e][i] * ubx + effectAy_[e][i] * uby));
+    const double dx = dt * P_.u[i], dy = dt * P_.v[i];
+    ledger.add(LedgerStage::BodyForce, phase, m * force_.potentialDifference(P_.x[i] - dx, P_.y[i] - dy, dx, dy));
+    ledger.add(LedgerStage::Pressure, phase, m * ((P_.u[i] - us_[i]) * ubx + (P_.v[i] - vs_[i]) * uby));
+  }
+}
+
+// The pressure's work that the PPE source controls, -dt^2 sum_rows V_r p_r s_r (the source of
+// a row as the treatment assembled it, PressureSystem::source, less the uniform source of a
+// closed domain), booked to the phase of the row's particle.
+void IsphStepper::bookPressureSource(double dt, EnergyLedger& ledger) const {
+  const std::vector<double>& source = domain_ ? ledgerSource_ : system_.source;
+  if (source.empty() || solution_.empty()) return;
+  const std::vector<std::int32_t>* extra = model_->particleUnknowns();
+  const double lambda = closed_ ? lastUniformSource_ : 0.0;
+  for (Index i = 0; i < ownedCount(); ++i) {
+    if (P_.kind[i] == Kind::Dummy) continue;
+    const int phase = P_.phase[i];
+    double work = 0.0;
+    if (const std::int32_t r = row_[i]; r >= 0 && static_cast<std::size_t>(r) < source.size()) {
+      double s = source[r];
+      if (role_[i] == PpeRole::Solved) s -= lambda * P_.V[i];
+      work += solution_[r] * s;
+    }
+    if (extra && P_.kind[i] == Kind::Fluid && i < static_cast<Index>(extra->size()))
+      if (const std::int32_t c = (*extra)[i]; c >= 0 && static_cast<std::size_t>(c) < source.size())
+        work += solution_[c] * source[c];
+    ledger.add(LedgerStage::PressureSource, phase, -dt * dt * work);
+  }
+}
+
+void IsphStepper::keepForLedger() {
+  ledgerX_.assign(P_.x.begin(), P_.x.end());
+  ledgerY_.assign(P_.y.begin(), P_.y.end());
+  ledgerU_.assign(P_.u.begin(), P_.u.end());
+  ledgerV_.assign(P_.v.begin(), P_.v.end());
+}
+
+// What a correction after the corrector (DS / ADS, shifting) changed, particle by particle.
+void IsphStepper::bookCorrection(LedgerStage stage, EnergyLedger& ledger) const {
+  for (Index i = 0; i < ownedCount(); ++i) {
+    if (P_.kind[i] != Kind::Fluid) continue;
+    const double kinetic = 0.5 * ((P_.u[i] - ledgerU_[i]) * (P_.u[i] + ledgerU_[i]) +
+                                  (P_.v[i] - ledgerV_[i]) * (P_.v[i] + ledgerV_[i]));
+    const double potential = force_.potentialDifference(ledgerX_[i], ledgerY_[i], P_.x[i] - ledgerX_[i], P_.y[i] - ledgerY_[i]);
+    ledger.add(stage, P_.phase[i], P_.m[i] * (kinetic + potential));
+  }
+}
+
 // 7. DS / ADS / shift, and Fickian shifting when the scene turns it on
 void IsphStepper::stabilise(double dt, StepReport& rep) {
   const StabilisationParams sp{scene_.scheme.stabilisation,
@@ -553,7 +616,9 @@ void IsphStepper::stabilise(double dt, StepReport& rep) {
   if (active || scene_.scheme.shifting) refreshKinematics();
   {
     auto t = timer_.scope(Stage::Stabilisation);
+    if (active) keepForLedger();
     rep.stabilisation = stabilisation_.apply(sp, dt, P_, pairs_, xs_, ys_, surface_);
+    if (active) bookCorrection(LedgerStage::Stabilisation, rep.energy);
   }
   if (domain_) {
     rep.stabilisation.activations = domain_->sum(rep.stabilisation.activations);
@@ -566,7 +631,9 @@ void IsphStepper::stabilise(double dt, StepReport& rep) {
     const ShiftingParams shp{scene_.scheme.shiftingCoefficient, kernel_.h(), scene_.d,
                              scene_.scheme.shiftingMax, scene_.scheme.correctionMinDet, ownedCount()};
     auto t = timer_.scope(Stage::Stabilisation);
+    keepForLedger();
     const ParticleShifting::Result r = shifting_.apply(shp, dt, P_, pairs_, surface_);
+    bookCorrection(LedgerStage::Shifting, rep.energy);
     rep.shiftingMax = describeMover(r.maxShift, r.maxParticle);
   }
   refreshKinematics();  // the next step starts from the owners' values
@@ -724,6 +791,7 @@ void IsphStepper::compatibleSolve(StepReport& rep) {
   if (domain_) lambda = domain_->allGather(std::span<const double>(&lambda, 1))[static_cast<std::size_t>(pinRank_)];
   for (std::size_t k = 0; k < solution_.size(); ++k) solution_[k] -= lambda * gaugeSolution_[k];
   rep.uniformSource = lambda;
+  lastUniformSource_ = lambda;
 }
 
 void IsphStepper::shiftToGauge() {

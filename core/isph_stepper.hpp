@@ -20,6 +20,7 @@
 
 #include "core/body_force.hpp"
 #include "core/effects/effect.hpp"
+#include "core/energy_ledger.hpp"
 #include "core/interface_distance.hpp"
 #include "core/interface_model.hpp"
 #include "core/kernel.hpp"
@@ -64,6 +65,7 @@ struct StepReport {
   bool neighbourRebuild = false;
   double maxSpeed = 0.0;         // max |u| over fluid after the step [m/s]
   bool finite = true;            // every fluid position and velocity finite
+  EnergyLedger energy;           // the step's energy change by stage and phase (over every rank)
 };
 
 // What a stepper is built from (strategies/run_parts.hpp builds them from a scene).
@@ -150,6 +152,12 @@ class IsphStepper {
   void pressureSolve(const StepContext& ctx, StepReport& rep);
   void corrector(const StepContext& ctx, double dt, StepReport& rep);
   void stabilise(double dt, StepReport& rep);
+  // the energy ledger (core/energy_ledger.hpp): the predictor's and the corrector's stages, the
+  // pressure's source part, and a correction that moves particles after the corrector
+  void bookPredictorAndCorrector(double dt, EnergyLedger& ledger) const;
+  void bookPressureSource(double dt, EnergyLedger& ledger) const;
+  void keepForLedger();
+  void bookCorrection(LedgerStage stage, EnergyLedger& ledger) const;
   void reorderParticles();
   void findWetting();  // what wets walls and dummies; the model sets their phase and density
   std::int32_t applyGauge();
@@ -222,6 +230,9 @@ class IsphStepper {
   std::vector<double> ax_, ay_, us_, vs_, xs_, ys_, gradX_, gradY_, wallShiftX_, wallShiftY_;
   std::vector<double> solution_;
   std::vector<std::vector<double>> effectAx_, effectAy_;  // per effect, for the split
+  // the ledger: the continuity source of each row (several ranks: in the assembled layout),
+  // and x, y, u, v before a correction (only when a scene has one)
+  std::vector<double> ledgerSource_, ledgerX_, ledgerY_, ledgerU_, ledgerV_;
   struct SavedState {
     std::vector<double> x, y, u, v, p;
   } saved_;
@@ -234,6 +245,7 @@ class IsphStepper {
   std::vector<std::int32_t> pinRowCols_;
   std::vector<double> pinRowVals_, uniformSource_, uniformResponse_, gaugeSolution_;
   double pinRhs_ = 0.0;
+  double lastUniformSource_ = 0.0;  // lambda of the last closed-domain solve [1/s^2]
   // reorder scratch
   std::vector<double> scratch_;
   std::vector<std::uint8_t> scratchBytes_;

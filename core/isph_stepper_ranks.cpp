@@ -128,14 +128,14 @@ void IsphStepper::keepOwnedRows() {
     std::copy(system_.val.begin() + b, system_.val.begin() + e, system_.val.begin() + to);
     to += e - b;
     system_.rowPtr[dest + 1] = to;
-    for (auto* a : {&system_.rhs, &system_.guess, &system_.coordX, &system_.coordY})
+    for (auto* a : {&system_.rhs, &system_.source, &system_.guess, &system_.coordX, &system_.coordY})
       if (a->size() > from) (*a)[dest] = (*a)[from];
   }
   const std::int64_t nnz = system_.rowPtr[static_cast<std::size_t>(kept)];
   system_.rowPtr.resize(static_cast<std::size_t>(kept) + 1);
   system_.col.resize(static_cast<std::size_t>(nnz));
   system_.val.resize(static_cast<std::size_t>(nnz));
-  for (auto* a : {&system_.rhs, &system_.guess, &system_.coordX, &system_.coordY})
+  for (auto* a : {&system_.rhs, &system_.source, &system_.guess, &system_.coordX, &system_.coordY})
     if (a->size() > static_cast<std::size_t>(kept)) a->resize(static_cast<std::size_t>(kept));
   system_.numRows = kept;
   system_.numExtraRows = ownedExtras_;

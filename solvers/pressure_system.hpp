@@ -23,6 +23,10 @@ struct PressureSystem {
   std::vector<std::int32_t> col;       // column indices, sorted within each row
   std::vector<double> val;
   std::vector<double> rhs;             // b
+  // The continuity source in each row's right-hand side times the volume of the row's unknown,
+  // V_r s_r [m^2/s^2]: b less the wall terms. Not read by the solvers; the energy ledger weighs
+  // the pressure's work with it (core/energy_ledger.hpp).
+  std::vector<double> source;
   std::vector<double> guess;           // initial guess for iterative solvers (warm start)
   std::vector<double> coordX, coordY;  // position of each row's unknown [m] (MueLu uses them)
   bool symmetric = true;               // the assembler's claim; tests check it numerically
@@ -54,6 +58,7 @@ struct PressureSystem {
     col.clear();
     val.clear();
     rhs.clear();
+    source.clear();
     guess.clear();
     coordX.clear();
     coordY.clear();

@@ -1,6 +1,7 @@
 #include "strategies/continuum_model.hpp"
 
 #include "core/hs_source.hpp"
+#include "strategies/conservative_pairs.hpp"
 #include "strategies/pressure_gradient.hpp"
 
 namespace fipsph {
@@ -36,9 +37,15 @@ void ContinuumModel::assemblePressureSystem(const StepContext& ctx, PressureSyst
     [[nodiscard]] double beta(Index i, std::int64_t k) const {
       return model.linkInverseDensity(ctx, i, ctx.pairs.j[k]);
     }
-    void addOwnLinks(Index, const RowCoefficients&, PressureRowWriter&) const {}
+    void addOwnLinks(Index i, const RowCoefficients&, PressureRowWriter& w) const {
+      // the conservative projection's own-pressure mobility (conservative_pairs.hpp)
+      if (ctx.scheme.gradient == GradientType::CorrectedSymmetric)
+        w.diagonal(kSelfMobility * conservativeSelfMobility(ctx, model.L_, i, allPairs));
+    }
     [[nodiscard]] double source(Index i) const {
       const CorrectionMatrices& L = model.L_;
+      // the conservative force's exact adjoint (conservative_pairs.hpp)
+      if (ctx.scheme.gradient == GradientType::CorrectedSymmetric) return conservativeSource(ctx, L, i, allPairs);
       if (model.crossPhaseSource_ != CrossPhaseSource::Adjoint)
         return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], allPairs);
       // w_ij = rho_j beta_ij across an interface (strategies/cross_phase_source.hpp)

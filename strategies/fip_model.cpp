@@ -287,7 +287,7 @@ void FipModel::writeFipRows(const StepContext& ctx, PressureRowWriter& w) const 
       w.link(fipRow_[j], kik * beta);
     }
     // split_source: the cross-phase pair part of the source (the particle part is on the real row)
-    if (row_ == Row::SplitSource) w.addRhs(pairSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], cross));
+    if (row_ == Row::SplitSource) w.addSource(pairSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], cross), P.V[i]);
     w.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
   }
 }

@@ -16,6 +16,7 @@
 
 #include "core/gradient_correction.hpp"
 #include "core/step_context.hpp"
+#include "strategies/conservative_pairs.hpp"
 #include "strategies/pressure_poisson_row.hpp"
 
 namespace fipsph {
@@ -27,12 +28,13 @@ struct SolvedPressure {
   [[nodiscard]] double operator()(Index j) const { return solution[ctx.row[j]]; }
 };
 
-// The pair pressure of the symmetric form: p_i + p_j in one fluid; across phases the
-// density-weighted 2 (rho_j p_i + rho_i p_j)/(rho_i + rho_j) of Hu & Adams (2006), which is
-// symmetric in (i, j) and so keeps pair forces equal and opposite.
-inline double symmetricPairPressure(const Particles& P, Index i, Index j, double pi, double pj) {
-  if (P.rho[i] == P.rho[j]) return pi + pj;
-  return 2.0 * (P.rho[j] * pi + P.rho[i] * pj) / (P.rho[i] + P.rho[j]);
+// The pair pressure of the symmetric form, P_ij = w_ij p_i + w_ji p_j (conservative_pairs.hpp):
+// p_i + p_j in one fluid; across phases weighted so that the lighter particle of a hydrostatic
+// pair is in balance (Hu & Adams' weights at theta = 1/2). Symmetric in (i, j), so pair forces
+// are equal and opposite.
+inline double symmetricPairPressure(const StepContext& ctx, Index i, Index j, double pi, double pj) {
+  const double w = conservativePairWeight(ctx, i, j);
+  return w * pi + (2.0 - w) * pj;
 }
 
 // Adds the contribution of the pairs of i accepted by `include` to (gx, gy). In the difference
@@ -54,7 +56,7 @@ void addPressureGradient(const StepContext& ctx, const CorrectionMatrices& L,
     const Index j = pairs.j[k];
     const bool neumann = ctx.role[j] == PpeRole::Neumann;
     const double pj = neumann ? pi + wallPressureDifference(ctx, i, j, rhoI) : pressure(j);
-    const double c = symmetric ? P.V[j] * (neumann ? pj + pi : symmetricPairPressure(P, i, j, pi, pj)) * pairs.f[k]
+    const double c = symmetric ? P.V[j] * (neumann ? pj + pi : symmetricPairPressure(ctx, i, j, pi, pj)) * pairs.f[k]
                                : weight(k) * P.V[j] * (pj - pi) * pairs.f[k];  // grad_i W = f (dx, dy)
     if (!average) {  // L_i is applied once, after the sum
       sx += c * pairs.dx[k];

@@ -56,6 +56,7 @@ class PressureRowWriter {
     system.col.clear();
     system.val.clear();
     system.rhs.resize(numRows);
+    system.source.resize(numRows);
     system.guess.resize(numRows);
     system.coordX.resize(numRows);
     system.coordY.resize(numRows);
@@ -69,6 +70,7 @@ class PressureRowWriter {
     (void)r;
     diag_ = 0.0;
     rhs_ = 0.0;
+    source_ = 0.0;
     entries_.clear();
   }
   // a (p_i - p_c): coupling to another unknown.
@@ -81,6 +83,12 @@ class PressureRowWriter {
   // a p_i: coupling to a known zero pressure.
   void diagonal(double a) { diag_ += a; }
   void addRhs(double b) { rhs_ += b; }
+  // b_i from the continuity equation (the PPE source) of a row whose unknown stands for the
+  // volume V [m^2]: added to the right-hand side, and kept for the energy ledger
+  void addSource(double b, double volume) {
+    rhs_ += b;
+    source_ += volume * b;
+  }
   [[nodiscard]] double currentDiagonal() const { return diag_; }
 
   // Writes the row: off-diagonals plus the diagonal, sorted by column.
@@ -124,6 +132,7 @@ class PressureRowWriter {
     }
     s.rowPtr[static_cast<std::size_t>(r) + 1] = static_cast<std::int64_t>(s.col.size());
     s.rhs[r] = rhs;
+    s.source[r] = identity ? 0.0 : source_;
     s.guess[r] = guess;
     s.coordX[r] = x;
     s.coordY[r] = y;
@@ -131,7 +140,7 @@ class PressureRowWriter {
 
   PressureSystem* sys_ = nullptr;
   std::vector<Entry> entries_;
-  double diag_ = 0.0, rhs_ = 0.0;
+  double diag_ = 0.0, rhs_ = 0.0, source_ = 0.0;
   std::int32_t next_ = 0;
 };
 

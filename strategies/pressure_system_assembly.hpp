@@ -74,7 +74,7 @@ class PressureSystemAssembler {
           break;
         case PpeRole::Solved:
           writer_.diagonal(row.extraDiagonal);
-          writer_.addRhs(recipe.source(i));
+          writer_.addSource(recipe.source(i), P.V[i]);
           writer_.finishRow(P.p[i], P.x[i], P.y[i]);
           break;
       }

@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "app/available_energy.hpp"
 #include "app/diagnostics.hpp"
 #include "app/diagnostics_columns.hpp"
 #include "app/io/csv_writer.hpp"
@@ -185,6 +186,7 @@ void writeFailingState(const io::OutputDirectory* out, const IsphStepper& s, boo
 struct Setup {
   std::unique_ptr<IsphStepper> stepper;
   std::string description;
+  AvailableEnergy energy;  // of the initial state, over the whole scene (app/available_energy.hpp)
 };
 
 // `distributed`: the step decomposed over the MPI ranks this process was started with
@@ -195,7 +197,9 @@ Setup buildSetup(const Scene& scene, bool distributed = false) {
   const std::string solverName = parts.solver->describe();
   std::unique_ptr<ParticleDomain> domain;
   if (distributed) domain = std::make_unique<DistributedDomain>();
+  const Particles whole = parts.particles;  // before a decomposition keeps a rank's share
   s.stepper = std::make_unique<IsphStepper>(scene, std::move(parts), std::move(domain));
+  s.energy = availableEnergy(scene, whole, s.stepper->bodyForce());
   const Particles& P = s.stepper->particles();
   const StateView state(*s.stepper);
   std::int64_t fluid = 0, wall = 0, dummy = 0;
@@ -223,9 +227,14 @@ Setup buildSetup(const Scene& scene, bool distributed = false) {
 struct RunStatistics {
   double volumeErrorMax = 0.0, energyDrift = 0.0, ppeIterations = 0.0, extraUnknowns = 0.0;
   double energyGrowthMax = 0.0, volumeErrorMeanMax = 0.0;
+  double energyRiseMax = 0.0;  // max (E - E0) over the run [J/m]
   std::int64_t scatteredMax = 0, mixedMax = 0, mixedFinal = 0;
+  EnergyLedger ledger;         // the energy ledger summed over the run
+  double availableEnergy = 0.0;  // E0 - E_min [J/m] (set from the scene, not accumulated)
 
-  void add(const StepDiagnostics& diag, const StepReport& rep, const ModelReport& model) {
+  void add(const StepDiagnostics& diag, const StepReport& rep, const ModelReport& model, double e0) {
+    energyRiseMax = std::max(energyRiseMax, diag.total - e0);
+    ledger += rep.energy;
     volumeErrorMax = std::max(volumeErrorMax, diag.volumeErrorMax);
     energyDrift = diag.energyDrift;
     energyGrowthMax = std::max(energyGrowthMax, diag.energyDrift);
@@ -237,17 +246,24 @@ struct RunStatistics {
     mixedFinal = diag.mixed;
   }
   void save(StateArchive& a) const {
-    const double reals[6] = {volumeErrorMax, energyDrift, ppeIterations, extraUnknowns, energyGrowthMax, volumeErrorMeanMax};
+    const double reals[7] = {volumeErrorMax, energyDrift, ppeIterations, extraUnknowns, energyGrowthMax, volumeErrorMeanMax,
+                             energyRiseMax};
     const std::int64_t counts[3] = {scatteredMax, mixedMax, mixedFinal};
     a.put("run.statistics.reals", std::span<const double>(reals));
     a.put("run.statistics.counts", std::span<const std::int64_t>(counts));
+    a.put("run.statistics.energy_ledger", ledger.flat());
   }
   void restore(const StateArchive& a) {
     std::vector<double> r;
     std::vector<std::int64_t> c;
     a.get("run.statistics.reals", r);
     a.get("run.statistics.counts", c);
-    if (r.size() != 6 || c.size() != 3) throw StateError("checkpoint entry 'run.statistics': wrong length");
+    if (r.size() != 7 || c.size() != 3) throw StateError("checkpoint entry 'run.statistics': wrong length");
+    std::vector<double> l;
+    a.get("run.statistics.energy_ledger", l);
+    if (l.size() != ledger.flat().size()) throw StateError("checkpoint entry 'run.statistics.energy_ledger': wrong length");
+    std::copy(l.begin(), l.end(), ledger.flat().begin());
+    energyRiseMax = r[6];
     volumeErrorMax = r[0];
     energyDrift = r[1];
     ppeIterations = r[2];
@@ -260,8 +276,13 @@ struct RunStatistics {
   }
   [[nodiscard]] std::vector<std::pair<std::string, double>> list(const RunSummary& s, double loopSeconds) const {
     const double steps = std::max<double>(1.0, static_cast<double>(s.steps));
-    return {{"diagnostics_energy_drift_final", energyDrift},
+    std::vector<std::pair<std::string, double>> list{
+            {"diagnostics_energy_drift_final", energyDrift},
             {"energy_growth_max", energyGrowthMax},
+            {"energy_available", availableEnergy},
+            {"energy_rise_max", energyRiseMax},
+            {"energy_rise_max_over_available",
+             availableEnergy > 0.0 ? energyRiseMax / availableEnergy : std::numeric_limits<double>::quiet_NaN()},
             {"volume_error_max", volumeErrorMax},
             {"volume_error_mean_max", volumeErrorMeanMax},
             {"scattered_max", static_cast<double>(scatteredMax)},
@@ -271,6 +292,12 @@ struct RunStatistics {
             {"extra_unknowns_mean", extraUnknowns / steps},
             {"seconds_per_step", loopSeconds / steps},
             {"broke_at", s.completed ? std::numeric_limits<double>::quiet_NaN() : s.simulatedTime}};
+    // the energy ledger over the run, stage by stage (its sum is E_end - E0)
+    list.emplace_back("energy_change_total", ledger.total());
+    for (int k = 0; k < EnergyLedger::kStages; ++k)
+      list.emplace_back(fmt::format("energy_{}_total", kLedgerStageNames[k]), ledger.stage(static_cast<LedgerStage>(k)));
+    list.emplace_back("energy_pressure_rest_total", ledger.pressureRest());
+    return list;
   }
 };
 
@@ -576,6 +603,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   Diagnostics diagnostics(stepper);
   RunGuard guard(scene);
   RunStatistics statistics;
+  statistics.availableEnergy = setup.energy.available();
   FrameSchedule schedule(scene);
   double checkpointNext = 1.0;  // index of the next checkpoint time, checkpointNext * checkpoint_every
   if (resume) {
@@ -672,7 +700,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
       diag = diagnostics.compute(stepper);
       table.writeRow(stepper, *reference, rep, diag);
     }
-    statistics.add(diag, rep, stepper.modelReport());
+    statistics.add(diag, rep, stepper.modelReport(), diagnostics.initialEnergy());
     lastSolveConverged = rep.solve.converged;
     breakReason = guard.check(stepper, rep, diag);
     if (!breakReason.empty()) break;

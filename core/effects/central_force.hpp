@@ -11,6 +11,7 @@ class CentralForce final : public Effect {
   CentralForce(double omega, double cx, double cy, double radius)
       : omega2_(omega * omega), cx_(cx), cy_(cy), radius_(radius) {}
   [[nodiscard]] std::string_view name() const override { return "central_force"; }
+  [[nodiscard]] LedgerStage ledgerStage() const override { return LedgerStage::BodyForce; }
   void accumulate(const EffectContext& ctx, std::span<double> ax,
                   std::span<double> ay) const override;
   // A scene has at most one central force, so its centre is the body force's.

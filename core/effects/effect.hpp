@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/body_force.hpp"
+#include "core/energy_ledger.hpp"
 #include "core/kernel.hpp"
 #include "core/lattice_calibration.hpp"
 #include "core/particles.hpp"
@@ -36,6 +37,9 @@ class Effect {
   // force): the wall-pressure extrapolation and the hydrostatic PPE terms use f, the predictor
   // uses accumulate(); both come from the same effect object. Default: not a body force.
   virtual void addConservativeForce(BodyForce& f) const { (void)f; }
+  // Where the energy ledger books this effect's work (core/energy_ledger.hpp): a body force's
+  // work is weighed against the potential energy its motion gains.
+  [[nodiscard]] virtual LedgerStage ledgerStage() const { return LedgerStage::OtherEffects; }
   // The largest stable step this effect allows [s] (docs/method.md section 1, step 7).
   [[nodiscard]] virtual double timeStepLimit(double d, double courant) const {
     (void)d;

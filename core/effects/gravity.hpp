@@ -9,6 +9,7 @@ class Gravity final : public Effect {
  public:
   Gravity(double gx, double gy) : gx_(gx), gy_(gy) {}
   [[nodiscard]] std::string_view name() const override { return "gravity"; }
+  [[nodiscard]] LedgerStage ledgerStage() const override { return LedgerStage::BodyForce; }
   void accumulate(const EffectContext& ctx, std::span<double> ax,
                   std::span<double> ay) const override;
   void addConservativeForce(BodyForce& f) const override {

@@ -20,6 +20,7 @@ class Viscosity final : public Effect {
   Viscosity(std::vector<double> muPerPhase, std::vector<double> rhoPerPhase, double cKMorris,
             bool acrossPhases);
   [[nodiscard]] std::string_view name() const override { return "viscosity"; }
+  [[nodiscard]] LedgerStage ledgerStage() const override { return LedgerStage::Viscosity; }
   [[nodiscard]] bool needsPairs() const override { return true; }
   void accumulate(const EffectContext& ctx, std::span<double> ax,
                   std::span<double> ay) const override;

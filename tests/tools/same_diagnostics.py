@@ -8,6 +8,9 @@ with 17 significant digits, docs/output.md).
 
   same_diagnostics.py record BUILD/test-output BASELINE   # copy each run's diagnostics.csv
   same_diagnostics.py compare BASELINE BUILD/test-output  # exit 0: identical; 1: not
+  same_diagnostics.py compare --allow-added-columns BASELINE BUILD/test-output
+                                                          # new columns (a new diagnostic) are
+                                                          # listed but not a difference
   same_diagnostics.py same-run RUN_A RUN_B                # two run folders: diagnostics,
                                                           # every frame (bytes) and the .pvd
 
@@ -44,7 +47,7 @@ def read(path):
     return rows[0], rows[1:]
 
 
-def compare_run(base_path, new_path):
+def compare_run(base_path, new_path, allow_added=False):
     """List of human-readable differences (empty: identical outside the timing columns)."""
     bh, brows = read(base_path)
     nh, nrows = read(new_path)
@@ -54,7 +57,8 @@ def compare_run(base_path, new_path):
     if bcols != ncols:
         missing = [c for c in bcols if c not in ncols]
         added = [c for c in ncols if c not in bcols]
-        problems.append(f"columns differ (missing {missing}, added {added})")
+        if missing or not allow_added or [c for c in ncols if c in bcols] != bcols:
+            problems.append(f"columns differ (missing {missing}, added {added})")
     if len(brows) != len(nrows):
         problems.append(f"{len(brows)} rows before, {len(nrows)} after")
     for c in bcols:
@@ -83,7 +87,7 @@ def record(source, dest):
     return 0
 
 
-def compare(base, new):
+def compare(base, new, allow_added=False):
     b, n = runs(base), runs(new)
     if not b:
         sys.exit(f"same_diagnostics: no baseline runs under '{base}'")
@@ -94,7 +98,7 @@ def compare(base, new):
             different += 1
         elif name not in b:
             print(f"NEW      {name} (not in the baseline; not compared)")
-        elif problems := compare_run(b[name], n[name]):
+        elif problems := compare_run(b[name], n[name], allow_added):
             different += 1
             print(f"DIFFERS  {name}")
             for p in problems:
@@ -136,11 +140,15 @@ def same_run(a, b):
 
 
 def main(argv):
+    allow_added = "--allow-added-columns" in argv
+    argv = [a for a in argv if a != "--allow-added-columns"]
+    if allow_added and (len(argv) < 2 or argv[1] != "compare"):
+        sys.exit("same_diagnostics: --allow-added-columns goes with compare only")
     if len(argv) != 4 or argv[1] not in ("record", "compare", "same-run"):
         sys.exit(__doc__)
     if argv[1] == "same-run":
         return same_run(argv[2], argv[3])
-    return record(argv[2], argv[3]) if argv[1] == "record" else compare(argv[2], argv[3])
+    return record(argv[2], argv[3]) if argv[1] == "record" else compare(argv[2], argv[3], allow_added)
 
 
 if __name__ == "__main__":
