@@ -39,7 +39,12 @@ ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, doub
     const double speed = std::hypot(P.u[i], P.v[i]);
     double sx = -prm.coefficient * prm.h * speed * dt * gcx;
     double sy = -prm.coefficient * prm.h * speed * dt * gcy;
-    if (surface[i]) {
+    // the free surface and the particles next to it shift along the surface only: the
+    // concentration falls towards the surface, and its gradient would carry them outwards
+    bool nearSurface = surface[i] != 0;
+    for (std::int64_t k = pairs.begin(i); k < pairs.end(i) && !nearSurface; ++k)
+      nearSurface = P.kind[pairs.j[k]] == Kind::Fluid && surface[pairs.j[k]] != 0;
+    if (nearSurface) {
       const double c = std::hypot(cx, cy);
       if (c > 0.0) {
         const double ox = -cx / c, oy = -cy / c;  // outward normal

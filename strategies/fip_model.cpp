@@ -15,9 +15,11 @@ namespace fipsph {
 
 const std::vector<ModelOption>& FipModel::declaredOptions() {
   static const std::vector<ModelOption> options{
-      {"row", {"flux_balance", "flux_continuity", "split_source", "stiff_interface"}, "flux_balance",
-       "the FIP row (docs/method.md section 11): flux_balance, the FIP holds the interface pressure "
-       "and each pair's half-fluxes balance (derived, exact at rest); flux_continuity, the FIP "
+      {"row", {"continuation", "flux_balance", "flux_continuity", "split_source", "stiff_interface"}, "continuation",
+       "the FIP row (docs/method.md section 11): continuation, the FIP holds the other phase's "
+       "pressure continued to its particle (derived: exact at rest at every density ratio, single "
+       "phase at equal densities); flux_balance, the FIP holds the interface pressure and each "
+       "pair's half-fluxes balance (derived, exact at rest); flux_continuity, the FIP "
        "paper's chain read literally (b_iF = 0); split_source, the FIP carries the cross-phase "
        "volume error; stiff_interface, an interface node through stiff links (derived). The "
        "first names H1a, H1b, H2 are still read, with a deprecation note",
@@ -55,15 +57,16 @@ double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
 FipModel::FipModel(const ParamList& given) {
   const ModelOptions options(name(), declaredOptions(), given);
   crossPhaseSource_ = crossPhaseSourceFrom(options);
-  const std::string row = options.choice("row", "flux_balance");
+  const std::string row = options.choice("row", "continuation");
   row_ = row == "flux_continuity" ? Row::FluxContinuity
          : row == "split_source"  ? Row::SplitSource
          : row == "stiff_interface" ? Row::StiffInterface
+         : row == "continuation"  ? Row::Continuation
                                    : Row::FluxBalance;
   interfaceAware_ = options.choice("interface_coefficient", "harmonic") == "interface_aware";
   // an interface node's gradient continues i's own-phase field through the FIP, so it needs
   // the moment of the whole support
-  correction_ = options.choice("correction", interfaceNode() ? "all" : "same_phase") == "all"
+  correction_ = options.choice("correction", interfaceNode() || continuation() ? "all" : "same_phase") == "all"
                     ? Correction::All
                     : Correction::SamePhase;
   // the FIP term of the consistent correction (fipMomentCorrection), off only for ablations
@@ -122,6 +125,14 @@ void FipModel::prepare(const StepContext& ctx) {
     aggGx_[i] = gx;
     aggGy_[i] = gy;
     aggW_[i] = w;
+  }
+  if (continuation()) {
+    // the FIPs are eliminated (their rows are explicit, continuationTerms): no extra unknowns
+    fips_ = 0;
+    for (Index i = 0; i < ctx.ownedCount(); ++i) fips_ += active_[i];
+    slots_ = 0;
+    renumbered_ = false;
+    return;
   }
   assignSlots(ctx);
 }
@@ -223,9 +234,22 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
     // its link is the series mean across the interface like plain multiphase's interface-aware one
     [[nodiscard]] double beta(Index i, std::int64_t k) const {
       const Index j = ctx.pairs.j[k];
-      return model.interfaceNode() ? seriesInverseDensity(P, ctx.phi, i, j) : inverseDensity(P, i, j);
+      return model.interfaceNode() || model.continuation() ? seriesInverseDensity(P, ctx.phi, i, j)
+                                                           : inverseDensity(P, i, j);
     }
     void addOwnLinks(Index i, const RowCoefficients& row, PressureRowWriter& w) const {
+      if (model.continuation()) {
+        // the other-phase neighbours through their FIPs, in i's own phase (its density):
+        // a (p_i - q_k), q_k = sum_m c_m p_m written out (continuationTerms)
+        if (P.kind[i] == Kind::Fluid && model.active_[i])
+          for (std::int64_t k = ctx.pairs.begin(i); k < ctx.pairs.end(i); ++k) {
+            if (sees(i, k)) continue;
+            const double a = model.continuationLink(ctx, i, k, row.mx, row.my);
+            w.diagonal(a);
+            model.continuationTerms(ctx, ctx.pairs.j[k], [&](Index m, double c) { w.entry(ctx.row[m], -a * c); });
+          }
+        return;
+      }
       if (model.fipRow_[i] >= 0) {
         const double a = boundedMomentTerm(model.aggLap_[i], model.fipMomentCorrection(ctx, i, row.mx, row.my));
         w.diagonal(a);
@@ -247,7 +271,7 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], all);
     }
     [[nodiscard]] std::int32_t extraRows() const { return model.slots_; }
-    [[nodiscard]] bool keepsSymmetry() const { return model.row_ != Row::FluxBalance; }
+    [[nodiscard]] bool keepsSymmetry() const { return model.row_ != Row::FluxBalance && !model.continuation(); }
     [[nodiscard]] bool oneSidedCouplings() const { return model.row_ == Row::FluxBalance && model.fips_ > 0; }
     [[nodiscard]] bool renumbered() const { return model.renumbered_; }
     void writeExtraRows(PressureRowWriter& w) const { model.writeFipRows(ctx, w); }
@@ -361,6 +385,18 @@ void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i, PressureRowW
   w.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
 }
 
+double FipModel::continuationLink(const StepContext& ctx, Index i, std::int64_t k, double mx, double my) const {
+  // a~_ik = (1/rho_i) (k_ik - V_k (L_i m_i) . grad_i W_ik): i's single-phase consistent link
+  // (pressure_poisson_row.hpp), the pair seen in i's own phase
+  const Particles& P = ctx.particles;
+  double c = kernelCoefficient(ctx, k);
+  if (ctx.scheme.laplacianCorrection == LaplacianCorrection::Consistent) {
+    const double lmx = L_.xx[i] * mx + L_.xy[i] * my, lmy = L_.xy[i] * mx + L_.yy[i] * my;
+    c -= P.V[ctx.pairs.j[k]] * ctx.pairs.f[k] * (lmx * ctx.pairs.dx[k] + lmy * ctx.pairs.dy[k]);
+  }
+  return c / P.rho[i];
+}
+
 double FipModel::fipGuess(const StepContext& ctx, Index i) const {
   // the FIP's own last pressure while it keeps its slot, else its particle's
   const double g = slotGuess_[fipRow_[i] - ctx.particleRows];
@@ -382,8 +418,14 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
     gradX[i] = 0.0;
     gradY[i] = 0.0;
     if (P.kind[i] != Kind::Fluid) continue;
+    if (continuation() && symmetric) {
+      // the conservative form needs no FIP: every pair with its reaction (conservative_pairs.hpp)
+      const auto all = [](Index, std::int64_t) { return true; };
+      addPressureGradient(ctx, L_, pressure, i, P.rho[i], all, one, gradX[i], gradY[i]);
+      continue;
+    }
     const auto same = [&](Index a, std::int64_t k) { return samePhase(P, a, ctx.pairs.j[k]); };
-    if (interfaceNode()) {
+    if (interfaceNode() || continuation()) {
       // a wall wetted by the other phase: the flux form of plain multiphase, interface-aware
       const auto weight = [&](std::int64_t k) {
         return P.rho[i] * seriesInverseDensity(P, ctx.phi, i, ctx.pairs.j[k]);
@@ -392,7 +434,24 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
     } else {
       addPressureGradient(ctx, L_, pressure, i, P.rho[i], same, one, gradX[i], gradY[i]);
     }
-    if (fipRow_[i] < 0) continue;
+    if (continuation()) {
+      if (!active_[i]) continue;
+      // the other-phase neighbours through their FIPs: L_i sum_K V_k (q_k - p_i) grad W_ik
+      double sx = 0.0, sy = 0.0;
+      const double pi = pressure(i);
+      for (std::int64_t k = ctx.pairs.begin(i); k < ctx.pairs.end(i); ++k) {
+        const Index j = ctx.pairs.j[k];
+        if (samePhase(P, i, j)) continue;
+        double qj = 0.0;
+        continuationTerms(ctx, j, [&](Index m, double c) { qj += c * pressure(m); });
+        const double c = P.V[j] * (qj - pi) * ctx.pairs.f[k];
+        sx += c * ctx.pairs.dx[k];
+        sy += c * ctx.pairs.dy[k];
+      }
+      gradX[i] += L_.xx[i] * sx + L_.xy[i] * sy;
+      gradY[i] += L_.xy[i] * sx + L_.yy[i] * sy;
+      continue;
+    }
     if (!symmetric) {
       // (p_iF - p_i) L_i g_i (FIP eq. 6)
       const double c = solution[fipRow_[i]] - pressure(i);
@@ -435,7 +494,7 @@ void FipModel::smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg)
 
 ModelReport FipModel::report() const {
   ModelReport r;
-  r.extraUnknowns = fips_;
+  r.extraUnknowns = continuation() ? 0 : fips_;  // continuation: eliminated
   r.interfaceParticles = fips_;
   r.correctionFallbacks = L_.fallbacks;
   // the FIP rows moved (a particle needed a slot it did not have, or one changed state)

@@ -12,7 +12,17 @@
 //   real row  sum_L a_il (p_i - p_l) + A_i (p_i - p_iF) = b_i
 //   FIP row   A_i (p_iF - p_i) + sum_K B_ik (p_iF - p_kF) = b_iF,  B_ik = 2 c_K V_k K_ik / (rho_i + rho_k)
 // `interface.options.row` chooses the FIP row (docs/method.md section 11):
-//   flux_balance  (default; derived in docs/method.md section 11) i_F holds the interface
+//   continuation  (default; derived in docs/method.md section 11) the FIP of particle k holds
+//        q_k, the pressure that the phase of k's other-phase neighbours would have at x_k, and
+//        every particle sees its other-phase neighbours through their FIPs, in its own phase:
+//          real row  sum_L a~_il (p_i - p_l) + sum_K a~_ik (p_i - q_k) = b_i   (a~ = k~ / rho_i)
+//          gradient  grad p_i = L_i [ sum_L V_l (p_l - p_i) grad W_il + sum_K V_k (q_k - p_i) grad W_ik ]
+//          FIP row   sum_i kappa_ki [q_k - p_i - rho_i beta_ik (p_k - p_i)] = 0
+//        (each pair's continuity of pressure and flux across the interface, beta the series
+//        inverse density; continuationTerms). The FIP block is diagonal, so the FIPs are
+//        eliminated before the solve: no extra unknowns. A layered fluid at rest solves every
+//        row exactly at any density ratio, and with equal densities q_k = p_k: single phase.
+//   flux_balance  (derived in docs/method.md section 11) i_F holds the interface
 //        pressure between i and K_i. The pair (i, k) is cut at the interface, theta_ik = phi_i / (phi_i + phi_k)
 //        on i's side (clamped to [theta_min, 1 - theta_min], theta_min = (d/4) / r_s), so
 //        its two half-links are c_i = k_ik / (theta rho_i) and c_k = k_ik / ((1 - theta) rho_k):
@@ -60,7 +70,7 @@ namespace fipsph {
 
 class FipModel final : public InterfaceModel {
  public:
-  enum class Row { FluxContinuity, SplitSource, StiffInterface, FluxBalance };
+  enum class Row { FluxContinuity, SplitSource, StiffInterface, FluxBalance, Continuation };
   enum class Correction { SamePhase, All };
 
   // The options it reads from interface.options (docs/scene-reference.md is generated from it).
@@ -94,6 +104,15 @@ class FipModel final : public InterfaceModel {
 
   // Rows stiff_interface and flux_balance: i_F holds the interface pressure between i and K_i.
   [[nodiscard]] bool interfaceNode() const { return row_ == Row::StiffInterface || row_ == Row::FluxBalance; }
+  // Row continuation: a particle sees its other-phase neighbours through their FIPs, each the
+  // pressure of the particle's own phase continued to the neighbour's position
+  [[nodiscard]] bool continuation() const { return row_ == Row::Continuation; }
+  // the consistent-corrected link of real row i to the FIP of its other-phase neighbour in pair k
+  [[nodiscard]] double continuationLink(const StepContext& ctx, Index i, std::int64_t k, double mx, double my) const;
+  // q_k = sum_m c_m p_m over the solved real particles m, calling term(m, c_m) (the row of the
+  // FIP of particle k, solved for q_k; fip_model.cpp says why)
+  template <class Term>
+  void continuationTerms(const StepContext& ctx, Index k, Term term) const;
   void writeFipRows(const StepContext& ctx, PressureRowWriter& w) const;
   void writeFluxBalanceRow(const StepContext& ctx, Index i, PressureRowWriter& w) const;
   void assignSlots(const StepContext& ctx);
@@ -107,7 +126,7 @@ class FipModel final : public InterfaceModel {
   // theta_ij: the part of the segment i -> j on i's side of the interface (flux_balance, stiff_interface)
   [[nodiscard]] static double interfaceFraction(const StepContext& ctx, Index i, Index j);
 
-  Row row_ = Row::FluxBalance;
+  Row row_ = Row::Continuation;
   double stiffness_ = 1.0e3;  // row stiff_interface: B_ik = stiffness k_ik / min(rho_i, rho_k)
   Correction correction_ = Correction::SamePhase;
   bool momentTerm_ = true;  // option moment_term (fipMomentCorrection)
@@ -131,5 +150,35 @@ class FipModel final : public InterfaceModel {
   CrossPhaseSource crossPhaseSource_ = CrossPhaseSource::NumberDensity;
   std::int64_t fips_ = 0;
 };
+
+template <class Term>
+void FipModel::continuationTerms(const StepContext& ctx, Index k, Term term) const {
+  // q_k is the pressure that the phase of k's other-phase neighbours i would have at x_k. Each
+  // pair gives it by continuity of the pressure and of the flux (1/rho) dp/dn across the
+  // interface, which crosses the pair the fraction t of the way from i:
+  //   q_k^(i) = p_i + rho_i beta_ik (p_k - p_i),   beta the series inverse density
+  //   (pair_coefficients.hpp);
+  // the FIP row is their mean, sum_i kappa_ik (q_k - q_k^(i)) = 0 with kappa_ik = k_ik / rho_i.
+  // Its block is diagonal, so q_k is eliminated: q_k = sum_i kappa_ik q_k^(i) / sum_i kappa_ik.
+  // Exact for a layered fluid at rest (each pair's continuation is), and q_k = p_k whenever
+  // the densities are equal: the treatment is then single phase.
+  const Particles& P = ctx.particles;
+  const SupportList& pairs = ctx.pairs;
+  double sum = 0.0;
+  const auto weight = [&](std::int64_t q) { return kernelCoefficient(ctx, q) / P.rho[pairs.j[q]]; };
+  for (std::int64_t q = pairs.begin(k); q < pairs.end(k); ++q)
+    if (!samePhase(P, k, pairs.j[q])) sum += weight(q);
+  if (!(sum > 0.0)) return;
+  double own = 0.0;  // the weight of p_k
+  for (std::int64_t q = pairs.begin(k); q < pairs.end(k); ++q) {
+    const Index i = pairs.j[q];
+    if (samePhase(P, k, i)) continue;
+    const double kappa = weight(q) / sum;
+    const double rb = P.rho[i] * seriesInverseDensity(P.rho[i], P.rho[k], interfaceFraction(ctx, i, k));
+    if (isSolved(ctx.role[i])) term(i, kappa * (1.0 - rb));  // p = 0 on the free surface
+    own += kappa * rb;
+  }
+  if (isSolved(ctx.role[k])) term(k, own);
+}
 
 }  // namespace fipsph

@@ -117,8 +117,9 @@ namespace {
 
 // One rank's step (the reference) and the decomposed one on the same scene, then the
 // decomposed one again.
-void checkAgainstOneRank(const std::string& experiment, const std::string& model, const std::string& end) {
-  const Scene scene = sceneOf(experiment, {"time.end=" + end, "solver.tolerance=1e-10", "interface.model=" + model});
+void checkAgainstOneRank(const std::string& experiment, const std::string& model, const std::string& end,
+                         const std::string& tolerance = "1e-10") {
+  const Scene scene = sceneOf(experiment, {"time.end=" + end, "solver.tolerance=" + tolerance, "interface.model=" + model});
   const Run one = run(scene, false);
   const Run many = run(scene, true);
   INFO(experiment << ", " << model << ", " << many.steps << " steps");
@@ -172,9 +173,12 @@ TEST_CASE("distributed stepper: the FIP drop after 0.1 s agrees with one rank to
   checkAgainstOneRank("oscillating_drop", "fip", "0.1");
 }
 
+// With FIP's default row (continuation) the 0.5 s run is as sensitive to the solve as the
+// bar: one rank at 1e-10 against one rank at 1e-12 differs by 3.5e-6 in max speed (measured),
+// so this case solves to 1e-12.
 TEST_CASE("distributed stepper: the gas-liquid dam break, FIP, after 0.5 s agrees with one rank to 1e-6",
           "[mpi][stepper]") {
-  checkAgainstOneRank("gas_liquid_dam_break", "fip", "0.5");
+  checkAgainstOneRank("gas_liquid_dam_break", "fip", "0.5", "1e-12");
 }
 
 namespace {

@@ -136,6 +136,7 @@ struct ProjectionEnergy {
   double worstGain = 0.0;      // max over u* of KE after / KE before, one exact projection
   double momentumDefect = 0.0; // max_p |sum_k G_k p| / max |G p| over unit p (0: pair forces)
   Eigen::VectorXd dominantMode;  // the pressure mode of `dominance`
+  Eigen::VectorXd worstVelocity;  // the u* of `worstGain`, per component
 };
 
 // Can a pressure hold the fluid at rest under the body force f? The least-squares residual
@@ -173,7 +174,9 @@ inline ProjectionEnergy analyseProjection(const ProjectionOperators& op) {
   const Eigen::MatrixXd K = P.transpose() * op.M.asDiagonal() * P;
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> g2(0.5 * (K + K.transpose()),
                                                                Eigen::MatrixXd(op.M.asDiagonal()));
-  e.worstGain = g2.eigenvalues().maxCoeff();
+  Eigen::Index top2 = 0;
+  e.worstGain = g2.eigenvalues().maxCoeff(&top2);
+  e.worstVelocity = g2.eigenvectors().col(top2);
   // momentum: the sum of the forces of each pressure unknown, x and y
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(2, op.G.cols());
   for (Eigen::Index k = 0; k < op.G.rows(); ++k) sum.row(k % 2) += op.G.row(k);

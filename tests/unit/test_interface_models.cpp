@@ -68,6 +68,7 @@ TEST_CASE("plain multiphase: <rho_i> differs from rho_i n_i next to the interfac
 
 TEST_CASE("FIP unknowns = particles with other-phase neighbours (FIP eq. 4)", "[fip]") {
   Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
+  s.interface.options = testing::params("row", "flux_balance");
   IsphStepper st = makeStepper(s, 0.2);
   st.step();
   const Particles& P = st.particles();
@@ -94,12 +95,21 @@ TEST_CASE("FIP unknowns = particles with other-phase neighbours (FIP eq. 4)", "[
     identity += A.rowPtr[r + 1] - A.rowPtr[r] == 1 && A.col[A.rowPtr[r]] == r;
   CHECK(identity == A.numExtraRows - expected);
   CHECK(expected > 0);
+  // the continuation row's FIPs are eliminated before the solve (their block is diagonal):
+  // the same particles have one, and the system has no extra rows
+  Scene c = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
+  IsphStepper sc = makeStepper(c, 0.2);
+  sc.step();
+  CHECK(sc.model().report().interfaceParticles == expected);
+  CHECK(sc.model().report().extraUnknowns == 0);
+  CHECK(sc.lastSystem().numExtraRows == 0);
 }
 
 TEST_CASE("FIP rows keep their slots while the interface stays put", "[fip]") {
   // the column at rest: after the first step no slot is renumbered, so a kept
   // preconditioner stays valid (PressureSystem::layout does not change)
   Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
+  s.interface.options = testing::params("row", "flux_balance");
   IsphStepper st = makeStepper(s, 0.2);
   st.step();
   const std::uint64_t layout = st.lastSystem().layout;
@@ -115,10 +125,15 @@ TEST_CASE("FIP rows keep their slots while the interface stays put", "[fip]") {
 // docs/method.md section 11: a layered fluid at rest solves every flux-balance row exactly, the
 // densities cancelling pair by pair, so the column stays at rest at any density ratio (on the
 // lattice, where phi and theta are exact). Reference: u = 0; PPE tolerance 1e-10.
-TEST_CASE("FIP flux-balance row holds a column at rest for density ratios 2 to 1e5", "[fip]") {
-  for (const double light : {500.0, 100.0, 1.0, 0.01}) {
-    INFO("light density " << light);
+// The continuation row (the default) likewise, and at 1000:999 too: each pair's continuation of
+// pressure and flux is exact for the layered field.
+TEST_CASE("FIP flux-balance and continuation rows hold a column at rest for density ratios 1.001 to 1e5", "[fip]") {
+  for (const char* row : {"flux_balance", "continuation"})
+  for (const double light : {999.0, 500.0, 100.0, 1.0, 0.01}) {
+    if (std::string(row) == "flux_balance" && light == 999.0) continue;  // theta-sensitive near 1
+    INFO(row << ", light density " << light);
     Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, light, "fip");
+    s.interface.options = testing::params("row", row);
     s.solver.method = "BICGSTAB";
     s.solver.preconditioner = "muelu";
     s.solver.tolerance = 1e-10;
@@ -150,6 +165,7 @@ TEST_CASE("PPE symmetry: FIP flux_continuity and plain are symmetric with the sy
   CHECK_FALSE(st.lastSystem().symmetric);  // the consistent correction is not symmetric
   // the flux-balance FIP row reaches the other phase's real pressures, which do not reach back
   Scene fb = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
+  fb.interface.options = testing::params("row", "flux_balance");
   fb.scheme.laplacianCorrection = LaplacianCorrection::None;
   IsphStepper sf = makeStepper(fb, 0.2);
   sf.step();
@@ -227,6 +243,7 @@ TEST_CASE("FIP moment term: removes the first-order rest-state error on a displa
   auto heavyResponse = [](const std::string& momentTerm) {
     Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 999.0, "fip");
     s.interface.options = testing::params("moment_term", momentTerm);
+    s.interface.options.set("row", ParamValue{std::string("flux_balance")});
     IsphStepper st = makeStepper(s, 0.01);
     const StepReport rep = st.step();
     const Particles& P = st.particles();
@@ -257,5 +274,6 @@ TEST_CASE("FIP rows: the first names H1a, H1b, H2 still select the same rows", "
     CHECK(FipModel(testing::params("row", old)).row() == row);
     CHECK(FipModel(testing::params("row", now)).row() == row);
   }
-  CHECK(FipModel(ParamList{}).row() == Row::FluxBalance);
+  CHECK(FipModel(ParamList{}).row() == Row::Continuation);
+  CHECK(FipModel(testing::params("row", "flux_balance")).row() == Row::FluxBalance);
 }

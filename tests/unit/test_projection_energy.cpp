@@ -133,13 +133,17 @@ TEST_CASE("conservative projection: one projection of random velocities", "[proj
 TEST_CASE("consistent projection: its adjoint defect and worst energy gain (locked)", "[projection]") {
   struct Lock {
     const char* model;
+    const char* row;  // FIP's row (nullptr: the default, continuation)
     double rhoIn, defect, gain;
   };
-  for (const Lock& l : {Lock{"single_phase", 1.0, 0.532, 1.148}, Lock{"plain_multiphase", 1.0, 0.630, 284.7},
-                        Lock{"fip", 1.0, 0.861, 301.4}, Lock{"plain_multiphase", 1000.0 / 1.1, 0.486, 1.446},
-                        Lock{"fip", 1000.0 / 1.1, 0.861, 1.454}}) {
-    INFO(l.model << " inner density " << l.rhoIn);
-    const testing::ProjectionEnergy e = measure(disorderedBlob(l.rhoIn, l.model, false));
+  for (const Lock& l : {Lock{"single_phase", nullptr, 1.0, 0.532, 1.148}, Lock{"plain_multiphase", nullptr, 1.0, 0.630, 284.7},
+                        Lock{"fip", nullptr, 1.0, 0.604, 286.5}, Lock{"fip", "flux_balance", 1.0, 0.861, 301.4},
+                        Lock{"plain_multiphase", nullptr, 1000.0 / 1.1, 0.486, 1.446},
+                        Lock{"fip", nullptr, 1000.0 / 1.1, 0.486, 1.446}, Lock{"fip", "flux_balance", 1000.0 / 1.1, 0.861, 1.454}}) {
+    INFO(l.model << " " << (l.row ? l.row : "") << " inner density " << l.rhoIn);
+    Scene s = disorderedBlob(l.rhoIn, l.model, false);
+    if (l.row) s.interface.options = testing::params("row", l.row);
+    const testing::ProjectionEnergy e = measure(s);
     testing::checkLocked(e.adjointDefect, l.defect);
     testing::checkLocked(e.worstGain, l.gain);
   }

@@ -2,10 +2,9 @@
 // References: a fluid at rest under gravity is a stable equilibrium (any perturbation's
 // kinetic energy must not grow); the single-phase step map damps it (factor < 1). What the
 // two-phase treatments do is locked at the measured values (docs/results-multiphase.md):
-// FIP's flux-balance row holds the column exactly; with the FIP term in the consistent
-// Laplacian correction (fipMomentCorrection) the step map at rest grows perturbations by 1.012
-// per step at Courant 0.1 (150 iterations; 1.050 without it), 1.8 per second: round-off stays
-// below 1e-7 over a 10 s column run (test_hydrostatic_column.cpp).
+// FIP's rows hold the column exactly; at 1:1000 the step map at rest grows perturbations by
+// 1.051 per step with the continuation row (the default) and 1.012 with the flux-balance row
+// and its FIP term of the consistent correction (150 iterations, Courant 0.1).
 #include <catch2/catch.hpp>
 
 #include "app/run/growth.hpp"
@@ -31,11 +30,14 @@ TEST_CASE("growth: a single-phase tank at rest damps perturbations", "[validatio
   CHECK(r.factor < 1.0);
 }
 
-TEST_CASE("growth: FIP column 1:1000 at rest grows 1.012 per step at Courant 0.1 (locked)", "[validation][growth]") {
+TEST_CASE("growth: FIP column 1:1000 at rest grows 1.051 per step at Courant 0.1 (locked)", "[validation][growth]") {
   const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {}, 150);
   WARN("FIP column growth factor per step " << r.factor << ", heavy-phase share " << r.phaseShare.at(0));
-  checkLockedGrowth(r.factor, 1.0123);
+  checkLockedGrowth(r.factor, 1.0514);
   CHECK(r.phaseShare.at(0) > 0.9);  // the mode's kinetic energy is in the heavy phase
+  const GrowthResult fb = growth(testing::experimentScene("hydrostatic_column"), {"interface.options.row=flux_balance"}, 150);
+  WARN("FIP flux_balance column growth factor per step " << fb.factor);
+  checkLockedGrowth(fb.factor, 1.0123);
 }
 
 // The same map with every iteration started from the rest positions (velocities only): the
@@ -57,8 +59,19 @@ TEST_CASE("growth: FIP column 1:1000 with velocities only is stable", "[validati
 // iterations): 1.012 at 1:1000, 1.015 at 1:100, 1.052 at 1000:500, 1.138 at 1000:999; a 10 s
 // column run reaches speed ratio 2.2e-3 at 1000:500 and 0.72 at 1000:900, while
 // interface-aware plain multiphase stays at round-off (3e-11 at 1000:500).
-TEST_CASE("growth: FIP column 1000:500 at rest grows 1.052 per step (locked)", "[validation][growth]") {
+TEST_CASE("growth: FIP column 1000:500 at rest grows 1.019 per step, flux_balance 1.052 (locked)", "[validation][growth]") {
   const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {"fluids.1.density=500"}, 150);
   WARN("FIP column 1000:500 growth factor per step " << r.factor);
-  checkLockedGrowth(r.factor, 1.0523);
+  checkLockedGrowth(r.factor, 1.0190);
+  const GrowthResult fb =
+      growth(testing::experimentScene("hydrostatic_column"), {"fluids.1.density=500", "interface.options.row=flux_balance"}, 150);
+  checkLockedGrowth(fb.factor, 1.0523);
+}
+
+// The continuation row near ratio 1: the rest state is stable (measured 0.99987 at 1000:900,
+// 0.99966 at 1000:999, against 1.138 for the flux-balance row at 1000:999).
+TEST_CASE("growth: FIP column 1000:999 at rest is stable", "[validation][growth]") {
+  const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {"fluids.1.density=999"}, 150);
+  WARN("FIP column 1000:999 growth factor per step " << r.factor);
+  CHECK(r.factor < 1.0);
 }

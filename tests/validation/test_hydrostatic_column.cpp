@@ -59,11 +59,20 @@ TEST_CASE("column 1:1000, FIP stays at rest to round-off", "[validation][column]
   checkAtRest(column("fip_1000", {}));
 }
 
-// Over 10 s the rest state's residual growth (1.012 per step, test_growth.cpp) lifts round-off
-// from 1e-10 to below 1e-7 (measured: speed ratio 4.8e-8, L2 3.2e-9; before the FIP term of the
-// consistent correction the column moved visibly, speed ratio 0.19).
-TEST_CASE("column 1:1000, FIP stays at rest over 10 s", "[validation][column]") {
-  checkAtRest(column("fip_1000_10s", {"time.end=10", "output.every=1"}), 1e-6, 1e-4);
+// Over 10 s the rest state's residual growth lifts round-off: FIP's continuation row (the
+// default) grows perturbations by 1.051 per step at 1:1000 (test_growth.cpp) and reaches speed
+// ratio 4.6e-4, L2 7.2e-6 (locked; inside the bound 1e-3, not round-off); the flux-balance row
+// (1.012 per step) stays below 1e-7 (speed ratio 4.8e-8, L2 3.2e-9).
+TEST_CASE("column 1:1000, FIP over 10 s: continuation drifts from round-off (locked), flux_balance stays", "[validation][column]") {
+  checkDrift(column("fip_1000_10s", {"time.end=10", "output.every=1"}), 7.19e-6, 4.60e-4);
+  checkAtRest(column("fip_fb_1000_10s", {"time.end=10", "output.every=1", "interface.options.row=flux_balance"}), 1e-6, 1e-4);
+}
+
+// Near density ratio 1 the continuation row's rest state is stable (0.9999 per step at 1000:900):
+// the 10 s column stays at round-off, where the flux-balance row destroys it (speed ratio 0.82,
+// interface spread 22 d; docs/results-multiphase.md).
+TEST_CASE("column 1000:900, FIP stays at rest over 10 s", "[validation][column]") {
+  checkAtRest(column("fip_900_10s", {"time.end=10", "output.every=1", "fluids.1.density=900"}));
 }
 
 TEST_CASE("column 1:100, FIP stays at rest to round-off", "[validation][column]") {

@@ -59,11 +59,11 @@ TEST_CASE("drop, FIP: period and a_max met, energy and clustering locked", "[val
   REQUIRE(s.completed);
   CHECK(testing::errorOf(s, "period_error") < 0.01);
   CHECK(testing::errorOf(s, "a_max_error") < 0.03);
-  checkLocked(testing::errorOf(s, "energy_drift_final"), 0.0184);
-  checkLocked(testing::errorOf(s, "energy_drift_max_abs"), 0.0263);
+  checkLocked(testing::errorOf(s, "energy_drift_final"), -0.0157);
+  checkLocked(testing::errorOf(s, "energy_drift_max_abs"), 0.0282);
   checkLocked(testing::errorOf(s, "drop_outside_max"), 4.0);
-  checkLocked(testing::errorOf(s, "ab_error_max"), 0.0899);
-  checkStability(s, 0.1428, 44.0, 0.0263);
+  checkLocked(testing::errorOf(s, "ab_error_max"), 0.0712);
+  checkStability(s, 0.0480, 28.0, 0.00570);
 }
 
 TEST_CASE("drop, plain multiphase: bounds met, energy and clustering locked", "[validation][drop]") {
@@ -74,7 +74,7 @@ TEST_CASE("drop, plain multiphase: bounds met, energy and clustering locked", "[
   CHECK(testing::errorOf(s, "period_error") < 0.01);
   CHECK(testing::errorOf(s, "a_max_error") < 0.03);
   CHECK(testing::errorOf(s, "drop_outside_max") == 0.0);
-  checkLocked(testing::errorOf(s, "ab_error_max"), 0.0394);
-  checkLocked(testing::errorOf(s, "energy_drift_final"), -0.0211);
-  checkStability(s, 0.1388, 24.0, 0.00567);
+  checkLocked(testing::errorOf(s, "ab_error_max"), 0.0416);
+  checkLocked(testing::errorOf(s, "energy_drift_final"), -0.0178);
+  checkStability(s, 0.0535, 40.0, 0.00551);
 }
