@@ -128,6 +128,7 @@ void FipModel::prepare(const StepContext& ctx) {
   }
   if (continuation()) {
     // the FIPs are eliminated (their rows are explicit, continuationTerms): no extra unknowns
+    buildContinuation(ctx);
     fips_ = 0;
     for (Index i = 0; i < ctx.ownedCount(); ++i) fips_ += active_[i];
     slots_ = 0;
@@ -246,7 +247,7 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
             if (sees(i, k)) continue;
             const double a = model.continuationLink(ctx, i, k, row.mx, row.my);
             w.diagonal(a);
-            model.continuationTerms(ctx, ctx.pairs.j[k], [&](Index m, double c) { w.entry(ctx.row[m], -a * c); });
+            model.continuationTerms(ctx.pairs.j[k], [&](Index m, double c) { w.entry(ctx.row[m], -a * c); });
           }
         return;
       }
@@ -385,6 +386,23 @@ void FipModel::writeFluxBalanceRow(const StepContext& ctx, Index i, PressureRowW
   w.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
 }
 
+void FipModel::buildContinuation(const StepContext& ctx) {
+  // the terms of every FIP's q_k, once a step (the assembly and the gradient read them)
+  const Index n = ctx.particles.size();
+  contOffset_.resize(static_cast<std::size_t>(n) + 1);
+  contParticle_.clear();
+  contCoefficient_.clear();
+  contOffset_[0] = 0;
+  for (Index k = 0; k < n; ++k) {
+    if (active_[k])
+      computeContinuation(ctx, k, [&](Index m, double c) {
+        contParticle_.push_back(m);
+        contCoefficient_.push_back(c);
+      });
+    contOffset_[static_cast<std::size_t>(k) + 1] = contParticle_.size();
+  }
+}
+
 double FipModel::continuationLink(const StepContext& ctx, Index i, std::int64_t k, double mx, double my) const {
   // a~_ik = (1/rho_i) (k_ik - V_k (L_i m_i) . grad_i W_ik): i's single-phase consistent link
   // (pressure_poisson_row.hpp), the pair seen in i's own phase
@@ -414,6 +432,12 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
     const Index i = slotParticle_[slot];
     slotGuess_[slot] = i >= 0 && fipRow_[i] >= 0 ? solution[fipRow_[i]] : std::numeric_limits<double>::quiet_NaN();
   }
+  if (continuation() && !symmetric) {
+    // each FIP's pressure from the solution, once
+    contValue_.assign(static_cast<std::size_t>(P.size()), 0.0);
+    for (Index k = 0; k < P.size(); ++k)
+      if (active_[k]) continuationTerms(k, [&](Index m, double c) { contValue_[k] += c * pressure(m); });
+  }
   for (Index i = 0; i < P.size(); ++i) {
     gradX[i] = 0.0;
     gradY[i] = 0.0;
@@ -442,9 +466,7 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
       for (std::int64_t k = ctx.pairs.begin(i); k < ctx.pairs.end(i); ++k) {
         const Index j = ctx.pairs.j[k];
         if (samePhase(P, i, j)) continue;
-        double qj = 0.0;
-        continuationTerms(ctx, j, [&](Index m, double c) { qj += c * pressure(m); });
-        const double c = P.V[j] * (qj - pi) * ctx.pairs.f[k];
+        const double c = P.V[j] * (contValue_[j] - pi) * ctx.pairs.f[k];
         sx += c * ctx.pairs.dx[k];
         sy += c * ctx.pairs.dy[k];
       }

@@ -110,9 +110,15 @@ class FipModel final : public InterfaceModel {
   // the consistent-corrected link of real row i to the FIP of its other-phase neighbour in pair k
   [[nodiscard]] double continuationLink(const StepContext& ctx, Index i, std::int64_t k, double mx, double my) const;
   // q_k = sum_m c_m p_m over the solved real particles m, calling term(m, c_m) (the row of the
-  // FIP of particle k, solved for q_k; fip_model.cpp says why)
+  // FIP of particle k, solved for q_k): computeContinuation builds the terms once a step,
+  // continuationTerms reads them
   template <class Term>
-  void continuationTerms(const StepContext& ctx, Index k, Term term) const;
+  void computeContinuation(const StepContext& ctx, Index k, Term term) const;
+  void buildContinuation(const StepContext& ctx);
+  template <class Term>
+  void continuationTerms(Index k, Term term) const {
+    for (std::size_t q = contOffset_[k]; q < contOffset_[k + 1]; ++q) term(contParticle_[q], contCoefficient_[q]);
+  }
   void writeFipRows(const StepContext& ctx, PressureRowWriter& w) const;
   void writeFluxBalanceRow(const StepContext& ctx, Index i, PressureRowWriter& w) const;
   void assignSlots(const StepContext& ctx);
@@ -144,6 +150,11 @@ class FipModel final : public InterfaceModel {
   std::vector<double> slotGuess_;           // last FIP pressure of each slot (NaN: none)
   std::vector<std::uint8_t> slotActive_;    // the slot had a FIP row in the last system
   std::vector<double> realDiagonal_;        // diagonal of each real row (scale of identity rows)
+  // row continuation: the terms of each particle's q_k (CSR over particles, rebuilt every step)
+  std::vector<std::size_t> contOffset_;
+  std::vector<Index> contParticle_;
+  std::vector<double> contCoefficient_;
+  std::vector<double> contValue_;  // q_k of the last solution
   std::int32_t slots_ = 0, lastParticleRows_ = -1;
   bool renumbered_ = false;
   bool interfaceAware_ = false;
@@ -152,7 +163,7 @@ class FipModel final : public InterfaceModel {
 };
 
 template <class Term>
-void FipModel::continuationTerms(const StepContext& ctx, Index k, Term term) const {
+void FipModel::computeContinuation(const StepContext& ctx, Index k, Term term) const {
   // q_k is the pressure that the phase of k's other-phase neighbours i would have at x_k. Each
   // pair gives it by continuity of the pressure and of the flux (1/rho) dp/dn across the
   // interface, which crosses the pair the fraction t of the way from i:

@@ -112,15 +112,21 @@ class PressureRowWriter {
     const std::int32_t r = next_++;
     if (identity) entries_.clear();
     entries_.push_back({r, diag});
-    // insertion sort: rows are short and nearly sorted when particles are in cell order
-    for (std::size_t a = 1; a < entries_.size(); ++a) {
-      const Entry e = entries_[a];
-      std::size_t b = a;
-      while (b > 0 && entries_[b - 1].col > e.col) {
-        entries_[b] = entries_[b - 1];
-        --b;
+    // insertion sort: rows are short and nearly sorted when particles are in cell order; a long
+    // row (a treatment's eliminated unknowns reach two supports) is merge-sorted. Both are
+    // stable, so an unknown reached twice sums its values in the order they came.
+    if (entries_.size() > kLongRow) {
+      std::stable_sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) { return a.col < b.col; });
+    } else {
+      for (std::size_t a = 1; a < entries_.size(); ++a) {
+        const Entry e = entries_[a];
+        std::size_t b = a;
+        while (b > 0 && entries_[b - 1].col > e.col) {
+          entries_[b] = entries_[b - 1];
+          --b;
+        }
+        entries_[b] = e;
       }
-      entries_[b] = e;
     }
     for (std::size_t a = 0; a < entries_.size(); ++a) {
       if (a > 0 && entries_[a].col == entries_[a - 1].col) {
@@ -138,6 +144,7 @@ class PressureRowWriter {
     s.coordY[r] = y;
   }
 
+  static constexpr std::size_t kLongRow = 64;
   PressureSystem* sys_ = nullptr;
   std::vector<Entry> entries_;
   double diag_ = 0.0, rhs_ = 0.0, source_ = 0.0;
