@@ -1,4 +1,4 @@
-// How the stepper's particles are shared among MPI ranks (issue 12, docs/parallel.md).
+// How the stepper's particles are shared among MPI ranks (docs/parallel.md).
 //
 // A rank's Particles hold the particles it owns, [0, owned), followed by halo copies of
 // particles other ranks own near its own. The stepper runs every per-particle loop over both

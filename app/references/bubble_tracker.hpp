@@ -6,7 +6,7 @@
 //   - light_clusters: connected groups of light particles now (pairs closer than 1.5 d) with
 //     at least kMinClusterParticles members;
 //   - merge_time: the first sample at which one connected group of light particles holds
-//     members of two bubbles. (Before issue 14 it was the first time light_clusters fell below
+//     members of two bubbles. (An earlier rule took the first time light_clusters fell below
 //     the initial count, which a bubble torn into pieces smaller than kMinClusterParticles
 //     also did: tests/unit/test_references.cpp.)
 #pragma once

@@ -1,4 +1,4 @@
-// The semi-axes of the oscillating drop from its particles (issue 14).
+// The semi-axes of the oscillating drop from its particles.
 //
 // The exact motion is linear (docs/cases.md 3.2): every material point moves as
 // x - c = F(t) (X - c) with F = diag(a/R, b/R). The central second moments of any set of

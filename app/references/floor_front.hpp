@@ -1,4 +1,4 @@
-// The continuous front of a dam break (issue 14): where the liquid layer along the floor ends.
+// The continuous front of a dam break: where the liquid layer along the floor ends.
 //
 // The leading-particle front (liquid_front.hpp) is the largest x of any supported particle, so
 // a splash that still has a neighbour or two moves it. This front follows the smoothed liquid

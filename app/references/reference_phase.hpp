@@ -1,7 +1,7 @@
 // The fluid a reference measures: the drop (drop_ellipse), the liquid (liquid_front,
 // martin_moyce). A scene names it with `reference.phase`; without it, the densest fluid, which
 // is the liquid of a dam break and the core of the Monaghan & Rafiee drop, but not the drop of
-// a light core inside a heavy annulus: such a scene names its drop (issue 14).
+// a light core inside a heavy annulus: such a scene names its drop.
 #pragma once
 
 #include <cstdint>

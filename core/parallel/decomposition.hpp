@@ -1,4 +1,4 @@
-// Particles owned by MPI ranks by space (issue 12, the particle side; docs/parallel.md):
+// Particles owned by MPI ranks by space (the particle side; docs/parallel.md):
 // a partition of the positions (Zoltan2's multi-jagged coordinate bisection), the migration of
 // particles to their owners and the halo: copies of the particles other ranks own that lie
 // within a margin of this rank's own. Communication goes through Tpetra's Distributor (the

@@ -1,4 +1,4 @@
-// The ParticleDomain over MPI ranks (issue 12, docs/parallel.md): particles owned by space,
+// The ParticleDomain over MPI ranks (docs/parallel.md): particles owned by space,
 // by the boxes of a Zoltan2 multi-jagged partition, kept until the load they give passes
 // kRepartitionImbalance (largest rank / mean); migrated and copied into halos through
 // Tpetra Distributor plans. The halo's plan is kept until the next redistribution, so a

@@ -1,4 +1,4 @@
-// The PPE solvers on a system distributed over MPI ranks (issue 12, the PPE part): each rank
+// The PPE solvers on a system distributed over MPI ranks (the PPE part): each rank
 // holds its owned rows with global ids (PressureSystem::rowGlobal) and its halo columns
 // (haloGlobal); the Belos solver builds the row and column maps and the Import from them.
 // Run under `mpiexec -np 2` (tests/CMakeLists.txt). Reference: the single-rank direct

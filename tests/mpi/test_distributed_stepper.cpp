@@ -1,4 +1,4 @@
-// The ISPH step on several MPI ranks (issue 12; docs/parallel.md): particles owned by space
+// The ISPH step on several MPI ranks (docs/parallel.md): particles owned by space
 // with halos (core/parallel/distributed_domain.hpp), the PPE distributed over the ranks.
 // References: the same scene stepped on one rank (the one-core loops, no domain), which each
 // rank also runs here, and the rest state of a hydrostatic tank.

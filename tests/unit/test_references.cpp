@@ -1,5 +1,5 @@
-// The references' measurements on synthetic particle sets with a known answer (issue 14 item
-// 5), so that a reference bug cannot pass as a physics result. Here: the hydrostatic reference
+// The references' measurements on synthetic particle sets with a known answer,
+// so that a reference bug cannot pass as a physics result. Here: the hydrostatic reference
 // (pressure error, speed ratio, displacement, interface spread, the closed-tank constant), the
 // pressure probe, the bubble tracker and the leading-particle front with its "not scattered"
 // test. The drop's semi-axes are tested in test_drop_shape.cpp and the continuous front in
