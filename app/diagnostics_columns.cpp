@@ -6,6 +6,9 @@ namespace fipsph {
 
 namespace {
 
+// the per-fluid columns read both tables by the same fluid index
+static_assert(EnergyLedger::kPhaseSlots == StepDiagnostics::kPhaseSlots);
+
 using R = const StepRecord&;
 ColumnValue count(std::int64_t v) { return v; }
 ColumnValue real(double v) { return v; }

@@ -22,6 +22,9 @@ ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, doub
     // centroid offset (for the surface normal), and the velocity moments for grad u
     double gcx = 0, gcy = 0, cx = 0, cy = 0, ox = 0, oy = 0;  // ox, oy: towards the other phase
     VelocityShiftCorrection grad;
+    // the free surface and the particles next to it shift along the surface only: the
+    // concentration falls towards the surface, and its gradient would carry them outwards
+    bool nearSurface = surface[i] != 0;
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
       const Index j = pairs.j[k];
       const double c = P.V[j] * pairs.f[k];
@@ -30,6 +33,7 @@ ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, doub
       cx -= P.V[j] * pairs.w[k] * pairs.dx[k];
       cy -= P.V[j] * pairs.w[k] * pairs.dy[k];
       if (P.kind[j] != Kind::Fluid) continue;
+      nearSurface = nearSurface || surface[j] != 0;
       if (P.phase[j] != P.phase[i]) {
         ox -= P.V[j] * pairs.w[k] * pairs.dx[k];
         oy -= P.V[j] * pairs.w[k] * pairs.dy[k];
@@ -39,11 +43,6 @@ ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, doub
     const double speed = std::hypot(P.u[i], P.v[i]);
     double sx = -prm.coefficient * prm.h * speed * dt * gcx;
     double sy = -prm.coefficient * prm.h * speed * dt * gcy;
-    // the free surface and the particles next to it shift along the surface only: the
-    // concentration falls towards the surface, and its gradient would carry them outwards
-    bool nearSurface = surface[i] != 0;
-    for (std::int64_t k = pairs.begin(i); k < pairs.end(i) && !nearSurface; ++k)
-      nearSurface = P.kind[pairs.j[k]] == Kind::Fluid && surface[pairs.j[k]] != 0;
     if (nearSurface) {
       const double c = std::hypot(cx, cy);
       if (c > 0.0) {

@@ -6,7 +6,7 @@
 // k (x and y of every fluid particle):
 //   A   the PPE matrix (its solved rows),
 //   B   db_r/du_k, so that the source of a velocity field u is b0 + B u,
-//   G   the force -dG... : F_k = -(G p)_k, G_kr = V_k d(grad p)_k / dp_r,
+//   G   the pressure force per unit pressure, F_k = -(G p)_k - F0_k, G_kr = V_k d(grad p)_k / dp_r,
 //   M   the masses (per component).
 // One projection u = u* - dt M^-1 (G p + F0), A p = b0 + B u*, then changes the kinetic energy by
 //   dt^2 p^T (1/2 G^T M^-1 G) p - dt u*^T G p,

@@ -7,6 +7,15 @@
 
 namespace fipsph::testing {
 
+// The rectangle [lo, hi] as a fluid region.
+inline Region rectangle(Point lo, Point hi) {
+  Region r;
+  r.shape = Region::Shape::Rectangle;
+  r.min = lo;
+  r.max = hi;
+  return r;
+}
+
 // Water (rho = 1000) filling [0, w] x [0, h] in an open tank [0, w] x [0, h + headroom],
 // gravity -9.81, direct solver, no stabilisation unless asked.
 inline Scene waterTank(double d, double w, double h, double headroom = 0.1) {

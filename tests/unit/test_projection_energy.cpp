@@ -18,13 +18,7 @@
 using namespace fipsph;
 
 namespace {
-Region rectangle(Point lo, Point hi) {
-  Region r;
-  r.shape = Region::Shape::Rectangle;
-  r.min = lo;
-  r.max = hi;
-  return r;
-}
+using testing::rectangle;
 
 // heavy square [0, 0.6]^2 around a circle of radius 0.15 of density rhoIn, d = 0.05 m
 Scene disorderedBlob(double rhoIn, const std::string& model, bool conservative) {
@@ -56,18 +50,26 @@ Scene disorderedBlob(double rhoIn, const std::string& model, bool conservative) 
   return s;
 }
 
-IsphStepper disordered(const Scene& s) {
+// The scene's particles, every fluid particle moved at random by up to 0.15 d (seed `seed`),
+// then `velocity(P, i, u)` given the chance to set its velocity from the same generator u().
+template <class Velocity>
+IsphStepper disordered(const Scene& s, unsigned seed, Velocity velocity) {
   IsphStepper st = testing::makeStepper(s, [&](Particles& P) {
-    std::mt19937 gen(5);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> dist(-1.0, 1.0);
+    const auto u = [&] { return dist(gen); };
     for (Index i = 0; i < P.size(); ++i)
       if (P.kind[i] == Kind::Fluid) {
-        P.x[i] += 0.15 * s.d * u(gen);
-        P.y[i] += 0.15 * s.d * u(gen);
+        P.x[i] += 0.15 * s.d * u();
+        P.y[i] += 0.15 * s.d * u();
+        velocity(P, i, u);
       }
   });
   st.refreshGeometry();
   return st;
+}
+IsphStepper disordered(const Scene& s) {
+  return disordered(s, 5, [](Particles&, Index, const auto&) {});
 }
 
 testing::ProjectionEnergy measure(const Scene& s) {
@@ -95,22 +97,15 @@ TEST_CASE("conservative projection: one projection of random velocities", "[proj
     INFO("inner density " << rhoIn);
     const Scene s = disorderedBlob(rhoIn, "plain_multiphase", true);
     double ke0 = 0.0, px0 = 0.0, py0 = 0.0, scale = 0.0;
-    IsphStepper st = testing::makeStepper(s, [&](Particles& P) {
-      std::mt19937 gen(9);
-      std::uniform_real_distribution<double> u(-1.0, 1.0);
-      for (Index i = 0; i < P.size(); ++i)
-        if (P.kind[i] == Kind::Fluid) {
-          P.x[i] += 0.15 * s.d * u(gen);
-          P.y[i] += 0.15 * s.d * u(gen);
-          // the inner fluid's velocities ten times the outer's: the light-to-heavy pump's case
-          const double a = P.phase[i] == 1 ? 0.1 : 0.01;  // [m/s]
-          P.u[i] = a * u(gen);
-          P.v[i] = a * u(gen);
-          ke0 += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.v[i] * P.v[i]);
-          px0 += P.m[i] * P.u[i];
-          py0 += P.m[i] * P.v[i];
-          scale += P.m[i] * std::hypot(P.u[i], P.v[i]);
-        }
+    IsphStepper st = disordered(s, 9, [&](Particles& P, Index i, const auto& u) {
+      // the inner fluid's velocities ten times the outer's: the light-to-heavy pump's case
+      const double a = P.phase[i] == 1 ? 0.1 : 0.01;  // [m/s]
+      P.u[i] = a * u();
+      P.v[i] = a * u();
+      ke0 += 0.5 * P.m[i] * (P.u[i] * P.u[i] + P.v[i] * P.v[i]);
+      px0 += P.m[i] * P.u[i];
+      py0 += P.m[i] * P.v[i];
+      scale += P.m[i] * std::hypot(P.u[i], P.v[i]);
     });
     REQUIRE(st.step().solve.converged);
     double ke = 0.0, px = 0.0, py = 0.0;

@@ -5,18 +5,13 @@
 #include <numbers>
 
 #include "core/scene/scene_parser.hpp"
+#include "tests/support/scenes.hpp"
 
 using namespace fipsph;
 
 namespace {
 
-Region rectangle(Point lo, Point hi) {
-  Region r;
-  r.shape = Region::Shape::Rectangle;
-  r.min = lo;
-  r.max = hi;
-  return r;
-}
+using testing::rectangle;
 Region circle(Point c, double radius) {
   Region r;
   r.shape = Region::Shape::Circle;
