@@ -7,6 +7,7 @@
 #include "app/references/bubble_tracker.hpp"
 #include "app/references/drop_ellipse_reference.hpp"
 #include "app/references/hydrostatic_reference.hpp"
+#include "app/references/interfacial_wave_reference.hpp"
 #include "app/references/liquid_front_reference.hpp"
 #include "app/references/martin_moyce_reference.hpp"
 #include "solvers/closest_name.hpp"
@@ -44,6 +45,8 @@ const std::vector<ReferenceEntry>& references() {
       {"liquid_front", "the dam-break front of the densest fluid (or the one reference.phase names), with no data to compare with (docs/cases.md 3.4)",
        make<LiquidFrontReference>},
       {"bubbles", "light-phase clusters: centroids, rise and merging (docs/cases.md 3.3)", make<BubbleTracker>},
+      {"interfacial_wave", "the first sloshing mode of a layer under gravity (an interface or a free surface) against its linear period (docs/cases.md 3.6)",
+       make<InterfacialWaveReference>},
   };
   return table;
 }
