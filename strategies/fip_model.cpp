@@ -31,6 +31,10 @@ const std::vector<ModelOption>& FipModel::declaredOptions() {
        "the estimated interface"},
       {"stiffness", {}, "1000.0", "stiff_interface's FIP-FIP link relative to the light phase's own links"},
       crossPhaseSourceOption(),
+      {"heavy_side", {"fip", "pair"}, "fip",
+       "row continuation: how the heavier particle of a cross-phase pair sees the lighter one; fip, "
+       "through the lighter particle's FIP (the mean of its pairs' continuations); pair, through "
+       "its own pair's continuation (docs/method.md section 11)"},
       {"moment_term", {"on", "off"}, "on",
        "the FIP term of the consistent Laplacian correction of flux_balance rows "
        "(docs/method.md section 11); off only for ablations"},
@@ -71,6 +75,7 @@ FipModel::FipModel(const ParamList& given) {
                     : Correction::SamePhase;
   // the FIP term of the consistent correction (fipMomentCorrection), off only for ablations
   momentTerm_ = options.choice("moment_term", "on") == "on";
+  heavyPair_ = options.choice("heavy_side", "fip") == "pair";
   stiffness_ = options.positive("stiffness", stiffness_);
 }
 
@@ -246,8 +251,16 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
           for (std::int64_t k = ctx.pairs.begin(i); k < ctx.pairs.end(i); ++k) {
             if (sees(i, k)) continue;
             const double a = model.continuationLink(ctx, i, k, row.mx, row.my);
+            const Index j = ctx.pairs.j[k];
+            if (model.pairContinuation(P, i, j)) {
+              // q = p_i + rho_i beta (p_j - p_i), so a (p_i - q) = a rho_i beta (p_i - p_j)
+              const double rb = model.pairGain(ctx, i, j);
+              w.diagonal(a * rb);
+              if (isSolved(ctx.role[j])) w.entry(ctx.row[j], -a * rb);
+              continue;
+            }
             w.diagonal(a);
-            model.continuationTerms(ctx.pairs.j[k], [&](Index m, double c) { w.entry(ctx.row[m], -a * c); });
+            model.continuationTerms(j, [&](Index m, double c) { w.entry(ctx.row[m], -a * c); });
           }
         return;
       }
@@ -466,7 +479,8 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
       for (std::int64_t k = ctx.pairs.begin(i); k < ctx.pairs.end(i); ++k) {
         const Index j = ctx.pairs.j[k];
         if (samePhase(P, i, j)) continue;
-        const double c = P.V[j] * (contValue_[j] - pi) * ctx.pairs.f[k];
+        const double q = pairContinuation(P, i, j) ? pi + pairGain(ctx, i, j) * (pressure(j) - pi) : contValue_[j];
+        const double c = P.V[j] * (q - pi) * ctx.pairs.f[k];
         sx += c * ctx.pairs.dx[k];
         sy += c * ctx.pairs.dy[k];
       }

@@ -107,6 +107,19 @@ class FipModel final : public InterfaceModel {
   // Row continuation: a particle sees its other-phase neighbours through their FIPs, each the
   // pressure of the particle's own phase continued to the neighbour's position
   [[nodiscard]] bool continuation() const { return row_ == Row::Continuation; }
+  // option heavy_side = pair: the heavier particle i of a cross-phase pair sees j through the
+  // pair's own continuation q = p_i + g (p_j - p_i), g = rho_i beta_ij >= 1, instead of j's FIP.
+  // j's FIP averages the continuations of all of j's other-phase neighbours, so with g > 1 it
+  // puts the weight 1 - g < 0 on the pressures of i's other same-phase neighbours: i's row then
+  // has positive off-diagonal entries (no M-matrix). The lighter particle's continuation into
+  // the heavier phase has g <= 1, a convex mean, and keeps the FIP.
+  [[nodiscard]] bool pairContinuation(const Particles& P, Index i, Index j) const {
+    return heavyPair_ && P.rho[i] > P.rho[j];
+  }
+  [[nodiscard]] static double pairGain(const StepContext& ctx, Index i, Index j) {
+    const Particles& P = ctx.particles;
+    return P.rho[i] * seriesInverseDensity(P.rho[i], P.rho[j], interfaceFraction(ctx, i, j));
+  }
   // the consistent-corrected link of real row i to the FIP of its other-phase neighbour in pair k
   [[nodiscard]] double continuationLink(const StepContext& ctx, Index i, std::int64_t k, double mx, double my) const;
   // q_k = sum_m c_m p_m over the solved real particles m, calling term(m, c_m) (the row of the
@@ -136,6 +149,7 @@ class FipModel final : public InterfaceModel {
   double stiffness_ = 1.0e3;  // row stiff_interface: B_ik = stiffness k_ik / min(rho_i, rho_k)
   Correction correction_ = Correction::SamePhase;
   bool momentTerm_ = true;  // option moment_term (fipMomentCorrection)
+  bool heavyPair_ = false;  // option heavy_side = pair (pairContinuation)
   CorrectionMatrices L_;
   PressureSystemAssembler assembler_;
   // per particle, rebuilt every step

@@ -3,8 +3,9 @@
 // kinetic energy must not grow); the single-phase step map damps it (factor < 1). What the
 // two-phase treatments do is locked at the measured values (docs/results-multiphase.md):
 // FIP's rows hold the column exactly; at 1:1000 the step map at rest grows perturbations by
-// 1.051 per step with the continuation row (the default) and 1.012 with the flux-balance row
-// and its FIP term of the consistent correction (150 iterations, Courant 0.1).
+// 1.051 per step with the continuation row (the default), 1.0044 with its heavy_side = pair and
+// 1.012 with the flux-balance row and its FIP term of the consistent correction (150
+// iterations, Courant 0.1).
 #include <catch2/catch.hpp>
 
 #include "app/run/growth.hpp"
@@ -38,6 +39,17 @@ TEST_CASE("growth: FIP column 1:1000 at rest grows 1.051 per step at Courant 0.1
   const GrowthResult fb = growth(testing::experimentScene("hydrostatic_column"), {"interface.options.row=flux_balance"}, 150);
   WARN("FIP flux_balance column growth factor per step " << fb.factor);
   checkLockedGrowth(fb.factor, 1.0123);
+  // heavy_side = pair: the heavy rows see the light phase through their own pairs (an M-matrix
+  // row), the light rows through the FIPs; interface-aware plain multiphase, every pair through
+  // its own continuation, grows 1.014
+  const GrowthResult hp =
+      growth(testing::experimentScene("hydrostatic_column"), {"interface.options.heavy_side=pair"}, 150);
+  WARN("FIP heavy_side=pair column growth factor per step " << hp.factor);
+  checkLockedGrowth(hp.factor, 1.0044);
+  const GrowthResult ia = growth(testing::experimentScene("hydrostatic_column"),
+                                 {"interface.model=plain_multiphase", "interface.options.interface_coefficient=interface_aware"}, 150);
+  WARN("interface-aware plain multiphase column growth factor per step " << ia.factor);
+  checkLockedGrowth(ia.factor, 1.0141);
 }
 
 // The same map with every iteration started from the rest positions (velocities only): the
