@@ -629,7 +629,8 @@ void IsphStepper::stabilise(double dt, StepReport& rep) {
   if (scene_.scheme.shifting) {
     if (active) refreshKinematics();
     const ShiftingParams shp{scene_.scheme.shiftingCoefficient, kernel_.h(), scene_.d,
-                             scene_.scheme.shiftingMax, scene_.scheme.correctionMinDet, ownedCount()};
+                             scene_.scheme.shiftingMax, scene_.scheme.correctionMinDet, ownedCount(),
+                             scene_.scheme.shiftingNearSurface};
     auto t = timer_.scope(Stage::Stabilisation);
     keepForLedger();
     const ParticleShifting::Result r = shifting_.apply(shp, dt, P_, pairs_, surface_);

@@ -22,8 +22,9 @@ ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, doub
     // centroid offset (for the surface normal), and the velocity moments for grad u
     double gcx = 0, gcy = 0, cx = 0, cy = 0, ox = 0, oy = 0;  // ox, oy: towards the other phase
     VelocityShiftCorrection grad;
-    // the free surface and the particles next to it shift along the surface only: the
-    // concentration falls towards the surface, and its gradient would carry them outwards
+    // the free surface (and with shifting_normal = near_surface the particles next to it)
+    // shifts along the surface only: the concentration falls towards the surface, and its
+    // gradient would carry them outwards
     bool nearSurface = surface[i] != 0;
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
       const Index j = pairs.j[k];
@@ -33,7 +34,7 @@ ParticleShifting::Result ParticleShifting::apply(const ShiftingParams& prm, doub
       cx -= P.V[j] * pairs.w[k] * pairs.dx[k];
       cy -= P.V[j] * pairs.w[k] * pairs.dy[k];
       if (P.kind[j] != Kind::Fluid) continue;
-      nearSurface = nearSurface || surface[j] != 0;
+      nearSurface = nearSurface || (prm.nearSurface && surface[j] != 0);
       if (P.phase[j] != P.phase[i]) {
         ox -= P.V[j] * pairs.w[k] * pairs.dx[k];
         oy -= P.V[j] * pairs.w[k] * pairs.dy[k];

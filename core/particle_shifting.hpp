@@ -25,6 +25,7 @@ struct ShiftingParams {
   double maxShift = 0.1;     // cap on |dr| / d per step [-]
   double minDet = 0.1;       // the velocity Taylor correction's degenerate-support threshold [-]
   Index owned = -1;          // the result maximises over the first `owned` particles (-1: all)
+  bool nearSurface = false;  // drop the outward normal part next to the free surface too
 };
 
 class ParticleShifting {

@@ -120,6 +120,8 @@ struct SchemeSpec {
   bool shifting = false;                 // Fickian particle shifting (core/particle_shifting.hpp)
   double shiftingCoefficient = 2.0;      // A in dr = -A h |u| dt grad C [-]
   double shiftingMax = 0.1;              // cap on the shift per step / d [-]
+  // the outward normal part of the shift is dropped on the free surface, and also next to it
+  bool shiftingNearSurface = true;
   double freeSurfaceBeta = 0.97;         // free surface where n < beta n0 ... [-]
   double freeSurfaceOffset = 0.15;       // ... and the neighbour centroid is off by more than this times d [-]
   double freeSurfaceBetaLow = 0.75;      // ... or n < beta_low n0 alone [-]

@@ -62,6 +62,10 @@ inline const NameTable<bool>& shiftingNames() {
   static const NameTable<bool> t = {{"none", false}, {"fickian", true}};
   return t;
 }
+inline const NameTable<bool>& shiftingNormalNames() {
+  static const NameTable<bool> t = {{"surface", false}, {"near_surface", true}};
+  return t;
+}
 inline const NameTable<SourceType>& sourceNames() {
   static const NameTable<SourceType> t = {{"hs", SourceType::HS},
                                           {"corrected_divergence", SourceType::CorrectedDivergence}};

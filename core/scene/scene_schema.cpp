@@ -503,6 +503,9 @@ const Block<SchemeSpec>& schemeBlock() {
         number("shifting_coefficient", &S::shiftingCoefficient, interval(0.0, true, 100.0, false, "-"),
                "A in dr = -A h |u| dt grad C (Skillen et al. 2013)"),
         number("shifting_max", &S::shiftingMax, interval(0.0, true, 0.5, false, "d"), "largest shift per step"),
+        choice("shifting_normal", &S::shiftingNearSurface, shiftingNormalNames,
+               "where the outward normal part of the shift is dropped: on the free surface, or also "
+               "for the particles next to it (docs/method.md section 9)"),
         number("free_surface.beta", &S::freeSurfaceBeta, interval(0.0, true, 1.0, false, "n0"),
                "a particle is on the free surface where n < beta n0 ..."),
         number("free_surface.offset", &S::freeSurfaceOffset, nonNegative("d"),

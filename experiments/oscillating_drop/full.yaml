@@ -1,7 +1,8 @@
 # The full oscillating-drop case of docs/cases.md 3.2: d = 0.01 m (~31,400 particles), 30 s.
 # Same physics as scene.yaml; the shifting coefficient is 5 (at d = 0.02 m the default 2 let
 # particles cluster at the tips of the light annulus by t = 0.6 s; 5 kept them apart and met
-# every bound of the one-period check there; docs/results-multiphase.md).
+# every bound of the one-period check there; docs/results-multiphase.md), and the outward part
+# of the shift is dropped on the free surface only (shifting_normal: surface).
 name: oscillating_drop_full
 description: "Oscillating drop 1000 / 1, R = 1 m, d = 0.01 m, 30 s"
 resolution: 0.01                   # d [m]
@@ -23,6 +24,7 @@ scheme:
   stabilisation: none
   shifting: fickian
   shifting_coefficient: 5.0
+  shifting_normal: surface         # the near-surface rule breaks FIP here at 1.54 s (docs/method.md section 9)
 effects:
   central_force: {omega: 1.0, center: [0.0, 0.0]}                  # Omega [1/s]
 interface:

@@ -105,3 +105,32 @@ TEST_CASE("shifting next to another phase does not move across the interface", "
       CHECK(b.P.y[c] < y0 - 1e-4 * b.d);
   }
 }
+
+TEST_CASE("shifting next to a free surface keeps its outward part unless shifting_normal is near_surface",
+          "[shifting]") {
+  // the top rows of the block are cut away (a free surface at y = 0.08 m, its particles
+  // flagged); the second row's concentration gradient points down, so its shift is up, out
+  // of the fluid: kept with the surface rule, dropped with the near-surface rule
+  for (const bool nearSurface : {false, true}) {
+    testing::LatticePairs b(16, 8, 0.01);
+    std::vector<std::uint8_t> surface(static_cast<std::size_t>(b.P.size()), 0);
+    for (Index i = 0; i < b.P.size(); ++i) {
+      b.P.u[i] = 1.0;
+      if (b.P.y[i] > 0.07) surface[i] = 1;  // the top row, y = 0.075 m
+    }
+    Index c = 0;  // the second row, mid-block
+    for (Index i = 0; i < b.P.size(); ++i)
+      if (std::abs(b.P.y[i] - 0.065) < 1e-9 && std::abs(b.P.x[i] - 0.075) < 1e-9) c = i;
+    b.rebuild();
+    const double y0 = b.P.y[c];
+    ShiftingParams params{2.0, b.kernel.h(), b.d, 0.1, 0.1};
+    params.nearSurface = nearSurface;
+    ParticleShifting s;
+    s.apply(params, kDt, b.P, b.pairs, surface);
+    INFO("near_surface: " << nearSurface);
+    if (nearSurface)
+      CHECK(std::abs(b.P.y[c] - y0) < 1e-15);
+    else
+      CHECK(b.P.y[c] > y0 + 1e-4 * b.d);
+  }
+}
