@@ -24,7 +24,7 @@ scheme:
   stabilisation: none
   shifting: fickian
   shifting_coefficient: 5.0
-  shifting_normal: surface         # the near-surface rule breaks FIP here at 1.54 s (docs/method.md section 9)
+  shifting_normal: surface         # near_surface breaks FIP here at 1.54 s, surface at 6.86 s (docs/method.md section 9)
 effects:
   central_force: {omega: 1.0, center: [0.0, 0.0]}                  # Omega [1/s]
 interface:
