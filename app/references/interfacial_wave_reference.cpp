@@ -57,7 +57,12 @@ InterfacialWaveReference::InterfacialWaveReference(const Scene& scene, const Sta
   const double h1 = area[0] / L_, h2 = area[1] / L_;
   omega_ = interfacialWaveOmega(-g.y, k_, rho[0], h1, rho[1], h2);
   a0_ = amplitude(state);
-  if (!(std::abs(a0_) > 0.0)) refuse("the interface is not displaced along cos(pi (x - x0) / L)");
+  // a flat layer's a0 is round-off; below a thousandth of a spacing the wave is lost in the
+  // particles' own noise
+  if (!(std::abs(a0_) > 1e-3 * scene.d))
+    refuse(fmt::format("the interface is not displaced along cos(pi (x - x0) / L): its amplitude is {:.3g} m, "
+                       "it must exceed d / 1000 = {:.3g} m",
+                       a0_, 1e-3 * scene.d));
 }
 
 double InterfacialWaveReference::amplitude(const StateView& state) const {

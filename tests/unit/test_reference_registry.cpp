@@ -89,3 +89,15 @@ TEST_CASE("reference.phase must name one of the scene's fluids", "[reference]") 
         "reference.phase = 'air': no fluid of this scene has that name (reference.type = liquid_front measures "
         "the fluid it names; the fluids: water)");
 }
+
+// interfacial_wave measures the first sloshing mode of a layer under gravity (docs/cases.md
+// 3.6): kScene's flat column has no mode to measure, a sideways gravity no linear theory, and
+// both are refused naming why; the column's top shaped as 0.05 cos(pi x / 0.5) is accepted.
+TEST_CASE("interfacial_wave refuses a flat layer and a sideways gravity", "[reference]") {
+  CHECK_THAT(setupError(kScene, {"reference.type=interfacial_wave"}),
+             Catch::StartsWith("reference.type = interfacial_wave: the interface is not displaced"));
+  CHECK_THAT(setupError(kScene, {"reference.type=interfacial_wave", "effects.gravity.g=[1.0, -9.81]"}),
+             Catch::StartsWith("reference.type = interfacial_wave: needs gravity along -y"));
+  const std::string wavy = "fluids.0.region={expression: \"y < 0.4 + 0.05*cos(pi*x/0.5)\", bounds: {min: [0, 0], max: [0.5, 0.5]}}";
+  CHECK(setupError(kScene, {"reference.type=interfacial_wave", wavy}) == "(no error)");
+}
