@@ -116,6 +116,7 @@ class FipModel final : public InterfaceModel {
   [[nodiscard]] bool pairContinuation(const Particles& P, Index i, Index j) const {
     return heavyPair_ && P.rho[i] > P.rho[j];
   }
+  // g = rho_i beta_ij: the gain of i's field continued across the pair's interface to j
   [[nodiscard]] static double pairGain(const StepContext& ctx, Index i, Index j) {
     const Particles& P = ctx.particles;
     return P.rho[i] * seriesInverseDensity(P.rho[i], P.rho[j], interfaceFraction(ctx, i, j));
@@ -199,7 +200,7 @@ void FipModel::computeContinuation(const StepContext& ctx, Index k, Term term) c
     const Index i = pairs.j[q];
     if (samePhase(P, k, i)) continue;
     const double kappa = weight(q) / sum;
-    const double rb = P.rho[i] * seriesInverseDensity(P.rho[i], P.rho[k], interfaceFraction(ctx, i, k));
+    const double rb = pairGain(ctx, i, k);
     if (isSolved(ctx.role[i])) term(i, kappa * (1.0 - rb));  // p = 0 on the free surface
     own += kappa * rb;
   }
