@@ -1,5 +1,8 @@
 #include "core/particle_generation.hpp"
 
+#include <unordered_map>
+#include <vector>
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -61,6 +64,55 @@ void addWalls(const Scene& scene, std::size_t w, double supportRadius, Particles
     }
 }
 
+// Two particles closer than this [d] come from entries that overlap (the lattice puts every
+// pair at least d apart; a wall's first layer sits d/2 outside its box).
+constexpr double kOverlapDistance = 0.5;
+
+// "fluids[1] (air)" or "walls[3]": the scene entry particle source s stands for (s < 0: fluid
+// -s-1, else wall s).
+std::string entryName(const Scene& scene, int s) {
+  if (s < 0) {
+    const auto f = static_cast<std::size_t>(-s - 1);
+    return fmt::format("fluids[{}] ({})", f, scene.fluids[f].name);
+  }
+  return fmt::format("walls[{}]", s);
+}
+
+// Throws naming the two entries if two particles are closer than kOverlapDistance d: identical
+// or overlapping walls, or a fluid region reaching into a wall's layers. Without this a scene
+// with a wall listed twice runs on with doubled wall particles (a wrong volume, and neighbour
+// lists that grow with the square of the copies). A hash of cells d/2 wide: linear in the
+// particle count.
+void refuseOverlaps(const Scene& scene, const Particles& P, const std::vector<int>& source) {
+  const double cell = kOverlapDistance * scene.d, limit2 = cell * cell;
+  const auto keyOf = [](long long cx, long long cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint64_t>(cy & 0xffffffffLL);
+  };
+  std::unordered_multimap<std::uint64_t, Index> cells;
+  cells.reserve(static_cast<std::size_t>(P.size()));
+  for (Index i = 0; i < P.size(); ++i) {
+    const auto cx = static_cast<long long>(std::floor(P.x[i] / cell));
+    const auto cy = static_cast<long long>(std::floor(P.y[i] / cell));
+    for (long long dy = -1; dy <= 1; ++dy)
+      for (long long dx = -1; dx <= 1; ++dx) {
+        const auto range = cells.equal_range(keyOf(cx + dx, cy + dy));
+        for (auto it = range.first; it != range.second; ++it) {
+          const Index j = it->second;
+          const double rx = P.x[i] - P.x[j], ry = P.y[i] - P.y[j];
+          if (rx * rx + ry * ry >= limit2) continue;
+          const std::string a = entryName(scene, source[static_cast<std::size_t>(j)]);
+          const std::string b = entryName(scene, source[static_cast<std::size_t>(i)]);
+          throw std::invalid_argument(fmt::format(
+              "{} and {} overlap: they put particles {:.3g} d apart at ({:.6g}, {:.6g}) m (the lattice keeps them d "
+              "apart){}",
+              a, b, std::sqrt(rx * rx + ry * ry) / scene.d, P.x[i], P.y[i],
+              a == b ? "" : ": a wall listed twice, walls that cross, or a fluid region that reaches into a wall"));
+        }
+      }
+    cells.emplace(keyOf(cx, cy), i);
+  }
+}
+
 }  // namespace
 
 void fluidBounds(const Scene& scene, Point& lo, Point& hi) {
@@ -114,7 +166,13 @@ Particles generateParticles(const Scene& scene, double supportRadius) {
     }
   if (P.size() == 0)
     throw std::invalid_argument("fluids: no fluid region contains a lattice point: no particles");
-  for (std::size_t w = 0; w < scene.walls.size(); ++w) addWalls(scene, w, supportRadius, P, nextId);
+  std::vector<int> source(static_cast<std::size_t>(P.size()));
+  for (Index i = 0; i < P.size(); ++i) source[static_cast<std::size_t>(i)] = -1 - static_cast<int>(P.phase[i]);
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    addWalls(scene, w, supportRadius, P, nextId);
+    source.resize(static_cast<std::size_t>(P.size()), static_cast<int>(w));
+  }
+  refuseOverlaps(scene, P, source);
   return P;
 }
 

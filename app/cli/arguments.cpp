@@ -73,8 +73,10 @@ Continues the run in folder DIR from its last checkpoint (DIR/checkpoint.bin) an
 the same folder: the frames and diagnostics.csv rows up to the checkpoint are kept, later ones
 are written anew, and the result is bit-identical to a run that had not stopped (every
 diagnostics column but the timings, and every frame). DIR may be a run folder (interrupted,
-stopped at time.max_steps, or completed: then give a later time.end to extend it) or the
-staging folder DIR.partial-PID a killed run (kill -9, power loss) left behind.
+stopped at time.max_steps, or completed: then give a later time.end to extend it), the
+staging folder DIR.partial-PID a killed run (kill -9, power loss) left behind, or an ablation
+folder (its ablation.yaml): its treatments that did not finish are resumed or run, and
+ablation.csv/md are written anew.
 
 Several MPI ranks: `mpirun -np N fipsph resume DIR` continues a checkpoint of any rank count;
 bit-identical only one rank from one rank, otherwise within the PPE tolerance (the checkpoint
@@ -83,7 +85,9 @@ holds every particle, not the distributed preconditioner; docs/parallel.md, sect
 Refused, with the reason: a folder without a checkpoint, a checkpoint written by another
 build of fipsph (bit-identity holds only in the build that wrote it) or holding another scene
 than the folder's manifest, a run that broke, a time.end or time.max_steps the checkpoint
-is already at, and --set of anything that would change the run rather than continue it.
+is already at, a folder another process is writing, a staging folder that holds a finished
+output, diagnostics rows or frames that do not match the checkpoint, and --set of anything
+that would change the run rather than continue it.
 
 Options:
   --set KEY=VALUE   only time.end, time.max_steps, output.checkpoint_every,

@@ -15,6 +15,7 @@
 #include "app/cli/arguments.hpp"
 #include "app/run/ablation.hpp"
 #include "app/run/growth.hpp"
+#include "app/io/shell_quote.hpp"
 #include "app/run/interrupt.hpp"
 #include "app/run/run.hpp"
 #include "app/io/manifest.hpp"
@@ -99,7 +100,7 @@ int runEnded(const RunSummary& summary) {
                  "interrupted) are in {}{}\n",
                  signalName(summary.interruptedBy), summary.simulatedTime, summary.steps,
                  summary.checkpointStep >= 0 ? "checkpoint and " : "", summary.outDir,
-                 summary.checkpointStep >= 0 ? fmt::format("; continue with: fipsph resume {}", summary.outDir)
+                 summary.checkpointStep >= 0 ? fmt::format("; continue with: fipsph resume {}", io::shellQuote(summary.outDir))
                                              : std::string());
     return 128 + summary.interruptedBy;
   }
@@ -135,7 +136,27 @@ int run(const cli::Arguments& args, const std::vector<std::string>& commandLine)
   return runEnded(summary);
 }
 
+int ablationEnded(const Scene& scene, const AblationOptions& options, const std::vector<AblationRow>& rows);
+
 int resume(const cli::Arguments& args, const std::vector<std::string>& commandLine) {
+  if (isAblationFolder(args.runDir)) {
+    // an ablation: its remaining treatments, then its table anew
+    if (!args.overrides.empty())
+      return usageError(fmt::format("resume {}: an ablation is continued as it was recorded; --set is not allowed",
+                                    args.runDir), "resume");
+    AblationOptions options;
+    options.progress = !args.quiet;
+    options.commandLine = commandLine;
+    Scene scene;
+    std::vector<AblationRow> rows;
+    try {
+      rows = resumeAblation(args.runDir, options, scene);
+    } catch (const std::exception& e) {
+      return runtimeError(e);
+    }
+    options.outDir = args.runDir;
+    return ablationEnded(scene, options, rows);
+  }
   RunOptions options;
   options.progress = !args.quiet;
   options.commandLine = commandLine;
@@ -169,6 +190,39 @@ int validate(const cli::Arguments& args) {
   return kOk;
 }
 
+// The table, the figure, the line saying how an interrupted ablation ended, the exit code.
+int ablationEnded(const Scene& scene, const AblationOptions& options, const std::vector<AblationRow>& rows) {
+  printOut(ablationMarkdown(scene, rows));
+  // The figure, from the runs' own output, with Debian's matplotlib when it is installed.
+#ifdef FIPSPH_SOURCE_DIR
+  const std::filesystem::path script =
+      std::filesystem::path(FIPSPH_SOURCE_DIR) / "experiments" / "ablation" / "plot_ablation.py";
+  std::error_code ec;
+  if (DistributedDomain::launchedRank() == 0 && std::filesystem::exists("/usr/bin/python3", ec) &&
+      std::filesystem::exists(script, ec)) {
+    const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' > /dev/null 2>&1", script.string(), options.outDir);
+    if (std::system(cmd.c_str()) == 0)
+      printOut(fmt::format("figure: {}/ablation.png\n", options.outDir));
+    else
+      fmt::print(stderr, "fipsph: note: the figure was not made ({} failed)\n", script.string());
+  }
+#endif
+  bool allRan = true;
+  for (const AblationRow& r : rows) {
+    allRan = allRan && r.ran;
+    if (r.ran && r.summary.interruptedBy != 0) {
+      if (r.summary.rank == 0)
+        fmt::print(stderr,
+                   "fipsph: interrupted by {} during {} at t = {} s; the treatments after it did not run; continue "
+                   "the ablation with: fipsph resume {}\n",
+                   signalName(r.summary.interruptedBy), r.model, r.summary.simulatedTime,
+                   io::shellQuote(options.outDir));
+      return 128 + r.summary.interruptedBy;
+    }
+  }
+  return allRan ? kOk : kSceneError;
+}
+
 int ablate(const cli::Arguments& args, const std::vector<std::string>& commandLine) {
   const std::string source = args.scenePath.empty() ? "<built-in>" : args.scenePath;
   Scene scene;
@@ -191,32 +245,7 @@ int ablate(const cli::Arguments& args, const std::vector<std::string>& commandLi
   } catch (const std::exception& e) {
     return runtimeError(e);
   }
-  printOut(ablationMarkdown(scene, rows));
-  // The figure, from the runs' own output, with Debian's matplotlib when it is installed.
-#ifdef FIPSPH_SOURCE_DIR
-  const std::filesystem::path script =
-      std::filesystem::path(FIPSPH_SOURCE_DIR) / "experiments" / "ablation" / "plot_ablation.py";
-  std::error_code ec;
-  if (DistributedDomain::launchedRank() == 0 && std::filesystem::exists("/usr/bin/python3", ec) &&
-      std::filesystem::exists(script, ec)) {
-    const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' > /dev/null 2>&1", script.string(), options.outDir);
-    if (std::system(cmd.c_str()) == 0)
-      printOut(fmt::format("figure: {}/ablation.png\n", options.outDir));
-    else
-      fmt::print(stderr, "fipsph: note: the figure was not made ({} failed)\n", script.string());
-  }
-#endif
-  bool allRan = true;
-  for (const AblationRow& r : rows) {
-    allRan = allRan && r.ran;
-    if (r.ran && r.summary.interruptedBy != 0) {
-      if (r.summary.rank == 0)
-        fmt::print(stderr, "fipsph: interrupted by {} during {} at t = {} s; the treatments after it did not run\n",
-                 signalName(r.summary.interruptedBy), r.model, r.summary.simulatedTime);
-      return 128 + r.summary.interruptedBy;
-    }
-  }
-  return allRan ? kOk : kSceneError;
+  return ablationEnded(scene, options, rows);
 }
 
 int growth(const cli::Arguments& args) {

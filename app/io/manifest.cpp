@@ -26,10 +26,26 @@ namespace {
 
 using Buffer = fmt::memory_buffer;
 
-// A YAML double-quoted scalar: valid for any text, read back unchanged.
+// The length of the well-formed UTF-8 sequence at text[i] (0: not one).
+std::size_t utf8Length(std::string_view text, std::size_t i) {
+  const auto c = static_cast<unsigned char>(text[i]);
+  const std::size_t n = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c <= 0xdf ? 2 : 0;
+  if (n == 0 || i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
+  const auto c1 = static_cast<unsigned char>(text[i + 1]);
+  if ((c == 0xe0 && c1 < 0xa0) || (c == 0xed && c1 > 0x9f) || (c == 0xf0 && c1 < 0x90) || (c == 0xf4 && c1 > 0x8f))
+    return 0;  // overlong, a surrogate, beyond U+10FFFF
+  return n;
+}
+
+// A YAML double-quoted scalar: valid for any text, read back unchanged, except that a byte
+// that is not part of well-formed UTF-8 (a folder name in another encoding) is written as
+// \xNN, so that the manifest stays valid UTF-8 (YAML reads it back as the code point U+00NN).
 void appendQuoted(Buffer& out, std::string_view text) {
   out.push_back('"');
-  for (const char ch : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
     const auto c = static_cast<unsigned char>(ch);
     switch (ch) {
       case '"': out.append(std::string_view("\\\"")); break;
@@ -40,8 +56,13 @@ void appendQuoted(Buffer& out, std::string_view text) {
       default:
         if (c < 0x20 || c == 0x7f) {
           fmt::format_to(std::back_inserter(out), "\\x{:02x}", c);
+        } else if (c < 0x80) {
+          out.push_back(ch);
+        } else if (const std::size_t n = utf8Length(text, i); n > 0) {
+          out.append(text.substr(i, n));  // UTF-8 passes through
+          i += n - 1;
         } else {
-          out.push_back(ch);  // printable ASCII and UTF-8 bytes pass through
+          fmt::format_to(std::back_inserter(out), "\\x{:02x}", c);
         }
     }
   }

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <csignal>
 #include <fcntl.h>  // AT_FDCWD
 #include <unistd.h>
 
@@ -57,26 +58,88 @@ std::vector<std::string> entriesOf(const fs::path& dir) {
   return names;
 }
 
-bool contains(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
+// Relative paths ('/'-separated) of the files, links and empty folders under `dir`; folders are
+// recursed `depth` levels (a run writes one level: frames/).
+void filesUnder(const fs::path& dir, const std::string& prefix, int depth, std::vector<std::string>& out) {
+  for (const std::string& e : entriesOf(dir)) {
+    const fs::path full = dir / e;
+    std::error_code ec;
+    const bool folder = fs::is_directory(fs::symlink_status(full, ec));
+    if (folder && depth > 0) {
+      const std::size_t before = out.size();
+      filesUnder(full, prefix + e + "/", depth - 1, out);
+      if (out.size() > before) continue;
+    }
+    out.push_back(prefix + e);
+  }
 }
 
-// What the program wrote in run folder `dir`: its ledger, or for a run folder from before the
-// ledger existed, the names a run writes.
-std::vector<std::string> programEntries(const fs::path& dir) {
-  std::ifstream in(dir / kOutputsLedger);
-  std::vector<std::string> names;
-  if (in) {
-    for (std::string line; std::getline(in, line);)
-      if (!line.empty()) names.push_back(line);
-    return names;
+// How deep a run's own files go (frames/NAME_000012.vtu: one folder).
+constexpr int kLedgerDepth = 4;
+
+// "frames/drop_000012.vtu"-like: a frame name, as the program writes it.
+bool looksLikeFrame(const std::string& name) {
+  const auto us = name.rfind('_');
+  if (us == std::string::npos || name.size() != us + 1 + 6 + 4 || name.compare(name.size() - 4, 4, ".vtu") != 0)
+    return false;
+  return name.find_first_not_of("0123456789", us + 1) == us + 7;
+}
+
+// What the program wrote in run folder `dir`, as the paths its ledger lists. Ledgers of older
+// versions list top-level names only: a folder listed there (frames) counts as the program's
+// for the frame files in it, and anything else in it is the user's. A run folder from before
+// the ledger existed: the names a run writes.
+class ProgramFiles {
+ public:
+  explicit ProgramFiles(const fs::path& dir) {
+    std::ifstream in(dir / kOutputsLedger);
+    if (in) {
+      for (std::string line; std::getline(in, line);)
+        if (!line.empty()) paths_.insert(line);
+    } else {
+      for (const std::string& e : entriesOf(dir))
+        if (e == "manifest.yaml" || e == "diagnostics.csv" || e == "frames" || e == "last_good.vtu" ||
+            e == "failing.vtu" || e == "failing_ppe.mtx" || e == "failing_ppe_rhs.txt" || e == "checkpoint.bin" ||
+            (e.size() > 4 && e.compare(e.size() - 4, 4, ".pvd") == 0))
+          paths_.insert(e);
+    }
   }
-  for (const std::string& e : entriesOf(dir))
-    if (e == "manifest.yaml" || e == "diagnostics.csv" || e == "frames" || e == "last_good.vtu" ||
-        e == "failing.vtu" || e == "failing_ppe.mtx" || e == "failing_ppe_rhs.txt" ||
-        (e.size() > 4 && e.compare(e.size() - 4, 4, ".pvd") == 0))
-      names.push_back(e);
-  return names;
+  // Did the program write `rel` (a file, or a folder it wrote files in)?
+  [[nodiscard]] bool wrote(const std::string& rel) const {
+    if (paths_.count(rel) != 0) {
+      return true;
+    }
+    const auto slash = rel.rfind('/');
+    if (slash != std::string::npos && paths_.count(rel.substr(0, slash)) != 0)  // an older ledger's folder
+      return looksLikeFrame(rel.substr(slash + 1));
+    return false;
+  }
+  // Does the program's part of the folder go below `rel` (so its entries are looked at one by one)?
+  [[nodiscard]] bool hasFilesBelow(const std::string& rel) const {
+    const std::string prefix = rel + "/";
+    const auto it = paths_.lower_bound(prefix);
+    return (it != paths_.end() && it->compare(0, prefix.size(), prefix) == 0) || paths_.count(rel) != 0;
+  }
+
+ private:
+  std::set<std::string> paths_;
+};
+
+// The entries of run folder `dir` that its program did not write (a user's notes, figures,
+// a file put in frames/): relative paths, a whole user folder as one entry.
+void userEntries(const fs::path& dir, const ProgramFiles& program, const std::string& prefix, int depth,
+                 std::vector<std::string>& out) {
+  for (const std::string& e : entriesOf(dir)) {
+    const std::string rel = prefix + e;
+    if (rel == kOutputsLedger) continue;
+    std::error_code ec;
+    const bool folder = fs::is_directory(fs::symlink_status(dir / e, ec));
+    if (folder && depth > 0 && program.hasFilesBelow(rel)) {
+      userEntries(dir / e, program, rel + "/", depth - 1, out);
+      continue;
+    }
+    if (!program.wrote(rel)) out.push_back(rel);
+  }
 }
 
 void writeLedger(const fs::path& file, const std::vector<std::string>& names) {
@@ -84,6 +147,34 @@ void writeLedger(const fs::path& file, const std::vector<std::string>& names) {
   for (const std::string& n : names)
     if (n != kOutputsLedger) out << n << "\n";
   if (!out) throw std::runtime_error(fmt::format("cannot write {}", q(file)));
+}
+
+// Moves the entries `rel` from folder `from` to the same places in folder `to` (creating the
+// folders they sit in). Returns the entries that could not be moved, each with its reason.
+std::vector<std::string> moveEntries(const std::vector<std::string>& rel, const fs::path& from, const fs::path& to) {
+  std::vector<std::string> failed;
+  for (const std::string& e : rel) {
+    std::error_code ec;
+    const fs::path target = to / e;
+    if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+    if (!ec) fs::rename(from / e, target, ec);
+    if (ec) failed.push_back(fmt::format("{} ({})", q(e), ec.message()));
+  }
+  return failed;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string s;
+  for (const std::string& i : items) s += (s.empty() ? "" : ", ") + i;
+  return s;
+}
+
+// Test hook: FIPSPH_TEST_PUBLISH_STOP=k kills the process (SIGKILL) after step k of publish
+// (1 ledger, 3 swap, 4 your files moved: docs/output.md, "publishing"), as a power loss there
+// would (tests/unit/io/test_publish_protocol.cpp).
+void stopHereForTest(int step) {
+  const char* stopAt = std::getenv("FIPSPH_TEST_PUBLISH_STOP");
+  if (stopAt != nullptr && std::atoi(stopAt) == step) ::kill(::getpid(), SIGKILL);
 }
 
 }  // namespace
@@ -97,7 +188,17 @@ bool isRunFolder(const fs::path& dir) {
 fs::path resolveOutputFolder(const fs::path& given) {
   if (given.empty()) throw std::invalid_argument("output directory: the path is empty");
   std::error_code ec;
-  fs::path p = fs::weakly_canonical(fs::absolute(given, ec), ec);  // follows symbolic links
+  fs::path p = fs::absolute(given, ec);
+  std::error_code lec;  // (a path that does not exist is no error here)
+  if (!p.has_filename() && p.has_relative_path()) p = p.parent_path();  // "out/" -> "out"
+  // A link whose target does not exist yet names that target (weakly_canonical would stop at
+  // the link itself, and the run's folder could not be put in its place).
+  for (int hops = 0; !ec && fs::is_symlink(fs::symlink_status(p, lec)); ++hops) {
+    if (hops == 40) throw std::runtime_error(fmt::format("output directory {}: too many levels of symbolic links", q(given)));
+    const fs::path target = fs::read_symlink(p, ec);
+    p = target.is_absolute() ? target : p.parent_path() / target;
+  }
+  if (!ec) p = fs::weakly_canonical(p, ec);  // follows the links in the folders above
   if (ec) {
     throw std::runtime_error(
         fmt::format("output directory {}: cannot resolve the path: {}", q(given), ec.message()));
@@ -148,18 +249,22 @@ OutputDirectory::OutputDirectory(fs::path finalDir, bool force) : force_(force) 
                                          q(final_), q(parent), ec.message()));
   }
 
-  staging_ = parent / fmt::format("{}.partial-{}", final_.filename().string(), ::getpid());
   {
     std::lock_guard lock(registryMutex());
-    if (!registry().insert(staging_).second) {
-      throw std::runtime_error(fmt::format(
-          "output directory {}: this process is already writing it (staging {})", q(final_), q(staging_)));
+    if (!registry().insert(final_).second) {
+      throw std::runtime_error(fmt::format("output directory {}: this process is already writing it", q(final_)));
     }
   }
   // A leftover with our pid is from a killed process that had the same pid (common in
-  // containers): nobody else can own it.
-  fs::remove_all(staging_, ec);
-  if (!ec) fs::create_directory(staging_, ec);
+  // containers): it may hold that run's output, so it is left alone and a free name is taken.
+  const std::string base = fmt::format("{}.partial-{}", final_.filename().string(), ::getpid());
+  for (int k = 1; k <= 1000; ++k) {
+    staging_ = parent / (k == 1 ? base : fmt::format("{}-{}", base, k));
+    ec.clear();
+    if (fs::create_directory(staging_, ec) && !ec) break;
+    if (!ec) ec = std::make_error_code(std::errc::file_exists);
+    if (ec != std::errc::file_exists) break;
+  }
   if (ec) {
     release();
     throw std::runtime_error(fmt::format("output directory {}: cannot create staging directory {}: {}",
@@ -176,6 +281,7 @@ OutputDirectory::OutputDirectory(OutputDirectory&& other) noexcept
       open_(std::exchange(other.open_, false)),
       published_(other.published_) {
   other.staging_.clear();
+  other.final_.clear();
 }
 
 OutputDirectory& OutputDirectory::operator=(OutputDirectory&& other) noexcept {
@@ -187,6 +293,7 @@ OutputDirectory& OutputDirectory::operator=(OutputDirectory&& other) noexcept {
     open_ = std::exchange(other.open_, false);
     published_ = other.published_;
     other.staging_.clear();
+  other.final_.clear();
   }
   return *this;
 }
@@ -214,104 +321,88 @@ fs::path OutputDirectory::path(std::string_view name) const {
   return full;
 }
 
+// The publish protocol (docs/output.md, "publishing"): every failure leaves the previous output
+// or the new one complete, and says where; a refusal keeps staging (keep()).
 void OutputDirectory::publish() {
   if (!open_) {
     throw std::logic_error(fmt::format("output directory {}: publish() after it was already {}",
                                        q(final_), published_ ? "published" : "discarded"));
   }
-  std::error_code ec;
-  const fs::file_status st = fs::status(final_, ec);
-  const std::vector<std::string> ours = entriesOf(staging_);
+  // 1. The ledger: from here on staging is a finished output (a resume refuses it).
+  std::vector<std::string> ours;
+  filesUnder(staging_, "", kLedgerDepth, ours);
   writeLedger(staging_ / kOutputsLedger, ours);
+  stopHereForTest(1);
 
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(final_, ec);
   if (!fs::exists(st)) {
     fs::rename(staging_, final_, ec);
-    if (ec) {
-      throw std::runtime_error(fmt::format("output directory {}: cannot rename staging {} into place: {}",
-                                           q(final_), q(staging_), ec.message()));
-    }
-    open_ = false;
-    published_ = true;
-    release();
+    if (ec) throw kept(fmt::format("cannot rename it into place: {}", ec.message()));
+    finish();
+    stopHereForTest(3);
     return;
   }
-  if (!fs::is_directory(st)) {
-    throw std::runtime_error(fmt::format(
-        "output directory {} exists and is not a directory: cannot publish staging {} there",
-        q(final_), q(staging_)));
-  }
-
+  if (!fs::is_directory(st)) throw kept("it exists now and is not a directory");
   if (!isRunFolder(final_) && !entriesOf(final_).empty()) {
-    if (!force_) {
-      throw std::runtime_error(fmt::format(
-          "output directory {} is no longer empty and is not a run folder: the new output is kept "
-          "in {}",
-          q(final_), q(staging_)));
-    }
+    if (!force_) throw kept("it is no longer empty and is not a run folder (a file appeared in it during the run)");
     publishInto();
     return;
   }
-  // Files in the previous run folder that the program did not write move into the new output.
-  const std::vector<std::string> previous = programEntries(final_);
+
+  // 2. What the user put in the previous run folder stays; a name both use stops the publish.
   std::vector<std::string> carried;
-  for (const std::string& e : entriesOf(final_)) {
-    if (e == kOutputsLedger || contains(previous, e)) continue;
-    if (contains(ours, e)) {
-      throw std::runtime_error(fmt::format(
-          "output directory {}: {} there was not written by the previous run, and this run writes a "
-          "file of that name; nothing was changed, the new output is kept in {}",
-          q(final_), q(e), q(staging_)));
+  userEntries(final_, ProgramFiles(final_), "", kLedgerDepth, carried);
+  for (const std::string& e : carried) {
+    if (fs::exists(fs::symlink_status(staging_ / e, ec))) {
+      throw kept(fmt::format("{} there was not written by the previous run, and this run writes an entry of that "
+                             "name; nothing in it was changed",
+                             q(e)));
     }
-    carried.push_back(e);
-  }
-  auto moveCarried = [&](const fs::path& from, const fs::path& to) {
-    for (const std::string& e : carried) {
-      std::error_code mec;
-      fs::rename(from / e, to / e, mec);
-      if (mec) return e + ": " + mec.message();
-    }
-    return std::string();
-  };
-  if (const std::string failed = moveCarried(final_, staging_); !failed.empty()) {
-    (void)moveCarried(staging_, final_);
-    throw std::runtime_error(fmt::format("output directory {}: cannot keep the file {} of the previous folder; "
-                                         "nothing was changed, the new output is kept in {}",
-                                         q(final_), failed, q(staging_)));
   }
 
-  // Where the previous output goes before it is deleted.
+  // 3. The swap: afterwards staging holds the previous output (with its ledger: never resumed).
   fs::path old;
   const int err = exchangeDirectories(staging_, final_);
   if (err == 0) {
-    old = staging_;  // now holds the previous final directory
+    old = staging_;
   } else if (err == EINVAL || err == ENOSYS || err == ENOTSUP) {
     // No atomic exchange here: rename the old one aside, then the new one into place.
     old = final_.parent_path() / fmt::format("{}.old-{}", final_.filename().string(), ::getpid());
-    fs::remove_all(old, ec);
+    if (fs::exists(fs::symlink_status(old, ec)))
+      throw kept(fmt::format("the folder {} that it would be moved aside to exists", q(old)));
     fs::rename(final_, old, ec);
-    if (ec) {
-      (void)moveCarried(staging_, final_);
-      throw std::runtime_error(fmt::format("output directory {}: cannot move the previous output aside to {}: {}",
-                                           q(final_), q(old), ec.message()));
-    }
+    if (ec) throw kept(fmt::format("cannot move the previous output aside to {}: {}", q(old), ec.message()));
     fs::rename(staging_, final_, ec);
     if (ec) {
       std::error_code back;
       fs::rename(old, final_, back);
-      if (!back) (void)moveCarried(staging_, final_);
-      throw std::runtime_error(fmt::format(
-          "output directory {}: cannot rename staging {} into place: {}{}", q(final_), q(staging_),
-          ec.message(), back ? fmt::format(" (and the previous output is left at {})", q(old)) : ""));
+      if (back) {
+        open_ = false;
+        release();
+        throw std::runtime_error(fmt::format(
+            "output directory {}: cannot rename staging {} into place ({}), nor the previous output back from {} "
+            "({}): the new output is in {}, the previous one in {}",
+            q(final_), q(staging_), ec.message(), q(old), back.message(), q(staging_), q(old)));
+      }
+      throw kept(fmt::format("cannot rename it into place: {}", ec.message()));
     }
   } else {
-    (void)moveCarried(staging_, final_);
-    throw std::runtime_error(fmt::format("output directory {}: cannot exchange it with staging {}: {}",
-                                         q(final_), q(staging_), std::generic_category().message(err)));
+    throw kept(fmt::format("cannot exchange it with staging: {}", std::generic_category().message(err)));
   }
+  finish();
+  stopHereForTest(3);
 
-  open_ = false;
-  published_ = true;
-  release();
+  // 4. The user's entries move from the previous output into the new one, then the previous
+  // output goes; whatever could not be moved stays in it, and it stays.
+  const std::vector<std::string> stuck = moveEntries(carried, old, final_);
+  stopHereForTest(4);
+  if (!stuck.empty()) {
+    throw std::runtime_error(fmt::format(
+        "output directory {} is published, but these entries of yours could not be moved into it: {}; they are "
+        "still in the previous output, kept at {}",
+        q(final_), joined(stuck), q(old)));
+  }
   fs::remove_all(old, ec);
   if (ec) {
     throw std::runtime_error(fmt::format(
@@ -321,33 +412,39 @@ void OutputDirectory::publish() {
 }
 
 void OutputDirectory::publishInto() {
-  const std::vector<std::string> ours = entriesOf(staging_);
+  std::vector<std::string> ours = entriesOf(staging_);
+  ours.erase(std::remove(ours.begin(), ours.end(), std::string(kOutputsLedger)), ours.end());
   for (const std::string& e : ours) {
     std::error_code ec;
-    if (e != kOutputsLedger && fs::exists(fs::symlink_status(final_ / e, ec))) {
-      throw std::runtime_error(fmt::format(
-          "output directory {} (--force): it already has {}, which this run writes; nothing in it was "
-          "changed, the new output is kept in {}",
-          q(final_), q(e), q(staging_)));
-    }
+    if (fs::exists(fs::symlink_status(final_ / e, ec)))
+      throw kept(fmt::format("it already has {}, which this run writes; nothing in it was changed (--force)", q(e)));
   }
-  for (const std::string& e : ours) {
-    if (e == kOutputsLedger) continue;
-    std::error_code ec;
-    fs::rename(staging_ / e, final_ / e, ec);
-    if (ec) {
-      throw std::runtime_error(fmt::format("output directory {} (--force): cannot move {} into it: {}; "
-                                           "the rest of the new output is in {}",
-                                           q(final_), q(e), ec.message(), q(staging_)));
-    }
+  const std::vector<std::string> stuck = moveEntries(ours, staging_, final_);
+  if (!stuck.empty()) {
+    open_ = false;
+    release();
+    throw std::runtime_error(fmt::format("output directory {} (--force): cannot move {} into it; they are in {}",
+                                         q(final_), joined(stuck), q(staging_)));
   }
   // the folder is a run folder now: the ledger says which of its files the run wrote
   std::error_code ec;
   if (!fs::exists(final_ / kOutputsLedger, ec)) fs::rename(staging_ / kOutputsLedger, final_ / kOutputsLedger, ec);
+  finish();
+  fs::remove_all(staging_, ec);
+}
+
+std::runtime_error OutputDirectory::kept(const std::string& why) {
+  open_ = false;  // not discarded: the destructor leaves it
+  release();
+  return std::runtime_error(fmt::format(
+      "output directory {}: {}; the new output was not put there and is kept, complete, in {}", q(final_), why,
+      q(staging_)));
+}
+
+void OutputDirectory::finish() {
   open_ = false;
   published_ = true;
   release();
-  fs::remove_all(staging_, ec);
 }
 
 void OutputDirectory::discard() noexcept {
@@ -359,10 +456,10 @@ void OutputDirectory::discard() noexcept {
 }
 
 void OutputDirectory::release() noexcept {
-  if (staging_.empty()) return;
+  if (final_.empty()) return;
   try {
     std::lock_guard lock(registryMutex());
-    registry().erase(staging_);
+    registry().erase(final_);
   } catch (...) {
     // lock failure: the claim stays, which only blocks reuse of this path in this process
   }

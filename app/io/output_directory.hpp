@@ -1,26 +1,31 @@
 // A run's output directory, staged so that a failed run never damages earlier output.
 //
 // The run writes into a staging directory next to the final one (`<final>.partial-<pid>`,
-// same parent, hence same filesystem). `publish()` puts the staging directory in place of
-// the final one; `discard()` deletes it; the destructor discards when neither was called, so
-// an exception that unwinds past the run leaves whatever was in the final directory before
-// untouched. On Linux publish swaps the two directories in one renameat2(RENAME_EXCHANGE)
-// call, so a reader sees either the old or the new directory, never none; elsewhere (or on a
-// filesystem without the exchange) it renames the old one aside, renames staging into place
-// and then deletes the old one.
+// same parent, hence same filesystem; `-2`, `-3`, ... appended if a killed process with the
+// same pid left one). `publish()` puts the staging directory in place of the final one;
+// `discard()` deletes it; the destructor discards when neither was called, so an exception
+// that unwinds past the run leaves whatever was in the final directory before untouched. On
+// Linux publish swaps the two directories in one renameat2(RENAME_EXCHANGE) call, so a
+// reader sees either the old or the new directory, never none; elsewhere (or on a filesystem
+// without the exchange) it renames the old one aside, renames staging into place and then
+// deletes the old one. docs/output.md ("publishing") states the protocol step by step.
 //
-// Staging directories of runs that were killed (SIGKILL, power loss) stay behind as
-// `<final>.partial-<pid>`; they are never read and may be deleted by hand.
+// A publish that is refused (a file appeared in the folder during the run, a name the run
+// writes is taken, a folder cannot be written) keeps the staging directory, complete, and its
+// message names it. Staging directories of runs that were killed (SIGKILL, power loss) stay
+// behind as `<final>.partial-<pid>`; `fipsph resume` continues them. A staging directory that
+// holds a ledger (`.fipsph-outputs`) is a finished output, never continued: either a run's
+// output whose publish was refused or interrupted, or the previous output a publish swapped out
+// and was killed before deleting.
 //
 // What may be replaced (docs/output.md, "run folders"): a final directory that does not exist
 // or is empty; or a fipsph run folder (its manifest.yaml says so), whose files the program
-// wrote (listed in its `.fipsph-outputs`) are replaced while every other file in it (a user's
-// notes, figures) is carried over into the new output. A non-empty folder that is not a run
-// folder is refused unless `force`: then the run's files are added to it and nothing in it is
-// deleted or overwritten (a name the run writes that is taken fails the publish, and the new
-// output is left in staging). The current folder, the home folder, a filesystem root and a
-// project root (a folder with .git or CMakeLists.txt) are always refused. A symbolic link
-// names its target.
+// wrote (listed in its `.fipsph-outputs`, subfolders included) are replaced while every other
+// entry in it (a user's notes, figures, a file put in frames/) is carried over into the new
+// output. A non-empty folder that is not a run folder is refused unless `force`: then the
+// run's files are added to it and nothing in it is deleted or overwritten. The current folder,
+// the home folder, a filesystem root and a project root (a folder with .git or CMakeLists.txt)
+// are always refused. A symbolic link names its target, also one whose target does not exist yet.
 #pragma once
 
 #include <filesystem>
@@ -68,8 +73,9 @@ class OutputDirectory {
 
   // Replaces the final directory with the staging one. Throws std::runtime_error naming the
   // paths on failure; if the new output could not be put in place the old final directory is
-  // left (or put back) as it was and staging is kept for discard(). If the new output is in
-  // place but the previous one could not be deleted, it throws too, naming the leftover.
+  // left (or put back) as it was and staging is kept (not deleted, also by the destructor). If
+  // the new output is in place but a user's entry could not be carried into it or the previous
+  // output could not be deleted, it throws too, naming the folder that holds them.
   void publish();
 
   // Deletes the staging directory and everything in it. Never throws.
@@ -84,9 +90,12 @@ class OutputDirectory {
  private:
   void release() noexcept;  // forget the claim on staging_ (this process's registry)
   void publishInto();       // force into a folder that is not a run folder: add, never delete
+  // A refused publish: staging is kept as it is; the error to throw, saying why and where.
+  [[nodiscard]] std::runtime_error kept(const std::string& why);
+  void finish();  // published
 
   std::filesystem::path final_;    // absolute, normalised
-  std::filesystem::path staging_;  // <final>.partial-<pid>
+  std::filesystem::path staging_;  // <final>.partial-<pid>[-k]
   bool open_ = false;
   bool published_ = false;
   bool force_ = false;

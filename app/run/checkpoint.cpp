@@ -1,5 +1,6 @@
 #include "app/run/checkpoint.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -46,11 +47,19 @@ void writeCheckpoint(const std::filesystem::path& file, const CheckpointHeader& 
 StateArchive readCheckpoint(const std::filesystem::path& file, CheckpointHeader& header,
                             const std::string& expectedProgram) {
   const std::string name = file.string();
+  // The header first, from its first few hundred bytes; the body only once the header and the
+  // file's size agree, so a wrong file (a device, a huge file, another format) costs nothing.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw StateError(fmt::format("{}: {}", name, std::filesystem::exists(file, ec) ? "not a regular file: not a fipsph checkpoint"
+                                                                                    : "cannot be read (no checkpoint there?)"));
+  const std::uintmax_t fileBytes = std::filesystem::file_size(file, ec);
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw StateError(fmt::format("{}: cannot be read (no checkpoint there?)", name));
-  std::ostringstream all;
-  all << in.rdbuf();
-  const std::string data = all.str();
+  if (!in || ec) throw StateError(fmt::format("{}: cannot be read (no checkpoint there?)", name));
+  constexpr std::size_t kHeaderBytesMax = 4096;
+  std::string data(kHeaderBytesMax, '\0');
+  in.read(data.data(), static_cast<std::streamsize>(data.size()));
+  data.resize(static_cast<std::size_t>(in.gcount()));
   if (data.compare(0, kMagic.size(), kMagic) != 0) throw StateError(fmt::format("{}: not a fipsph checkpoint", name));
   const std::size_t sep = data.find("\n---\n");
   if (sep == std::string::npos) throw StateError(fmt::format("{}: truncated checkpoint (no header end)", name));
@@ -67,14 +76,23 @@ StateArchive readCheckpoint(const std::filesystem::path& file, CheckpointHeader&
     else if (key == "step") header.step = std::atoll(value.c_str());
     else if (key == "bytes") bytes = std::atoll(value.c_str());
   }
+  const std::size_t start = sep + 5;
+  if (format == kFormat && (bytes < 0 || fileBytes != start + static_cast<std::uintmax_t>(bytes) + 8))
+    throw StateError(fmt::format("{}: truncated or damaged checkpoint ({} bytes, the header announces {} + 8 after "
+                                 "byte {})",
+                                 name, fileBytes, bytes, start));
+  if (format == kFormat) {
+    data.resize(static_cast<std::size_t>(fileBytes));
+    const std::size_t have = std::min<std::size_t>(kHeaderBytesMax, static_cast<std::size_t>(fileBytes));
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(have));
+    in.read(data.data() + have, static_cast<std::streamsize>(data.size() - have));
+    if (static_cast<std::size_t>(in.gcount()) != data.size() - have)
+      throw StateError(fmt::format("{}: truncated checkpoint (it shrank while being read)", name));
+  }
   header.program = program;
   if (format != kFormat)
     throw StateError(fmt::format("{}: checkpoint format {}, this build reads format {}", name, format, kFormat));
-  const std::size_t start = sep + 5;
-  if (bytes < 0 || data.size() != start + static_cast<std::size_t>(bytes) + 8)
-    throw StateError(fmt::format("{}: truncated or damaged checkpoint ({} bytes, the header announces {} + 8 after "
-                                 "byte {})",
-                                 name, data.size(), bytes, start));
   std::uint64_t sum;
   std::memcpy(&sum, data.data() + data.size() - 8, 8);
   if (sum != fnv1a(std::string_view(data).substr(0, data.size() - 8)))

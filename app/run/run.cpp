@@ -12,6 +12,8 @@
 #include <yaml-cpp/yaml.h>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <string_view>
 #include <limits>
 #include <optional>
 #include <fmt/format.h>
@@ -24,6 +26,8 @@
 #include "app/io/csv_writer.hpp"
 #include "app/io/manifest.hpp"
 #include "app/io/output_directory.hpp"
+#include "app/io/output_lock.hpp"
+#include "app/io/shell_quote.hpp"
 #include "app/io/pvd_series.hpp"
 #include "app/io/vtu_writer.hpp"
 #include "app/pressure_probe.hpp"
@@ -541,9 +545,22 @@ struct ResumePoint {
   std::filesystem::path source;
 };
 
+// Does VTU file `file` end as the program ends one (a frame cut short by a full disk or an edit
+// does not)?
+bool frameIsWhole(const std::filesystem::path& file) {
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (f == nullptr) return false;
+  char tail[32] = {};
+  const bool sought = std::fseek(f, -static_cast<long>(sizeof tail), SEEK_END) == 0;
+  const std::size_t got = sought ? std::fread(tail, 1, sizeof tail, f) : 0;
+  std::fclose(f);
+  return std::string_view(tail, got).find("</VTKFile>") != std::string_view::npos;
+}
+
 // The files of the checkpointed run that the continued run keeps: its first frames (hard
 // links: frames are never rewritten, and a link costs no space) and the first rows of
-// diagnostics.csv.
+// diagnostics.csv, each checked against the checkpoint (a frame cut short, a row duplicated,
+// missing or not a row is refused: the continued run would carry it forward).
 void carryOverOutput(const ResumePoint& from, const io::OutputDirectory& out, const FrameWriter& frames,
                      const std::string& sceneName, std::int64_t rows) {
   for (int k = 0; k < frames.frames(); ++k) {
@@ -551,6 +568,10 @@ void carryOverOutput(const ResumePoint& from, const io::OutputDirectory& out, co
     const auto source = from.source / name;
     if (!std::filesystem::is_regular_file(source))
       throw StateError(fmt::format("{}: frame {} of the checkpointed run is missing", source.string(), k));
+    if (!frameIsWhole(source))
+      throw StateError(fmt::format("{}: frame {} of the checkpointed run is cut short or damaged (it does not end "
+                                   "with </VTKFile>); the run cannot be continued bit-identically from this folder",
+                                   source.string(), k));
     const auto target = out.path(name);
     std::error_code ec;
     std::filesystem::create_hard_link(source, target, ec);
@@ -559,19 +580,49 @@ void carryOverOutput(const ResumePoint& from, const io::OutputDirectory& out, co
   const auto csv = from.source / "diagnostics.csv";
   std::FILE* in = std::fopen(csv.c_str(), "rb");
   if (in == nullptr) throw StateError(fmt::format("{}: cannot be read", csv.string()));
-  std::FILE* outFile = std::fopen(out.path("diagnostics.csv").c_str(), "wb");
+  const auto written = out.path("diagnostics.csv");
+  std::FILE* outFile = std::fopen(written.c_str(), "wb");
   if (outFile == nullptr) {
     std::fclose(in);
-    throw std::runtime_error(fmt::format("{}: cannot be written", out.path("diagnostics.csv").string()));
+    throw std::runtime_error(fmt::format("{}: cannot be written: {}", written.string(), std::strerror(errno)));
   }
+  // line by line, each at most a few kilobytes per column: a row far longer is not a row
+  constexpr std::size_t kLineBytesMax = 1u << 20;
+  std::string line;
   std::int64_t lines = 0;  // the header and `rows` rows
-  for (int c; lines <= rows && (c = std::fgetc(in)) != EOF;) {
-    std::fputc(c, outFile);
-    lines += c == '\n';
+  std::size_t fields = 0;  // the header's
+  std::string problem;
+  for (int c = 0; lines <= rows && problem.empty() && (c = std::fgetc(in)) != EOF;) {
+    line.push_back(static_cast<char>(c));
+    if (line.size() > kLineBytesMax) problem = fmt::format("line {} is longer than {} bytes", lines + 1, kLineBytesMax);
+    if (c != '\n') continue;
+    const std::size_t commas = static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
+    if (lines == 0) {
+      fields = commas;
+    } else {
+      std::string step = line.substr(0, std::min(line.find(','), line.size() - 1)).substr(0, 24);
+      for (char& ch : step)
+        if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) > 0x7e) ch = '?';
+      if (commas != fields || step != std::to_string(lines))
+        problem = fmt::format("line {} is not the row of step {} (it begins '{}', with {} of the header's {} "
+                              "columns): a row was duplicated, lost or edited",
+                              lines + 1, lines, step, commas + 1, fields + 1);
+    }
+    if (problem.empty() && std::fwrite(line.data(), 1, line.size(), outFile) != line.size()) break;
+    line.clear();
+    ++lines;
   }
   std::fclose(in);
-  const bool ok = std::fclose(outFile) == 0;
-  if (lines != rows + 1 || !ok)
+  const bool writeFailed = std::ferror(outFile) != 0;
+  const int writeErrno = errno;
+  const bool closed = std::fclose(outFile) == 0;
+  if (writeFailed || !closed)
+    throw std::runtime_error(fmt::format("{}: cannot be written: {}", written.string(),
+                                         std::strerror(writeFailed ? writeErrno : errno)));
+  if (!problem.empty())
+    throw StateError(fmt::format("{}: {}; the run cannot be continued bit-identically from this folder",
+                                 csv.string(), problem));
+  if (lines != rows + 1)
     throw StateError(fmt::format("{}: has {} rows, the checkpoint was written after {}", csv.string(),
                                  std::max<std::int64_t>(lines - 1, 0), rows));
 }
@@ -585,11 +636,16 @@ int signalOnAnyRank(const IsphStepper& stepper) {
 
 // The run (from the scene's initial state, or from a checkpoint): set-up, the time loop,
 // checkpoints, the end.
-RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePoint* resume) {
+// `held`: the output folder's lock, when the caller (resume) took it already.
+RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePoint* resume,
+                   const io::OutputLock* held = nullptr) {
   const auto wallStart = Clock::now();
   const auto startTime = std::chrono::system_clock::now();  // the manifest's start_time
   const std::string outDir = options.outDir.empty() ? "runs/" + scene.name : options.outDir;
-  (void)io::checkOutputTarget(outDir, options.force);  // refuse a folder before building anything
+  // refuse a folder before building anything; one writer at a time (the writing rank holds it)
+  const std::filesystem::path target = io::checkOutputTarget(outDir, options.force);
+  std::optional<io::OutputLock> lock;
+  if (held == nullptr && DistributedDomain::launchedRank() == 0) lock.emplace(target, options.waitForOutput);
   // started by mpirun with several ranks: the step is decomposed over them (docs/parallel.md)
   const int ranks = DistributedDomain::launchedRanks();
   Setup setup = buildSetup(scene, ranks > 1);
@@ -616,6 +672,8 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
 
   // Nothing has been written before this point: a scene that fails to set up leaves any
   // earlier output untouched.
+  // from here a signal stops the run after a step (app/run/interrupt.hpp), until it has published
+  const InterruptsDeferred deferred;
   std::optional<io::OutputDirectory> outFolder;
   if (writer) outFolder.emplace(outDir, options.force);
   const io::OutputDirectory* out = outFolder ? &*outFolder : nullptr;
@@ -774,20 +832,52 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   return summary;
 }
 
-// "runs/drop.partial-1234" -> pid 1234 (0: not a staging folder name)
-long stagingPid(const std::filesystem::path& dir) {
+// "runs/drop.partial-1234" (or "...partial-1234-2") -> "runs/drop"; empty: not a staging folder name
+std::filesystem::path stagingTarget(const std::filesystem::path& dir) {
   const std::string name = dir.filename().string();
   const auto at = name.rfind(".partial-");
-  if (at == std::string::npos || at == 0) return 0;
-  const std::string digits = name.substr(at + 9);
-  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
-  return std::strtol(digits.c_str(), nullptr, 10);
+  if (at == std::string::npos || at == 0) return {};
+  const std::string tail = name.substr(at + 9);
+  const auto dash = tail.find('-');
+  const std::string pid = tail.substr(0, dash), k = dash == std::string::npos ? "1" : tail.substr(dash + 1);
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 18 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!digits(pid) || !digits(k)) return {};
+  return dir.parent_path() / name.substr(0, at);
+}
+
+// The staging folders `<dir>.partial-*` next to `dir` (a killed run's output), at most a few.
+std::vector<std::filesystem::path> stagingFoldersOf(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> found;
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::absolute(dir, ec).parent_path();
+  const std::string prefix = dir.filename().string() + ".partial-";
+  for (std::filesystem::directory_iterator it(parent, ec), end; !ec && it != end && found.size() < 4; it.increment(ec))
+    if (it->path().filename().string().rfind(prefix, 0) == 0 && !stagingTarget(it->path()).empty())
+      found.push_back(dir.parent_path() / it->path().filename());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// A manifest.yaml is a few kilobytes plus the scene: anything far larger is not one (and is not
+// parsed, so a file linked to /dev/zero cannot fill the memory).
+constexpr std::uintmax_t kManifestBytesMax = 64u << 20;
+
+YAML::Node loadManifest(const std::filesystem::path& manifest) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(manifest, ec);
+  if (ec) throw StateError(fmt::format("{}: cannot be read: {}", manifest.string(), ec.message()));
+  if (size > kManifestBytesMax)
+    throw StateError(fmt::format("{}: {} bytes, more than a manifest has ({} at most): not a run manifest",
+                                 manifest.string(), size, kManifestBytesMax));
+  return YAML::LoadFile(manifest.string());
 }
 
 // The scene text embedded in a run folder's manifest.yaml.
 std::string manifestScene(const std::filesystem::path& manifest) {
   try {
-    const YAML::Node m = YAML::LoadFile(manifest.string());
+    const YAML::Node m = loadManifest(manifest);
     if (!m["scene"]) throw StateError(fmt::format("{}: has no scene", manifest.string()));
     return m["scene"].as<std::string>();
   } catch (const YAML::Exception& e) {
@@ -797,14 +887,62 @@ std::string manifestScene(const std::filesystem::path& manifest) {
 
 std::string manifestStatus(const std::filesystem::path& manifest) {
   try {
-    const YAML::Node m = YAML::LoadFile(manifest.string());
+    const YAML::Node m = loadManifest(manifest);
     return m["status"] ? m["status"].as<std::string>() : std::string();
-  } catch (const YAML::Exception&) {
+  } catch (const std::exception&) {
     return {};
   }
 }
 
 }  // namespace
+
+RunSummary summaryFromRunFolder(const std::string& dir) {
+  const std::filesystem::path file = std::filesystem::path(dir) / "manifest.yaml";
+  RunSummary s;
+  s.outDir = dir;
+  try {
+    const YAML::Node m = loadManifest(file);
+    const std::string status = m["status"] ? m["status"].as<std::string>() : std::string();
+    s.completed = status == "completed" || status == "stopped";
+    s.stoppedAtMaxSteps = status == "stopped";
+    if (status == "broke" && m["reason"]) s.breakReason = m["reason"].as<std::string>();
+    const YAML::Node summary = m["summary"];
+    if (!summary || !summary.IsMap()) throw StateError(fmt::format("{}: has no summary (the run did not end)", file.string()));
+    for (const auto& kv : summary) {
+      const std::string key = kv.first.as<std::string>();
+      const auto number = [&] { return kv.second.as<double>(); };
+      if (key == "steps") s.steps = kv.second.as<std::int64_t>();
+      else if (key == "simulated_time") s.simulatedTime = number();
+      else if (key == "wall_seconds") s.wallSeconds = number();
+      else if (key == "particle_steps_per_second") s.particleStepsPerSecond = number();
+      else if (key == "reference") s.referenceName = kv.second.as<std::string>();
+      else if (key == "checkpoint_time") s.checkpointTime = number();
+      else if (key == "checkpoint_step") s.checkpointStep = kv.second.as<std::int64_t>();
+      else if (key.rfind("error.", 0) == 0) s.errors.emplace_back(key.substr(6), number());
+      else if (key.rfind("statistics.", 0) == 0) s.statistics.emplace_back(key.substr(11), number());
+      else if (key.rfind("stage_seconds.", 0) == 0) {
+        std::string stage = key.substr(14);
+        for (char& c : stage)
+          if (c == '_') c = ' ';
+        s.stages.push_back({stage, number()});
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    throw StateError(fmt::format("{}: cannot be read: {}", file.string(), e.what()));
+  }
+  return s;
+}
+
+std::string runFolderStatus(const std::string& dir) {
+  return manifestStatus(std::filesystem::path(dir) / "manifest.yaml");
+}
+
+std::vector<std::string> continuableStagingFolders(const std::string& dir) {
+  std::vector<std::string> found;
+  for (const auto& p : stagingFoldersOf(dir))
+    if (!std::filesystem::exists(p / io::kOutputsLedger)) found.push_back(p.string());
+  return found;
+}
 
 RunSummary runScene(const Scene& input, const RunOptions& options) {
   return runLoop(withTreatmentDefaults(input), options, nullptr);
@@ -820,18 +958,32 @@ RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& ove
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path given(dir);
-  if (!fs::is_directory(given, ec)) throw StateError(fmt::format("resume {}: no such folder", dir));
+  if (!fs::is_directory(given, ec)) {
+    const auto staged = continuableStagingFolders(dir);
+    if (staged.empty()) throw StateError(fmt::format("resume {}: no such folder", io::shellQuote(dir)));
+    throw StateError(fmt::format("resume {}: no such folder; the output of a run that was killed before it was put "
+                                 "there is in {}: continue it with: fipsph resume {}",
+                                 io::shellQuote(dir), io::shellQuote(staged.front()), io::shellQuote(staged.front())));
+  }
   const fs::path source = fs::canonical(given);
   fs::path target = source;
-  if (const long pid = stagingPid(source); pid > 0) {
+  if (const fs::path into = stagingTarget(source); !into.empty()) {
     // a killed run's staging folder: continue it into the run folder it was going to be
-    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM)
-      throw StateError(fmt::format("resume {}: process {} is still writing this folder", dir, pid));
-    const std::string name = source.filename().string();
-    target = source.parent_path() / name.substr(0, name.rfind(".partial-"));
+    if (fs::exists(source / io::kOutputsLedger))
+      throw StateError(fmt::format(
+          "resume {}: this folder holds a finished output, not a run that was stopped: either a run whose output "
+          "could not be put in {} (the message of that run said why; its manifest.yaml says how it ended), or the "
+          "previous output of {} that a publish replaced and was stopped before deleting it. Nothing was deleted: "
+          "compare the two folders' manifest.yaml (start_time, status), keep what you need and delete the rest by hand",
+          io::shellQuote(dir), io::shellQuote(into.string()), io::shellQuote(into.string())));
+    target = into;
   } else if (!io::isRunFolder(source)) {
     throw StateError(fmt::format("resume {}: not a fipsph run folder (no manifest.yaml written by fipsph)", dir));
   }
+  // one writer: the folder's lock before anything is read (a run still writing it holds it)
+  const fs::path final = io::checkOutputTarget(target, false);
+  std::optional<io::OutputLock> lock;
+  if (DistributedDomain::launchedRank() == 0) lock.emplace(final);
   const fs::path file = source / kCheckpointFile;
   if (!fs::exists(file))
     throw StateError(fmt::format("resume {}: the run wrote no {} (it ended before its first checkpoint, or before "
@@ -876,7 +1028,7 @@ RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& ove
   RunOptions o = options;
   o.outDir = target.string();
   o.force = false;
-  return runLoop(scene, o, &from);
+  return runLoop(scene, o, &from, lock ? &*lock : nullptr);
 }
 
 std::string formatSummary(const RunSummary& s) {
@@ -911,10 +1063,10 @@ std::string formatSummary(const RunSummary& s) {
     text += fmt::format("  resumed from the checkpoint at t = {} s (step {})\n", s.resumedFromTime, s.resumedFromStep);
   if (s.checkpointStep >= 0 && (s.interruptedBy || s.stoppedAtMaxSteps))
     text += fmt::format("  checkpoint at t = {} s (step {}); continue with: fipsph resume {}\n", s.checkpointTime,
-                        s.checkpointStep, s.outDir);
+                        s.checkpointStep, io::shellQuote(s.outDir));
   else if (s.checkpointStep >= 0 && s.completed)
     text += fmt::format("  checkpoint at t = {} s (step {}); extend with: fipsph resume {} --set time.end=T\n",
-                        s.checkpointTime, s.checkpointStep, s.outDir);
+                        s.checkpointTime, s.checkpointStep, io::shellQuote(s.outDir));
   return text;
 }
 

@@ -16,6 +16,9 @@ struct RunOptions {
   bool progress = true;                  // print progress lines to stderr
   std::vector<std::string> commandLine;  // recorded in the manifest
   bool force = false;                    // write into a non-empty folder that is not a run folder
+  // another process writing outDir: wait until it is done (else: refused, naming it). For test
+  // suites and scripts that run the same case from several processes.
+  bool waitForOutput = false;
 };
 
 struct StageTime {
@@ -69,6 +72,19 @@ RunSummary runScene(const Scene& scene, const RunOptions& options);
 // (core/state_archive.hpp) naming the folder and the reason when it cannot continue: no
 // checkpoint, another build or scene, a broken run, a time.end not after the checkpoint.
 RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& overrides, const RunOptions& options);
+
+// The summary of a finished run from its folder's manifest.yaml (status, reason, steps, times,
+// errors, statistics, stage times), as runScene returned it; for an ablation continued after
+// some of its treatments finished. Throws StateError naming the file if it cannot be read.
+RunSummary summaryFromRunFolder(const std::string& dir);
+
+// The status a run folder's manifest.yaml records ("completed", "interrupted", ...; empty if
+// there is none or it cannot be read).
+std::string runFolderStatus(const std::string& dir);
+
+// The staging folders `<dir>.partial-*` next to `dir` that a killed run left and that can be
+// continued (no ledger), first few, sorted.
+std::vector<std::string> continuableStagingFolders(const std::string& dir);
 
 // The fields `fipsph resume --set` may change: time.end, time.max_steps and the output cadence.
 const std::vector<std::string>& resumeSettableFields();

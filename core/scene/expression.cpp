@@ -52,12 +52,18 @@ std::string describePoint(const std::vector<std::string>& variables,
 }
 }  // namespace
 
+// An expression as an error message quotes it: at most 60 characters of it (an expression may
+// be as long as a scene file).
+std::string quotedExcerpt(const std::string& text) {
+  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+}
+
 ExpressionValueError::ExpressionValueError(const std::string& name, const std::string& text,
                                            const std::vector<std::string>& variables,
                                            std::vector<double> values, double result)
     : std::invalid_argument(fmt::format(
           "{}{}\"{}\" evaluates to {} at {}: an expression must be finite wherever it is evaluated",
-          name, name.empty() ? "" : " = ", text, number(result), describePoint(variables, values))),
+          name, name.empty() ? "" : " = ", quotedExcerpt(text), number(result), describePoint(variables, values))),
       name_(name),
       text_(text),
       values_(std::move(values)),
@@ -214,7 +220,7 @@ Expression::~Expression() = default;
 double Expression::operator()(std::span<const double> values) const {
   if (!compiled_) return 0.0;
   if (values.size() != compiled_->values.size())
-    throw std::invalid_argument(fmt::format("{}: \"{}\" takes {} values ({}), not {}", name_, text_,
+    throw std::invalid_argument(fmt::format("{}: \"{}\" takes {} values ({}), not {}", name_, quotedExcerpt(text_),
                                             compiled_->values.size(), join(variables_),
                                             values.size()));
   std::copy(values.begin(), values.end(), compiled_->values.begin());

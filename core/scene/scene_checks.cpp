@@ -124,6 +124,13 @@ bool fitsInMemory(const Scene& scene, const std::vector<Point>& lo, const std::v
     wallParticleBounds(w, d, hOverD, l, h);
     count += 2.0 * ((h.x - l.x) / d + (h.y - l.y) / d) * (2.0 * hOverD + 1.0);
   }
+  if (!std::isfinite(count)) {
+    log.add(marks.resolution, "resolution", fmt::format("{}", d),
+            "gives a particle count that is not a finite number (the walls' layers, a few d thick, overflow at this "
+            "spacing): the spacing must be small against the scene",
+            {"resolution"});
+    return false;
+  }
   const double need = count * kBytesPerParticle, have = availableMemory();
   if (need <= have) return true;
   log.add(marks.resolution, "resolution", fmt::format("{}", d),

@@ -7,6 +7,13 @@ namespace fipsph::scene_detail {
 
 namespace {
 
+// A --set value is read like a scene file, so it has a scene file's bound.
+constexpr std::size_t kMaxOverrideBytes = 1u << 20;
+
+bool allDigits(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
 bool isIndex(const std::string& s) {
   return !s.empty() && s.size() < 10 && s.find_first_not_of("0123456789") == std::string::npos;
 }
@@ -66,6 +73,12 @@ std::vector<OverrideRecord> applyOverrides(YAML::Node& root, const std::vector<s
                                             key));
       continue;
     }
+    if (arg.size() > kMaxOverrideBytes) {
+      // (the issue shows the key only: echoing a megabyte helps nobody)
+      log.addOverrideIssue(key + "=...", fmt::format("the value is {} bytes; a whole scene is at most {}",
+                                                     arg.size() - eq - 1, kMaxOverrideBytes));
+      continue;
+    }
     YAML::Node value;
     try {
       value = parseValue(arg.substr(eq + 1));
@@ -84,6 +97,12 @@ std::vector<OverrideRecord> applyOverrides(YAML::Node& root, const std::vector<s
       const bool last = s + 1 == segments.size();
       std::string childPath;
       if (cur.IsSequence()) {
+        if (allDigits(seg) && !isIndex(seg)) {
+          log.addOverrideIssue(arg, fmt::format("index {} is out of range: '{}' has {} entr{}", seg, path, cur.size(),
+                                                cur.size() == 1 ? "y" : "ies"));
+          failed = true;
+          break;
+        }
         if (!isIndex(seg)) {
           // a negative index ("fluids.-1") is meant as an index: replace it, do not insert one
           const bool negative = seg.size() > 1 && seg[0] == '-' && isIndex(seg.substr(1));

@@ -34,10 +34,12 @@ constexpr std::size_t kMaxFluids = 255;  // phase ids are 8-bit
 // where it is used, so nested aliases multiply).
 constexpr std::size_t kMaxSceneBytes = 1u << 20;  // 1 MiB
 constexpr std::size_t kMaxSceneNodes = 100000;
+constexpr int kMaxSceneDepth = 128;
 
 // Counts the nodes of the tree, aliases expanded, stopping past `budget`.
 std::size_t countNodes(const YAML::Node& node, std::size_t budget, int depth = 0) {
-  if (depth > 64) return budget + 1;  // deeper than any scene: refused like a blow-up
+  // deeper than any scene (regions nest 32 deep, three YAML levels each): refused like a blow-up
+  if (depth > kMaxSceneDepth) return budget + 1;
   std::size_t n = 1;
   if (node.IsMap() || node.IsSequence())
     for (auto it = node.begin(); it != node.end() && n <= budget; ++it) {
@@ -277,12 +279,19 @@ Scene loadSceneFromText(const std::string& text, const std::string& sourceName,
   }
   if (countNodes(root, kMaxSceneNodes) > kMaxSceneNodes) {
     log.add(YAML::Mark::null_mark(), "", "",
-            fmt::format("the scene expands to more than {} YAML nodes (or nests deeper than 64 levels): "
+            fmt::format("the scene expands to more than {} YAML nodes (or nests deeper than {} levels): "
                         "nested aliases (*name) multiply; a scene needs a few hundred",
-                        kMaxSceneNodes));
+                        kMaxSceneNodes, kMaxSceneDepth));
     throw SceneError(std::move(log.issues()));
   }
   log.setOverrides(applyOverrides(root, overrides, log));
+  if (!overrides.empty() && countNodes(root, kMaxSceneNodes) > kMaxSceneNodes) {
+    log.add(YAML::Mark::null_mark(), "", "",
+            fmt::format("with the --set values the scene expands to more than {} YAML nodes (or nests deeper than "
+                        "{} levels): nested aliases (*name) multiply; a scene needs a few hundred",
+                        kMaxSceneNodes, kMaxSceneDepth));
+    throw SceneError(std::move(log.issues()));
+  }
   Scene scene = parseScene(root, log);
   if (!log.empty()) {
     // In file order (the parse visits blocks in schema order); --set issues first.

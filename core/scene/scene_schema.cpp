@@ -195,17 +195,25 @@ bool isIdentifier(const std::string& s) {
 }
 
 // A name that becomes part of output file names (the scene's, a fluid's).
+constexpr std::size_t kMaxFileNameLength = 100;
 template <class B>
 Field<B> fileName(std::string key, std::string B::*m, std::string doc) {
-  Field<B> f = field<B>(std::move(key), "name", "", "letters, digits, '_', '-' and '.'", std::move(doc));
+  Field<B> f = field<B>(std::move(key), "name", "", "letters, digits, '_', '-' and '.', at most 100 characters", std::move(doc));
   f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
     std::string s = b.*m;
     if (!n.string(k, s, c.required)) return false;
     if (!n.has(k)) return true;
     if (!isFileName(s)) {
-      n.log().add(n.markOf(k), n.childPath(k), "\"" + s + "\"",
+      n.log().add(n.markOf(k), n.childPath(k), "\"" + (s.size() > 60 ? s.substr(0, 57) + "..." : s) + "\"",
                   "must be a non-empty name of letters, digits, '_', '-' and '.' (it names "
                   "output files)");
+      return false;
+    }
+    if (s.size() > kMaxFileNameLength) {
+      // a frame is <name>_000000.vtu, a staging folder <name>.partial-<pid>: a file name has 255 bytes
+      n.log().add(n.markOf(k), n.childPath(k), "\"" + s.substr(0, 57) + "...\"",
+                  fmt::format("is {} characters long: at most {} (it names output files and folders)", s.size(),
+                              kMaxFileNameLength));
       return false;
     }
     b.*m = s;

@@ -68,6 +68,16 @@ fipsph_cli_test(validate_set_bad_value 1 "--set time.courant=0.7: must be a fini
                 ARGS validate ${valid} --set=time.courant=0.7)
 fipsph_cli_test(validate_unknown_model 1 "no_such_model" ARGS validate ${FIPSPH_CLI_SCENES}/unknown_model.yaml)
 
+# Bounded: an alias bomb given through --set is refused as in a scene file (before it expands);
+# an index too long to be a number is out of range, not a key.
+fipsph_cli_test(set_alias_bomb_refused 1 "with the --set values the scene expands to more than 100000 YAML nodes"
+                ARGS validate ${valid} --set "interface.options={a: &a [1,1,1,1,1,1,1,1,1,1], b: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a,*a], c: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b,*b], d: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c,*c], e: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d,*d], f: &f [*e,*e,*e,*e,*e,*e,*e,*e,*e,*e], g: [*f,*f,*f,*f,*f,*f,*f,*f,*f,*f]}")
+set_tests_properties(cli.set_alias_bomb_refused PROPERTIES TIMEOUT 10)
+fipsph_cli_test(duplicate_wall_refused 1 "walls\\[0\\] and walls\\[1\\] overlap: they put particles 0 d apart"
+                ARGS validate ${FIPSPH_CLI_SCENES}/duplicate_wall.yaml)
+fipsph_cli_test(set_huge_index_out_of_range 1 "index 99999999999999999999 is out of range: 'fluids' has 1 entry"
+                ARGS validate ${valid} --set fluids.99999999999999999999.density=1)
+
 # A valid scene: the resolved scene (re-parseable YAML) and what a run would build.
 fipsph_cli_test(validate_valid 0 "name: \"cli_column\".*resolution: 0.01.*time:.*end: 0.02.*# What a run would build:"
                 ARGS validate ${valid} --set time.end=0.02)
@@ -119,6 +129,11 @@ foreach(sig_rc INT:130 TERM:143 HUP:129)
   set_tests_properties(cli.interrupt_${sig} PROPERTIES LABELS unit TIMEOUT 60)
 endforeach()
 
+add_test(NAME cli.signal_outside_loop
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/signal_outside_loop.sh $<TARGET_FILE:fipsph>
+                 ${CMAKE_SOURCE_DIR}/experiments/dam_break/scene.yaml ${CMAKE_CURRENT_BINARY_DIR}/cases/signal_outside_loop)
+set_tests_properties(cli.signal_outside_loop PROPERTIES LABELS unit TIMEOUT 60)
+
 # On several MPI ranks only `run`, `ablate` and `resume` run (decomposed; tests/CMakeLists.txt runs them
 # under mpiexec); the others refuse (each rank would do the whole one-process work); a stop at
 # time.max_steps is recorded as stopped, not completed.
@@ -155,6 +170,21 @@ add_test(NAME cli.resume_refusals
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/resume_refusals.sh $<TARGET_FILE:fipsph> ${valid}
                  ${CMAKE_CURRENT_BINARY_DIR}/cases/resume_refusals)
 set_tests_properties(cli.resume_refusals PROPERTIES LABELS unit TIMEOUT 120)
+add_test(NAME cli.output_folder_cases
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_cases.sh $<TARGET_FILE:fipsph> ${valid}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases/output_folder_cases)
+set_tests_properties(cli.output_folder_cases PROPERTIES LABELS unit TIMEOUT 180)
+add_test(NAME cli.ablate_resume
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ablate_resume_case.sh $<TARGET_FILE:fipsph>
+                 ${CMAKE_SOURCE_DIR}/tests/tools/same_diagnostics.py
+                 ${CMAKE_SOURCE_DIR}/experiments/hydrostatic_column/scene.yaml ${CMAKE_CURRENT_BINARY_DIR}/cases/ablate_resume)
+set_tests_properties(cli.ablate_resume PROPERTIES LABELS unit TIMEOUT 240)
+# The output folder's state machine under random sequences of run, interrupt, kill, resume,
+# second writers and the user's files (seeded: a failure prints its sequence).
+add_test(NAME cli.output_folder_fuzz
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_fuzz.py $<TARGET_FILE:fipsph> ${valid}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cases/output_folder_fuzz --seed 1 --ops 40)
+set_tests_properties(cli.output_folder_fuzz PROPERTIES LABELS unit TIMEOUT 300)
 fipsph_cli_test(resume_help 0 "Usage: fipsph resume DIR.*bit-identical" ARGS resume --help)
 fipsph_cli_test(resume_needs_folder 2 "resume needs one run folder" ARGS resume)
 fipsph_cli_test(resume_no_out 2 "unknown option '--out' for 'resume'" ARGS resume somewhere --out x)

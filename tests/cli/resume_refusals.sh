@@ -4,7 +4,8 @@
 # no folder, a folder that is not a run folder, a run without a checkpoint, a completed run
 # without a later time.end, a run stopped at time.max_steps without a larger one, --set of a field that would change the run, a time.end not after
 # the checkpoint, a checkpoint of another scene, a truncated or damaged checkpoint, one
-# written by another build, a run that broke, and a staging folder a live process writes.
+# written by another build, a run that broke, a diagnostics row duplicated or garbled, a frame
+# cut short, and a staging folder that holds a finished output.
 #   resume_refusals.sh FIPSPH SCENE WORKDIR
 set -u
 fipsph=$1 scene=$2 work=$3
@@ -73,6 +74,28 @@ cp -r A D
 sed -i 's/^status: "completed"/status: "broke"/' D/manifest.yaml
 refused "resume D: the run broke .* would break again" resume D --set time.end=0.1
 
+# what the continued run would carry forward is checked against the checkpoint
+cp -r A G
+sed -i 2p G/diagnostics.csv
+refused "G/diagnostics.csv: line 3 is not the row of step 2 \(it begins '1'" resume G --set time.end=0.1
+cp -r A G2
+sed -i '2s/.*/garbage/' G2/diagnostics.csv
+refused "G2/diagnostics.csv: line 2 is not the row of step 1 \(it begins 'garbage'" resume G2 --set time.end=0.1
+"$fipsph" run "$scene" --set time.end=0.05 --set output.vtu=true --set output.every=0.01 --out F --quiet > run.txt 2>&1 \
+  || fail "the run with frames failed"
+frame=$(ls F/frames/*_000001.vtu)
+head -c 1000 "$frame" > cut.vtu && mv cut.vtu "$frame"
+refused "frame 1 of the checkpointed run is cut short or damaged" resume F --set time.end=0.1
+
+# bounded: the header is read before the body, so neither a device nor a huge file is read whole
+cp -r A Z
+rm Z/checkpoint.bin && ln -s /dev/zero Z/checkpoint.bin
+refused "Z/checkpoint.bin: not a regular file" resume Z --set time.end=0.1
+rm Z/checkpoint.bin && truncate -s 20G Z/checkpoint.bin
+refused "Z/checkpoint.bin: not a fipsph checkpoint" resume Z --set time.end=0.1
+rm -f Z/checkpoint.bin
+
 cp -r A "E.partial-$$"
-refused "process $$ is still writing this folder" resume "E.partial-$$" --set time.end=0.1
+refused "resume E.partial-$$: this folder holds a finished output, not a run that was stopped" \
+  resume "E.partial-$$" --set time.end=0.1
 echo "ok: every refusal named its reason; A unchanged"

@@ -33,6 +33,7 @@ inline RunSummary runCase(const std::string& scene, const std::vector<std::strin
   options.outDir = std::string(FIPSPH_BINARY_DIR) + "/test-output/" + outName;
   options.progress = false;
   options.commandLine = {"test", scene};
+  options.waitForOutput = true;  // test cases of one file run the same case in parallel processes
   return runScene(s, options);
 }
 

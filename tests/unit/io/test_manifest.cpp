@@ -137,3 +137,16 @@ TEST_CASE("Manifest: status names and repeated keys", "[io][manifest]") {
   m.summary = {{"steps", std::int64_t{1}}, {"steps", std::int64_t{2}}};
   CHECK_THROWS_WITH(formatManifest(m), Catch::Contains("'steps' is given twice"));
 }
+
+TEST_CASE("Manifest: bytes that are not UTF-8 are escaped so that the manifest stays UTF-8", "[io][manifest]") {
+  RunManifest m;
+  m.commandLine = {"fipsph", "run", "--out", "r\xe9sultats", "caf\xc3\xa9", std::string("\xed\xa0\x80", 3)};
+  m.finish(RunStatus::Completed);
+  const std::string text = formatManifest(m);
+  CHECK(text.find("r\\xe9sultats") != std::string::npos);   // Latin-1 'é': escaped
+  CHECK(text.find("caf\xc3\xa9") != std::string::npos);      // UTF-8 'é': kept
+  CHECK(text.find("\\xed\\xa0\\x80") != std::string::npos);  // a surrogate is not UTF-8: escaped
+  CHECK(text.find('\xe9') == std::string::npos);
+  const YAML::Node y = YAML::Load(text);
+  CHECK(y["status"].as<std::string>() == "completed");
+}

@@ -94,8 +94,10 @@ TEST_CASE("OutputDirectory: publish replaces what the earlier run wrote and keep
   fs::create_directories(final / "frames");
   writeText(final / "manifest.yaml", kManifest);
   writeText(final / "diagnostics.csv", "old");
-  writeText(final / "frames" / "old.vtu", "old");
+  writeText(final / "frames" / "old_000000.vtu", "old");
+  // a ledger as older versions wrote it: top-level names only (its frames are the frame files)
   writeText(final / ".fipsph-outputs", "manifest.yaml\ndiagnostics.csv\nframes\n");
+  writeText(final / "frames" / "picked.vtu", "the user's");
   writeText(final / "notes.txt", "the user's");  // not written by the earlier run
   fs::create_directories(final / "figures");
   writeText(final / "figures" / "a.png", "png");
@@ -114,8 +116,9 @@ TEST_CASE("OutputDirectory: publish replaces what the earlier run wrote and keep
   CHECK(entries(final) == (std::vector<std::string>{".fipsph-outputs", "figures", "frames", "manifest.yaml", "notes.txt"}));
   CHECK(readFile(final / "notes.txt") == "the user's");
   CHECK(readFile(final / "figures" / "a.png") == "png");
-  CHECK(readFile(final / ".fipsph-outputs") == "frames\nmanifest.yaml\n");
-  CHECK(entries(final / "frames") == std::vector<std::string>{"new.vtu"});
+  CHECK(readFile(final / ".fipsph-outputs") == "frames/new.vtu\nmanifest.yaml\n");
+  CHECK(entries(final / "frames") == (std::vector<std::string>{"new.vtu", "picked.vtu"}));
+  CHECK(readFile(final / "frames" / "picked.vtu") == "the user's");
   CHECK(readFile(final / "frames" / "new.vtu") == "new");
   CHECK_THROWS_AS(out.publish(), std::logic_error);
   CHECK_THROWS_AS(out.path("late.txt"), std::logic_error);
@@ -206,9 +209,12 @@ TEST_CASE("OutputDirectory: a non-empty folder that is not a run folder is refus
   {
     OutputDirectory out(final, true);
     writeText(out.path("manifest.yaml"), kManifest);
-    CHECK_THROWS_WITH(out.publish(), Catch::Contains("already has 'manifest.yaml'") && Catch::Contains("kept in"));
+    CHECK_THROWS_WITH(out.publish(), Catch::Contains("already has 'manifest.yaml'") &&
+                                         Catch::Contains("kept, complete, in '" + out.stagingPath().string() + "'"));
   }
   CHECK(readFile(final / "manifest.yaml") == "apiVersion: v1\n");
+  // the refused output is where the message says
+  CHECK(readFile(root / fmt::format("project.partial-{}", ::getpid()) / "manifest.yaml") == kManifest);
 }
 
 TEST_CASE("OutputDirectory: the current folder, the home folder and a project root are refused", "[io][outdir]") {
@@ -241,4 +247,62 @@ TEST_CASE("OutputDirectory: a symbolic link names its target, which receives the
   CHECK(fs::is_symlink(root / "link"));
   CHECK(readFile(root / "link" / "manifest.yaml") == kManifest);
   CHECK(readFile(root / "real" / "manifest.yaml") == kManifest);
+}
+
+TEST_CASE("OutputDirectory: a symbolic link to a folder that does not exist yet names that folder", "[io][outdir]") {
+  const auto root = freshDir("outdir_dangling");
+  fs::create_symlink("later/target", root / "dangle");
+  {
+    OutputDirectory out(root / "dangle");
+    CHECK(out.finalPath() == root / "later" / "target");
+    writeText(out.path("manifest.yaml"), kManifest);
+    out.publish();
+  }
+  CHECK(fs::is_symlink(root / "dangle"));
+  CHECK(readFile(root / "dangle" / "manifest.yaml") == kManifest);
+  fs::create_symlink("loop_b", root / "loop_a");
+  fs::create_symlink("loop_a", root / "loop_b");
+  CHECK_THROWS_WITH(OutputDirectory(root / "loop_a"), Catch::Contains("too many levels of symbolic links"));
+}
+
+TEST_CASE("OutputDirectory: a refused publish keeps the new output where the message says", "[io][outdir]") {
+  const auto root = freshDir("outdir_refused");
+  const auto final = root / "e";
+  fs::create_directories(final);
+  std::string message;
+  fs::path staging;
+  {
+    OutputDirectory out(final);
+    staging = out.stagingPath();
+    writeText(out.path("manifest.yaml"), kManifest);
+    writeText(out.path("frames/e_000000.vtu"), "frame");
+    writeText(final / "notes.txt", "n");  // a file appears in the (empty) folder during the run
+    try {
+      out.publish();
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    CHECK_FALSE(out.isOpen());
+    CHECK_FALSE(out.isPublished());
+  }  // the destructor must not delete it
+  CHECK_THAT(message, Catch::Contains("no longer empty") && Catch::Contains("kept, complete, in '" + staging.string() + "'"));
+  CHECK(readFile(staging / "manifest.yaml") == kManifest);
+  CHECK(readFile(staging / "frames" / "e_000000.vtu") == "frame");
+  CHECK(fs::exists(staging / ".fipsph-outputs"));  // a finished output: never continued
+  CHECK(entries(final) == std::vector<std::string>{"notes.txt"});
+}
+
+TEST_CASE("OutputDirectory: a staging folder a killed process with the same pid left is not deleted", "[io][outdir]") {
+  const auto root = freshDir("outdir_pid_reuse");
+  const auto leftover = root / fmt::format("run.partial-{}", ::getpid());
+  fs::create_directories(leftover);
+  writeText(leftover / "diagnostics.csv", "an interrupted run's rows");
+  {
+    OutputDirectory out(root / "run");
+    CHECK(out.stagingPath() == root / fmt::format("run.partial-{}-2", ::getpid()));
+    writeText(out.path("manifest.yaml"), kManifest);
+    out.publish();
+  }
+  CHECK(readFile(leftover / "diagnostics.csv") == "an interrupted run's rows");
+  CHECK(readFile(root / "run" / "manifest.yaml") == kManifest);
 }

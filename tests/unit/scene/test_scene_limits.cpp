@@ -65,3 +65,26 @@ TEST_CASE("strings that are not UTF-8 are refused where they were written", "[sc
   CHECK_THAT(test::errorText(kScene + "description: \"\xc0\xaf\"\n"), Catch::Contains("not valid UTF-8"));      // overlong '/'
   CHECK(loadSceneFromText(kScene + "description: \"caf\xc3\xa9, \xe2\x88\x87p\"\n", "t.yaml").description == "caf\xc3\xa9, \xe2\x88\x87p");
 }
+
+TEST_CASE("regions nested 30 deep are read and 33 deep are refused as regions", "[scene][limits]") {
+  const auto nested = [](int depth) {
+    std::string r = "{rectangle: {min: [0, 0], max: [0.5, 0.5]}}";
+    for (int k = 0; k < depth; ++k) r = "{union: [" + r + "]}";
+    return "name: t\nresolution: 0.05\nfluids:\n  - {name: water, density: 1000, region: " + r + "}\n";
+  };
+  CHECK_NOTHROW(loadSceneFromText(nested(30), "t.yaml"));
+  CHECK_THAT(test::errorText(nested(33)), Catch::Contains("regions nest deeper than 32"));
+}
+
+TEST_CASE("a name too long for a file name is refused by validation, not by the run", "[scene][limits]") {
+  const std::string scene = "name: " + std::string(250, 'n') + "\nresolution: 0.05\nfluids:\n"
+                            "  - {name: water, density: 1000, region: {rectangle: {min: [0, 0], max: [0.5, 0.5]}}}\n";
+  CHECK_THAT(test::errorText(scene), Catch::Contains("field 'name'") && Catch::Contains("is 250 characters long: at most 100"));
+  CHECK_NOTHROW(loadSceneFromText(kScene, "t.yaml", {"name=" + std::string(100, 'n')}));
+}
+
+TEST_CASE("a resolution so large that the particle count overflows is refused naming it", "[scene][limits]") {
+  const std::string e = test::errorText(kScene + "walls:\n  - box: {min: [0, 0], max: [0.5, 0.5]}\n", {"resolution=1e308"});
+  CHECK_THAT(e, Catch::Contains("--set resolution=1e308: gives a particle count that is not a finite number"));
+  CHECK_THAT(e, !Catch::Contains("inf particles"));
+}
