@@ -92,7 +92,14 @@ bool looksLikeFrame(const std::string& name) {
 class ProgramFiles {
  public:
   explicit ProgramFiles(const fs::path& dir) {
-    std::ifstream in(dir / kOutputsLedger);
+    std::error_code ec;
+    const fs::path ledger = dir / kOutputsLedger;
+    if (fs::exists(fs::symlink_status(ledger, ec)) &&
+        (!fs::is_regular_file(ledger, ec) || fs::file_size(ledger, ec) > kLedgerBytesMax)) {
+      unreadable_ = true;  // not a ledger the program wrote: nothing in the folder is taken as its
+      return;
+    }
+    std::ifstream in(ledger);
     if (in) {
       for (std::string line; std::getline(in, line);)
         if (!line.empty()) paths_.insert(line);
@@ -104,6 +111,8 @@ class ProgramFiles {
           paths_.insert(e);
     }
   }
+  // A ledger that is not a regular file of a sensible size (it lists one line per file).
+  [[nodiscard]] bool unreadable() const { return unreadable_; }
   // Did the program write `rel` (a file, or a folder it wrote files in)?
   [[nodiscard]] bool wrote(const std::string& rel) const {
     if (paths_.count(rel) != 0) {
@@ -122,7 +131,9 @@ class ProgramFiles {
   }
 
  private:
+  static constexpr std::uintmax_t kLedgerBytesMax = 64u << 20;
   std::set<std::string> paths_;
+  bool unreadable_ = false;
 };
 
 // The entries of run folder `dir` that its program did not write (a user's notes, figures,
@@ -180,9 +191,14 @@ void stopHereForTest(int step) {
 }  // namespace
 
 bool isRunFolder(const fs::path& dir) {
-  std::ifstream in(dir / "manifest.yaml");
-  std::string first;
-  return in && std::getline(in, first) && first.rfind("# fipsph run manifest", 0) == 0;
+  // the first bytes only: a manifest.yaml that is a device or a huge file is not read
+  constexpr std::string_view kFirst = "# fipsph run manifest";
+  std::error_code ec;
+  if (!fs::is_regular_file(dir / "manifest.yaml", ec)) return false;
+  std::ifstream in(dir / "manifest.yaml", std::ios::binary);
+  char buf[kFirst.size()] = {};
+  in.read(buf, sizeof buf);
+  return in.gcount() == static_cast<std::streamsize>(sizeof buf) && std::string_view(buf, sizeof buf) == kFirst;
 }
 
 fs::path resolveOutputFolder(const fs::path& given) {
@@ -352,7 +368,12 @@ void OutputDirectory::publish() {
 
   // 2. What the user put in the previous run folder stays; a name both use stops the publish.
   std::vector<std::string> carried;
-  userEntries(final_, ProgramFiles(final_), "", kLedgerDepth, carried);
+  const ProgramFiles previous(final_);
+  if (previous.unreadable())
+    throw kept(fmt::format("its {} is not a list the program wrote (not a regular file, or larger than any "
+                           "run's), so what in it is yours cannot be told",
+                           kOutputsLedger));
+  userEntries(final_, previous, "", kLedgerDepth, carried);
   for (const std::string& e : carried) {
     if (fs::exists(fs::symlink_status(staging_ / e, ec))) {
       throw kept(fmt::format("{} there was not written by the previous run, and this run writes an entry of that "

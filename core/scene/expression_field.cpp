@@ -8,14 +8,20 @@ namespace fipsph::scene_detail {
 namespace {
 
 // The text with the part an error is at in brackets ("y < [*] x"); muParser uses no brackets,
-// so they cannot be mistaken for part of the expression.
+// so they cannot be mistaken for part of the expression. A long text is shown as the 30
+// characters either side ("..." where it is cut): an expression may be as long as a scene.
 std::string marked(const std::string& text, int position, const std::string& token) {
+  constexpr std::size_t kContext = 30;
   const auto at = static_cast<std::size_t>(position);
-  if (at >= text.size()) return fmt::format("at the end of \"{}\"", text);
+  const auto cut = [&](std::size_t from, std::size_t to) {
+    return std::string(from > 0 ? "..." : "") + text.substr(from, to - from) + (to < text.size() ? "..." : "");
+  };
+  if (at >= text.size()) return fmt::format("at the end of \"{}\"", cut(text.size() > 2 * kContext ? text.size() - 2 * kContext : 0, text.size()));
   std::size_t length = 1;
-  if (!token.empty() && text.compare(at, token.size(), token) == 0) length = token.size();
-  return fmt::format("marked: \"{}[{}]{}\"", text.substr(0, at), text.substr(at, length),
-                     text.substr(at + length));
+  if (!token.empty() && text.compare(at, token.size(), token) == 0) length = std::min<std::size_t>(token.size(), kContext);
+  const std::size_t from = at > kContext ? at - kContext : 0, to = std::min(text.size(), at + length + kContext);
+  return fmt::format("marked: \"{}{}[{}]{}{}\"", from > 0 ? "..." : "", text.substr(from, at - from),
+                     text.substr(at, length), text.substr(at + length, to - at - length), to < text.size() ? "..." : "");
 }
 
 }  // namespace

@@ -77,7 +77,7 @@ class NonFiniteReport {
     if (!reported_.insert(field).second) return;
     const auto mark = marks_.expressions.find(field);
     log_.add(mark != marks_.expressions.end() ? mark->second : fallback, field,
-             "\"" + text + "\"",
+             "\"" + (text.size() > 60 ? text.substr(0, 57) + "..." : text) + "\"",
              fmt::format("evaluates to {} at x = {:.6g}, y = {:.6g}: {}",
                          std::isnan(value) ? std::string("nan") : fmt::format("{}", value), at.x,
                          at.y, requirement));

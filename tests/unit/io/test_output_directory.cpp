@@ -306,3 +306,21 @@ TEST_CASE("OutputDirectory: a staging folder a killed process with the same pid 
   CHECK(readFile(leftover / "diagnostics.csv") == "an interrupted run's rows");
   CHECK(readFile(root / "run" / "manifest.yaml") == kManifest);
 }
+
+TEST_CASE("OutputDirectory: a manifest or ledger that is a device is not read", "[io][outdir]") {
+  const auto root = freshDir("outdir_devices");
+  fs::create_directories(root / "m");
+  fs::create_symlink("/dev/zero", root / "m" / "manifest.yaml");
+  CHECK_FALSE(fipsph::io::isRunFolder(root / "m"));
+  CHECK_THROWS_WITH(OutputDirectory(root / "m"), Catch::Contains("is not empty and is not a fipsph run folder"));
+  fs::create_directories(root / "r");
+  writeText(root / "r" / "manifest.yaml", kManifest);
+  writeText(root / "r" / "notes.txt", "mine");
+  fs::create_symlink("/dev/zero", root / "r" / ".fipsph-outputs");
+  {
+    OutputDirectory out(root / "r");
+    writeText(out.path("manifest.yaml"), kManifest);
+    CHECK_THROWS_WITH(out.publish(), Catch::Contains("is not a list the program wrote") && Catch::Contains("kept, complete, in"));
+  }
+  CHECK(readFile(root / "r" / "notes.txt") == "mine");
+}

@@ -88,3 +88,18 @@ TEST_CASE("a resolution so large that the particle count overflows is refused na
   CHECK_THAT(e, Catch::Contains("--set resolution=1e308: gives a particle count that is not a finite number"));
   CHECK_THAT(e, !Catch::Contains("inf particles"));
 }
+
+TEST_CASE("an error in a long expression quotes a short part of it", "[scene][limits]") {
+  std::string sum;
+  for (int k = 0; k < 3000; ++k) sum += "x+";
+  const auto scene = [](const std::string& e) {
+    return "name: t\nresolution: 0.05\nfluids:\n  - {name: water, density: 1000, region: {expression: \"" + e +
+           "\", bounds: {min: [0, 0], max: [0.5, 0.5]}}}\n";
+  };
+  const std::string syntax = test::errorText(scene(sum + "*"));
+  CHECK_THAT(syntax, Catch::Contains("marked: \"...x+x+x+") && Catch::Contains("[*]\""));
+  CHECK(syntax.size() < 600);
+  const std::string value = test::errorText(scene(sum + "sqrt(x-1)"));
+  CHECK_THAT(value, Catch::Contains("evaluates to nan"));
+  CHECK(value.size() < 600);
+}
