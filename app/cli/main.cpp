@@ -79,6 +79,8 @@ int runtimeError(const std::exception& e) {
                DistributedDomain::launchedRanks(), e.what());
   else
     fmt::print(stderr, "fipsph: error: {}\n", e.what());
+  if (const std::string left = outputAfterFailure(); !left.empty() && DistributedDomain::launchedRank() == 0)
+    fmt::print(stderr, "fipsph: {}\n", left);
   return stopAllRanks(kSceneError);
 }
 

@@ -476,6 +476,12 @@ void OutputDirectory::discard() noexcept {
   release();
 }
 
+void OutputDirectory::keepStaging() noexcept {
+  if (!open_) return;
+  open_ = false;
+  release();
+}
+
 void OutputDirectory::release() noexcept {
   if (final_.empty()) return;
   try {

@@ -81,6 +81,10 @@ class OutputDirectory {
   // Deletes the staging directory and everything in it. Never throws.
   void discard() noexcept;
 
+  // Stops owning the staging directory without deleting it: a run that failed leaves what it
+  // wrote there, as a killed one does (resume continues it from its last checkpoint).
+  void keepStaging() noexcept;
+
   [[nodiscard]] const std::filesystem::path& finalPath() const { return final_; }
   [[nodiscard]] const std::filesystem::path& stagingPath() const { return staging_; }
   // True until publish() or discard().

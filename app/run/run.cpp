@@ -636,6 +636,44 @@ int signalOnAnyRank(const IsphStepper& stepper) {
 
 // The run (from the scene's initial state, or from a checkpoint): set-up, the time loop,
 // checkpoints, the end.
+// What a run that failed with an exception left (outputAfterFailure): set when such an
+// exception leaves runLoop while the run writes its staging folder, which is then kept (a run
+// that failed after hours, on a full disk say, is continued from its last checkpoint as a
+// killed one is).
+std::string& failureNoteText() {
+  static std::string text;
+  return text;
+}
+
+class FailureNote {
+ public:
+  FailureNote(std::optional<io::OutputDirectory>& out, std::filesystem::path dir, bool resumed)
+      : out_(out), dir_(std::move(dir)), resumed_(resumed), exceptions_(std::uncaught_exceptions()) {
+    failureNoteText().clear();
+  }
+  ~FailureNote() {
+    if (std::uncaught_exceptions() == exceptions_ || !out_ || !out_->isOpen()) return;
+    const std::filesystem::path staging = out_->stagingPath();
+    out_->keepStaging();
+    std::error_code ec;
+    const bool checkpoint = std::filesystem::exists(staging / kCheckpointFile, ec);
+    failureNoteText() = fmt::format(
+        "{} is as it was before this {}; what this one wrote is kept in {}{}", io::shellQuote(dir_.string()),
+        resumed_ ? "resume" : "run", io::shellQuote(staging.string()),
+        checkpoint ? fmt::format(": once the cause is fixed, continue it with: fipsph resume {}",
+                                 io::shellQuote(staging.string()))
+                   : " (it has no checkpoint yet: look at its frames and diagnostics, then delete it)");
+  }
+  FailureNote(const FailureNote&) = delete;
+  FailureNote& operator=(const FailureNote&) = delete;
+
+ private:
+  std::optional<io::OutputDirectory>& out_;
+  std::filesystem::path dir_;
+  bool resumed_;
+  int exceptions_;
+};
+
 // `held`: the output folder's lock, when the caller (resume) took it already.
 RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePoint* resume,
                    const io::OutputLock* held = nullptr) {
@@ -676,6 +714,9 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   const InterruptsDeferred deferred;
   std::optional<io::OutputDirectory> outFolder;
   if (writer) outFolder.emplace(outDir, options.force);
+  // an exception from here to the publish keeps the staging folder and says where it is
+  const FailureNote failureNote(outFolder, outFolder ? outFolder->finalPath() : std::filesystem::path(outDir),
+                                resume != nullptr);
   const io::OutputDirectory* out = outFolder ? &*outFolder : nullptr;
   io::RunManifest manifest;
   manifest.startTime = startTime;
@@ -823,7 +864,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
   addToManifest(manifest, summary);
   if (!out) return summary;
   io::writeManifest(out->path("manifest.yaml"), manifest);
-  outFolder->publish();
+  outFolder->publish();  // (its errors say where the outputs are)
   if (resume && resume->source != out->finalPath()) {
     // the staging folder a killed run left: its output is now in the run folder
     std::error_code ec;
@@ -895,6 +936,8 @@ std::string manifestStatus(const std::filesystem::path& manifest) {
 }
 
 }  // namespace
+
+std::string outputAfterFailure() { return failureNoteText(); }
 
 RunSummary summaryFromRunFolder(const std::string& dir) {
   const std::filesystem::path file = std::filesystem::path(dir) / "manifest.yaml";

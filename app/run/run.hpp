@@ -86,6 +86,10 @@ std::string runFolderStatus(const std::string& dir);
 // continued (no ledger), first few, sorted.
 std::vector<std::string> continuableStagingFolders(const std::string& dir);
 
+// After runScene or resumeRun threw while the run was writing: where the user's results are
+// ("'runs/drop' is as it was before this run ..."); empty otherwise.
+std::string outputAfterFailure();
+
 // The fields `fipsph resume --set` may change: time.end, time.max_steps and the output cadence.
 const std::vector<std::string>& resumeSettableFields();
 

@@ -4,7 +4,8 @@
 # a folder that does not exist yet receives the output; a process killed in the publish leaves
 # nothing that `resume` would continue over the new result; a user's file in frames/ survives a
 # re-run; a second writer is refused naming the first; a folder left by a killed run is found
-# from its final name; the commands printed for the user are shell-quoted.
+# from its final name; the commands printed for the user are shell-quoted; a run that fails
+# keeps what it wrote and says where.
 #   output_folder_cases.sh FIPSPH SCENE WORKDIR
 set -u
 fipsph=$1 scene=$2 work=$3
@@ -101,4 +102,24 @@ grep -q '^status: "interrupted"' "s p/r/manifest.yaml" || fail "the resumed run 
 [ -e "s p/r.partial-1" ] && fail "the continued staging folder is still there"
 grep -q "continue with: fipsph resume '[^']*/s p/r'$" out.txt || fail "the continue command is not quoted"
 ok "a killed run is found from its name; commands are quoted"
+# 7. A run that fails mid-way (here: a folder where its next checkpoint goes, as a full disk or
+# a vanished mount would fail a write) leaves the folder as it was, keeps what it wrote and says
+# where, with the command that continues it.
+"$fipsph" run "$scene" --set time.end=0.02 --out x --quiet > out.txt 2>&1 || fail "run x"
+before=$(md5sum x/manifest.yaml)
+"$fipsph" run "$scene" $long --set output.checkpoint_every=0.01 --out x > out.txt 2>&1 &
+pid=$!
+wait_for . "x.partial-$pid/checkpoint.bin"
+until mkdir "x.partial-$pid/checkpoint.bin.tmp" 2> /dev/null; do sleep 0.01; done  # the next checkpoint cannot be written
+( sleep 30; kill -9 $pid ) > /dev/null 2>&1 &
+watchdog=$!
+wait $pid
+rc=$?
+kill $watchdog 2> /dev/null
+[ $rc = 1 ] || fail "the failing run did not exit 1 (exit $rc)"
+grep -q "is as it was before this run; what this one wrote is kept in [^ ]*x.partial-$pid: once the cause is fixed, continue it with: fipsph resume" out.txt \
+  || fail "the failure does not say where the results are"
+[ "$before" = "$(md5sum x/manifest.yaml)" ] || fail "the failing run changed x"
+[ -f "x.partial-$pid/checkpoint.bin" ] && [ -f "x.partial-$pid/diagnostics.csv" ] || fail "the failing run's output was not kept"
+ok "a run that fails keeps its output and says where"
 echo "ok: every output-folder case kept the results"
