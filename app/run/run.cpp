@@ -102,6 +102,15 @@ class FrameWriter {
   }
   [[nodiscard]] int frames() const { return frame_; }
   [[nodiscard]] const std::vector<double>& times() const { return times_; }
+  // The byte count of each frame written (0 on the ranks that write none; vtu off: none).
+  [[nodiscard]] std::vector<double> sizes() const {
+    std::vector<double> bytes;
+    for (int k = 0; out_ != nullptr && enabled_ && k < frame_; ++k) {
+      std::error_code ec;
+      bytes.push_back(static_cast<double>(std::filesystem::file_size(file(k), ec)));
+    }
+    return bytes;
+  }
   [[nodiscard]] std::filesystem::path file(int k) const {
     return out_->path(fmt::format("frames/{}_{:06d}.vtu", name_, k));
   }
@@ -563,11 +572,20 @@ bool frameIsWhole(const std::filesystem::path& file) {
 // missing or not a row is refused: the continued run would carry it forward).
 void carryOverOutput(const ResumePoint& from, const io::OutputDirectory& out, const FrameWriter& frames,
                      const std::string& sceneName, std::int64_t rows) {
+  std::vector<double> sizes;
+  from.archive.get("run.frame_bytes", sizes);
   for (int k = 0; k < frames.frames(); ++k) {
     const auto name = fmt::format("frames/{}_{:06d}.vtu", sceneName, k);
     const auto source = from.source / name;
     if (!std::filesystem::is_regular_file(source))
       throw StateError(fmt::format("{}: frame {} of the checkpointed run is missing", source.string(), k));
+    std::error_code sec;
+    const auto bytes = std::filesystem::file_size(source, sec);
+    if (static_cast<std::size_t>(k) < sizes.size() && static_cast<double>(bytes) != sizes[static_cast<std::size_t>(k)])
+      throw StateError(fmt::format("{}: frame {} of the checkpointed run has {} bytes, the checkpoint recorded {:.0f}: "
+                                   "it was changed or cut short; the run cannot be continued bit-identically from "
+                                   "this folder",
+                                   source.string(), k, bytes, sizes[static_cast<std::size_t>(k)]));
     if (!frameIsWhole(source))
       throw StateError(fmt::format("{}: frame {} of the checkpointed run is cut short or damaged (it does not end "
                                    "with </VTKFile>); the run cannot be continued bit-identically from this folder",
@@ -757,6 +775,7 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
     reference->saveState(a, "reference.");
     statistics.save(a);
     a.put("run.frame_times", std::span<const double>(frames.times()));
+    a.put("run.frame_bytes", std::span<const double>(frames.sizes()));  // checked when resumed
     a.put("run.frame_schedule_next", schedule.next());
     a.put("run.checkpoint_next", checkpointNext);
     a.put("run.rows", static_cast<std::int64_t>(table.rows()));

@@ -85,7 +85,7 @@ refused "G2/diagnostics.csv: line 2 is not the row of step 1 \(it begins 'garbag
   || fail "the run with frames failed"
 frame=$(ls F/frames/*_000001.vtu)
 head -c 1000 "$frame" > cut.vtu && mv cut.vtu "$frame"
-refused "frame 1 of the checkpointed run is cut short or damaged" resume F --set time.end=0.1
+refused "frame 1 of the checkpointed run has 1000 bytes, the checkpoint recorded [0-9]+" resume F --set time.end=0.1
 
 # bounded: the header is read before the body, so neither a device nor a huge file is read whole
 cp -r A Z
