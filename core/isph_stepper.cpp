@@ -421,7 +421,7 @@ StepReport IsphStepper::advance(double dt) {
   return rep;
 }
 
-// 2. start-of-step pairs, only when someone reads them (ECS, pair effects)
+// 2. start-of-step pairs, only when someone reads them (ECS, pair effects); dt is not read
 void IsphStepper::startOfStepPairs(double dt) {
   (void)dt;
   if (!effectsNeedPairs_ && !scene_.scheme.ecs) return;

@@ -146,7 +146,7 @@ class IsphStepper {
   void chooseNextDt();
   // the stages of one step of length dt (advance), in order
   StepReport advance(double dt);
-  void startOfStepPairs(double dt);
+  void startOfStepPairs(double dt);  // dt is not read: pairs of the positions x^n
   void predictor(double dt);
   void updateGeometry();  // step 4
   void pressureSolve(const StepContext& ctx, StepReport& rep);
@@ -237,7 +237,7 @@ class IsphStepper {
     std::vector<double> x, y, u, v, p;
   } saved_;
   double maxPressureAcceleration_ = 0.0;
-  double lastDt_ = 0.0;  // of the last step [m/s^2]
+  double lastDt_ = 0.0;  // the time step of the last step [s]
   Point gaugePoint_;  // closed domains [m]
   Index pinned_ = -1;  // several ranks: -1 on the ranks that do not hold it
   int pinRank_ = 0;    // several ranks: the rank that holds the pinned particle

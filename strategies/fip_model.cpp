@@ -23,7 +23,8 @@ const std::vector<ModelOption>& FipModel::declaredOptions() {
        "pair's half-fluxes balance (derived, exact at rest); flux_continuity, the FIP "
        "paper's chain read literally (b_iF = 0); split_source, the FIP carries the cross-phase "
        "volume error; stiff_interface, an interface node through stiff links (derived). The "
-       "first names H1a, H1b, H2 are still read, with a deprecation note",
+       "deprecated names H1a (flux_continuity), H1b (split_source) and H2 (stiff_interface) are "
+       "still read, with a note",
        {{"H1a", "flux_continuity"}, {"H1b", "split_source"}, {"H2", "stiff_interface"}}},
       {"correction", {"same_phase", "all"}, "all for flux_balance and stiff_interface, same_phase otherwise",
        "the neighbours of the gradient correction matrix"},

@@ -1,4 +1,4 @@
-// Building blocks every treatment uses to write PPE rows (docs/method.md section 1, step 4):
+// Building blocks every treatment uses to write PPE rows (docs/method.md section 1, step 5):
 //
 //   sum_j a_ij (p_i - p_j) = b_i,   a_ij = c_K V_j K(r_ij) (1/rho)_ij >= 0 (Morris),
 //   b_i = (c_S / (n0 dt)) (Dn_i/Dt)*        (= -div u*_i / dt),

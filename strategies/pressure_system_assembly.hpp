@@ -1,4 +1,4 @@
-// The one PPE loop every treatment shares (docs/method.md section 1, step 4). It writes, for
+// The one PPE loop every treatment shares (docs/method.md section 1, step 5). It writes, for
 // every particle row in order,
 //   unknown row    sum_j a_ij (p_i - p_j) [+ the treatment's links to its own unknowns] = b_i
 //   surface row    S (p_i + delta n . grad p_i) = 0          (half-spacing zero level)

@@ -20,7 +20,7 @@ class CentralForce final : public Effect {
     f.cx = cx_;
     f.cy = cy_;
   }
-  // As for gravity with g -> Omega^2 R (docs/method.md section 1, step 7).
+  // As for gravity with g -> Omega^2 R (docs/method.md section 1, step 8).
   [[nodiscard]] double timeStepLimit(double d, double courant) const override;
 
  private:

@@ -40,7 +40,7 @@ class Effect {
   // Where the energy ledger books this effect's work (core/energy_ledger.hpp): a body force's
   // work is weighed against the potential energy its motion gains.
   [[nodiscard]] virtual LedgerStage ledgerStage() const { return LedgerStage::OtherEffects; }
-  // The largest stable step this effect allows [s] (docs/method.md section 1, step 7).
+  // The largest stable step this effect allows [s] (docs/method.md section 1, step 8).
   [[nodiscard]] virtual double timeStepLimit(double d, double courant) const {
     (void)d;
     (void)courant;

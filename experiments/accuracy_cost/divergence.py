@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""How far apart runs drift whose PPE solves differ only within the tolerance (issue 14 item 4).
+"""How far apart runs drift whose PPE solves differ only within the tolerance.
 
 usage: divergence.py RUN_ROOT OUT.png [CASE]
 
-Reads the accuracy-cost runs of CASE (default ko: the K&O dam break) in RUN_ROOT: the default
-run and its ensemble (experiments/accuracy_cost/run.py, ENSEMBLE: the PPE tolerance a decade
+Reads the accuracy-cost runs of CASE (default ko: the Koshizuka & Oka dam break) in RUN_ROOT:
+the default run and its ensemble (experiments/accuracy_cost/run.py, ENSEMBLE: the PPE tolerance a decade
 either side, and the direct solver where the case has it as a variant). Plots, against time,
 each run's leading front Z and continuous front less the default's, and its kinetic energy
 relative to the default's, interpolated onto the default's sample times; prints the largest

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Which part of the step makes the K&O dam break's front error grow with the time step (issue 13).
+"""Which part of the step makes the Koshizuka & Oka (1996) (K&O) dam break's front error grow
+with the time step.
 
 usage: dt_sensitivity.py RUN_ROOT [FIGURE]
 

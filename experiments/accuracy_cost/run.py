@@ -15,7 +15,7 @@ of docs/performance.md, "Accuracy-cost report") and FIGURE_DIR/accuracy_cost.png
 wall time, Pareto front per case, numbered points with a key). Each case's default is also run
 as a small ensemble (ENSEMBLE: the PPE tolerance a decade either side, or the direct solver);
 the spread of its error is the band drawn on every point, and the Pareto front counts a run as
-beaten only by one better by more than the band (issue 14 item 4). Needs ./build/fipsph; 16.6 min
+beaten only by one better by more than the band. Needs ./build/fipsph; 16.6 min
 on one core with the ensembles (2026-12-22; 25 min without them on 2026-12-17, a slower day of
 the same host).
 """
@@ -90,7 +90,7 @@ CASES = {
 }
 
 
-# The ensemble of each case's default (issue 14 item 4): the same run with the PPE tolerance
+# The ensemble of each case's default: the same run with the PPE tolerance
 # changed, which should not change the answer beyond the tolerance. The spread of the error
 # over the default and these runs is the band within which two variants are not told apart;
 # the Pareto front counts a run as beaten only by one better by more than the band.

@@ -9,7 +9,8 @@ energy source, so a curve above it is energy the scheme created); with --availab
 a rise is judged when E0 is much larger than what the flow can release. Bottom panel: COLUMN of
 diagnostics.csv (e.g. front_x, volume_error_mean, ppe_iterations;
 max_* columns on a log scale). A run that broke (or was stopped before its end) ends with
-an x and its label says when. Used for the issue-9 figures of docs/results-hard-cases.md.
+an x and its label says when. Used for the figures of docs/results-hard-cases.md
+(gl_stabilisation_*.png, gl_resolutions.png).
 """
 import os
 import sys

@@ -11,8 +11,9 @@
 # Paper sizes: drop full.yaml at d = 0.02 m (d = 0.01 m would take about 5 h per treatment on
 # one core; pass DROP_D=0.01 to run it), bubbles scene.yaml (d = 0.005 m, 51,200 particles, 1 s),
 # gas-liquid dam break scene.yaml (H = 10 m, d = 0.25 m, 25,800 fluid particles, 10 s). With the
-# issue-9 defaults the runs no longer break early: the dam break at d = 0.25 m reached 1.9 s in
-# 37 min with FIP on a loaded core (dt 7e-4 s), so the paper set takes many hours.
+# bounded DS and FIP's flux-balance row the runs no longer break early: the dam break at
+# d = 0.25 m reached 1.9 s in 37 min with FIP on a loaded core (dt 7e-4 s), so the paper set
+# takes many hours.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)

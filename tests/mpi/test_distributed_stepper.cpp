@@ -4,7 +4,7 @@
 // rank also runs here, and the rest state of a hydrostatic tank.
 //   - across rank counts the answer may differ only by what the PPE tolerance and the order
 //     of floating-point sums allow: energy, momentum and max speed after 0.1 s within 1e-6
-//     relative (the bar), and the step count equal;
+//     relative, and the step count equal;
 //   - at a fixed rank count a run is reproducible bit for bit (every particle's state);
 //   - the hydrostatic tank stays at rest as it does on one rank.
 #include <catch2/catch.hpp>

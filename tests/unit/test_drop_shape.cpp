@@ -6,7 +6,7 @@
 // state), 0.7, 1.3 and 1.93 (Monaghan & Rafiee's a_max); the lattice rotated and shifted at
 // random (10 draws per point, fixed seed); and the phase measured being the core (r < R/2, the
 // heavy core of the published case), the annulus (R/2 < r < R: a light core in a heavy ring
-// names the ring's inside as its drop) or the whole drop. The issue's bar is 0.05 % of R; the
+// names the ring's inside as its drop) or the whole drop. The target is 0.05 % of R; the
 // measurement is exact, so the bound is round-off (1e-12 R).
 //
 // The second case characterises what the measurement cannot know: a fresh lattice sample of
@@ -94,8 +94,8 @@ TEST_CASE("drop semi-axes are exact for particles on the exact motion, any latti
 
 // What the normalisation removes, and what no measurement from the particles can: the core of
 // the CI drop (r = R/2 at d = 0.04 m, r/d = 12.5, the lattice origin at (d/2, d/2)) by the
-// continuum formula a = (R/r) 2 sqrt(<x^2>) reads -0.70 % of R at t = 0 (the issue's figure;
-// the normalised one reads R exactly, above). Sampling a fresh lattice inside the exact ellipse
+// continuum formula a = (R/r) 2 sqrt(<x^2>) reads -0.70 % of R at t = 0 (docs/cases.md
+// 3.2 gives it; the normalised one reads R exactly, above). Sampling a fresh lattice inside the exact ellipse
 // at a/R = 1.3 instead of carrying the initial one, 10 random lattices per R/d, moves the
 // normalised a by up to the locked amounts (0.05 % of R needs R/d well above 50).
 TEST_CASE("drop semi-axes: the continuum formula's lattice bias and a fresh sample's fluctuation", "[reference][drop]") {

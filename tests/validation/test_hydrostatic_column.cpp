@@ -35,7 +35,7 @@ void report(const RunSummary& s) {
                << testing::errorOf(s, "speed_ratio_max") << ", interface spread max / d "
                << testing::errorOf(s, "interface_spread_max_over_d"));
 }
-// exact at rest: the bounds of the issue and round-off (over 2 s unless a longer run says
+// exact at rest: the bounds above and round-off (over 2 s unless a longer run says
 // how far round-off may grow)
 void checkAtRest(const RunSummary& s, double speedRatio = 1e-8, double spreadOverD = 1e-6) {
   INFO(formatSummary(s));

@@ -1,6 +1,6 @@
 // Hydrostatic tank, single phase, 2 s at rest (docs/cases.md 3.1 with one fluid).
 // Reference: the exact hydrostatic pressure p = rho g (y_s - y) (HydrostaticReference).
-// Bounds from the issue: L2 relative pressure error < 2 %, max|u| / sqrt(g H) < 1e-3, and no
+// Bounds: L2 relative pressure error < 2 %, max|u| / sqrt(g H) < 1e-3, and no
 // particle leaves the tank (the scene's domain is the tank, so the run guard would stop the
 // run; completed == true says none did).
 #include <catch2/catch.hpp>

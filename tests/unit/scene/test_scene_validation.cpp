@@ -245,7 +245,7 @@ TEST_CASE("scene: every issue in a file is reported in one pass", "[scene]") {
   }
 }
 
-TEST_CASE("scene: issue-9 fields (bounded DS, time-step controls, gauge) report bad values", "[scene]") {
+TEST_CASE("scene: the bounded-DS, time-step-control and gauge fields report bad values", "[scene]") {
   expectIssue(kHead + kWater + "scheme:\n  stabilisation_cap: 2\n", 6, "scheme.stabilisation_cap", "2",
               "must be a finite number in [0, 1] [d_DS]");
   expectIssue(kHead + kWater + "scheme:\n  stabilisation_isolated: -1\n", 6, "scheme.stabilisation_isolated",

@@ -358,8 +358,8 @@ TEST_CASE("MueLu gets the system's coordinates (repartitioning needs them)", "[s
   // MueLu's repartitioning asks level 0 for "Coordinates" and throws without them
   // (trilinos-notes pitfall 4). The kept-interpreter builder must hand them on as MueLu's own
   // entry point does, in level 0's user data; measured: handed on at the top level of the list
-  // they were silently not found, and a two-rank K&O run with repartitioning broke in its
-  // first solve.
+  // they were silently not found, and a two-rank Koshizuka & Oka dam-break run with
+  // repartitioning broke in its first solve.
   const Reference& ref = test::symmetricReference();
   REQUIRE(ref.system.coordX.size() == static_cast<std::size_t>(ref.system.numRows));
   SolverSpec s = spec("CG", "muelu");
