@@ -93,7 +93,7 @@ std::vector<int> checkOwnership(const Particles& P, const Particles& whole, cons
 
 }  // namespace
 
-TEST_CASE("decomposition: partition and migration give every particle one owner, balanced, in boxes",
+TEST_CASE("decomposition: partition and migration give every particle one owner in balanced boxes",
           "[mpi][decomposition]") {
   Decomposition dec;
   REQUIRE(dec.ranks() >= 2);
@@ -153,7 +153,7 @@ TEST_CASE("decomposition: the halo is the other ranks' particles within the marg
   CHECK(missing == 0);
 }
 
-TEST_CASE("decomposition: after the particles move, repartition and migration keep every id", "[mpi][decomposition]") {
+TEST_CASE("decomposition: after the particles move repartition and migration keep every id", "[mpi][decomposition]") {
   Decomposition dec;
   Particles whole = wholeSet();
   Particles P = scatteredStart(whole, dec);

@@ -160,7 +160,7 @@ TEST_CASE("distributed stepper: the dam break after 0.1 s agrees with one rank t
 // Later its air makes the flow itself sensitive: at 1 s one rank at tolerance 1e-10 against
 // one rank at 1e-12 differs by 3.6e-2 in max speed and 5 steps, as much as two ranks against
 // one (measured; docs/parallel.md).
-TEST_CASE("distributed stepper: the gas-liquid dam break, plain multiphase, after 0.5 s agrees with one rank to 1e-6",
+TEST_CASE("distributed stepper: the gas-liquid dam break with plain multiphase after 0.5 s agrees with one rank to 1e-6",
           "[mpi][stepper]") {
   checkAgainstOneRank("gas_liquid_dam_break", "plain_multiphase", "0.5");
 }
@@ -176,7 +176,7 @@ TEST_CASE("distributed stepper: the FIP drop after 0.1 s agrees with one rank to
 // With FIP's default row (continuation) the 0.5 s run is as sensitive to the solve as the
 // bar: one rank at 1e-10 against one rank at 1e-12 differs by 3.5e-6 in max speed (measured),
 // so this case solves to 1e-12.
-TEST_CASE("distributed stepper: the gas-liquid dam break, FIP, after 0.5 s agrees with one rank to 1e-6",
+TEST_CASE("distributed stepper: the gas-liquid dam break with FIP after 0.5 s agrees with one rank to 1e-6",
           "[mpi][stepper]") {
   checkAgainstOneRank("gas_liquid_dam_break", "fip", "0.5", "1e-12");
 }

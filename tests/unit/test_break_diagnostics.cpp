@@ -65,7 +65,7 @@ TEST_CASE("a PPE that fails writes the failing system as Matrix Market", "[diagn
   CHECK(values == rows);
 }
 
-TEST_CASE("diagnostics.csv names the movers, the pressure acceleration and each fluid's energy", "[diagnostics]") {
+TEST_CASE("diagnostics.csv names the movers and the pressure acceleration and each fluid's energy", "[diagnostics]") {
   const RunSummary s = testing::runCase(testing::experimentScene("hydrostatic_column"),
                                         {"time.end=0.02", "output.vtu=false"}, "break_diagnostics_columns");
   REQUIRE(s.completed);

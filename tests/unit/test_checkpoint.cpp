@@ -89,7 +89,7 @@ TEST_CASE("state archive: a missing entry or another type or length is an error 
   CHECK_THROWS_WITH(StateArchive::parse(bytes + "x", "f.bin"), Catch::Contains("trailing bytes"));
 }
 
-TEST_CASE("checkpoint file: written atomically and read back, truncated or damaged files and other builds refused",
+TEST_CASE("checkpoint file: written atomically and read back while truncated or damaged files and other builds are refused",
           "[unit][checkpoint]") {
   const auto dir = scratch("file");
   StateArchive a;

@@ -68,7 +68,7 @@ Index nearestFluid(const Particles& P, Point q) {
 }
 }  // namespace
 
-TEST_CASE("closed tank: stays at rest with the hydrostatic pressure, gauge point holds its pressure",
+TEST_CASE("closed tank: stays at rest with the hydrostatic pressure and the gauge point holds its pressure",
           "[closed][gauge]") {
   Scene s = closedTank();
   s.gauge.type = GaugeSpec::Type::Point;
@@ -101,7 +101,7 @@ TEST_CASE("closed tank: mean gauge sets the volume-weighted mean pressure", "[cl
   CHECK(maxSpeed(P) < 1e-9);
 }
 
-TEST_CASE("open tank: no gauge row, the free surface fixes the pressure", "[closed][gauge]") {
+TEST_CASE("open tank: no gauge row as the free surface fixes the pressure", "[closed][gauge]") {
   Scene s = testing::waterTank(0.02, 0.3, 0.3);
   IsphStepper st = makeStepper(s);
   const StepReport r = st.step();

@@ -24,7 +24,7 @@ bool namesWord(const std::string& text, const std::string& word) {
 }
 }  // namespace
 
-TEST_CASE("every diagnostics column is documented in docs/output.md, once declared", "[diagnostics]") {
+TEST_CASE("every diagnostics column is documented in docs/output.md once declared", "[diagnostics]") {
   const std::string doc = outputDoc();
   REQUIRE(doc.size() > 1000);
   std::set<std::string> seen;

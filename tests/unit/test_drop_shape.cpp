@@ -72,7 +72,7 @@ const std::vector<Shape>& shapes() {
 
 }  // namespace
 
-TEST_CASE("drop semi-axes are exact for particles on the exact motion, any lattice and phase", "[reference][drop]") {
+TEST_CASE("drop semi-axes are exact for particles on the exact motion at any lattice and phase", "[reference][drop]") {
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   double worst = 0.0;

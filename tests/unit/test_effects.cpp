@@ -64,7 +64,7 @@ TEST_CASE("the body force the PPE uses is the force the gravity and central-forc
   CHECK_FALSE(bodyForceOf({}).any());  // no effect, no body force
 }
 
-TEST_CASE("viscosity: u = y^2 on the lattice accelerates by 2 nu, u linear by 0", "[effects]") {
+TEST_CASE("viscosity: u = y^2 on the lattice accelerates by 2 nu and u linear by 0", "[effects]") {
   Block b(0.0, 1.0);
   const double mu = 0.5;  // [Pa s], rho = 1: nu = 0.5 m^2/s
   const double cK = b.lattice.cK;

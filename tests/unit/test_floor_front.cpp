@@ -50,7 +50,7 @@ struct Tank {
 
 }  // namespace
 
-TEST_CASE("floor front: a column at rest ends at its face, at any spacing", "[reference][front]") {
+TEST_CASE("floor front: a column at rest ends at its face at any spacing", "[reference][front]") {
   for (const double d : {0.02, 0.0073, 0.005}) {
     INFO("d = " << d);
     Tank t(d, 50 * d);
@@ -58,7 +58,7 @@ TEST_CASE("floor front: a column at rest ends at its face, at any spacing", "[re
   }
 }
 
-TEST_CASE("floor front: a layer counts, a sparse row, a splash, a drop and the air do not", "[reference][front]") {
+TEST_CASE("floor front: a layer counts while a sparse row or a splash or a drop or the air do not", "[reference][front]") {
   const double d = 0.01;
   Tank t(d, 0.5);
   const double tip = 0.5 + 20 * d;

@@ -65,7 +65,7 @@ TEST_CASE("interface distance on a jittered lattice stays within d/4 near the in
   CHECK(worst < 0.25 * c.d);
 }
 
-TEST_CASE("interface distance from the share is monotone: more other phase, closer", "[interface_distance]") {
+TEST_CASE("interface distance from the share is monotone: more other phase is closer", "[interface_distance]") {
   const Kernel kernel(KernelType::WendlandC2, 0.012);
   const InterfaceDistance dist(kernel, 0.01);
   double last = std::numeric_limits<double>::infinity();

@@ -206,7 +206,7 @@ TEST_CASE("symmetric pressure gradient conserves linear momentum to round-off", 
   }
 }
 
-TEST_CASE("bad input: multiphase treatments need several phases, FIP different densities", "[fip][plain]") {
+TEST_CASE("bad input: multiphase treatments need several phases and FIP different densities", "[fip][plain]") {
   Scene one = testing::waterTank(0.02, 0.3, 0.3);
   for (const char* model : {"plain_multiphase", "fip"}) {
     one.interface.model = model;
@@ -265,7 +265,7 @@ TEST_CASE("FIP moment term: removes the first-order rest-state error on a displa
   CHECK_THROWS_WITH(makeInterfaceModel(bad), Catch::Contains("interface.options.moment_term = 'maybe'") && Catch::Contains("on, off"));
 }
 
-TEST_CASE("FIP rows: the first names H1a, H1b, H2 still select the same rows", "[fip]") {
+TEST_CASE("FIP rows: the deprecated names H1a H1b H2 still select the same rows", "[fip]") {
   using Row = FipModel::Row;
   for (const auto& [old, now, row] : {std::tuple{"H1a", "flux_continuity", Row::FluxContinuity},
                                       std::tuple{"H1b", "split_source", Row::SplitSource},

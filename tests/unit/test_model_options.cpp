@@ -60,7 +60,7 @@ TEST_CASE("an unknown interface model is refused with where it was written and a
   CHECK_THAT(modelError(loadSceneFromText(text, "t.yaml", {})), Catch::StartsWith("t.yaml:7:10: interface.model = 'two_phase'"));
 }
 
-TEST_CASE("a bad model option names where it was written, the value and the allowed ones", "[model_options]") {
+TEST_CASE("a bad model option names where it was written and the value and the allowed ones", "[model_options]") {
   const Scene s = loadSceneFromText(kScene, "t.yaml", {});
   const std::string e = modelError(s);
   CHECK_THAT(e, Catch::StartsWith("t.yaml:8:") && Catch::Contains("interface.options.row = 'sideways'") &&
@@ -76,7 +76,7 @@ TEST_CASE("a bad model option names where it was written, the value and the allo
   CHECK_THAT(modelError(single), Catch::Contains("unknown option of interface.model = single_phase; allowed: none"));
 }
 
-TEST_CASE("effects.viscosity.phases auto follows the run's treatment, also when an ablation switches it", "[model_options]") {
+TEST_CASE("effects.viscosity.phases auto follows the run's treatment also when an ablation switches it", "[model_options]") {
   using Phases = ViscositySpec::Phases;
   const Scene fip = loadSceneFromText(kScene + "effects: {viscosity: {}}\n", "t.yaml", {"interface.options={}"});
   REQUIRE(fip.effects.viscosity->phases == Phases::Auto);

@@ -37,7 +37,7 @@ TEST_CASE("cell list equals brute force on scattered particles", "[neighbours]")
   checkAgainstBruteForce(P, s);
 }
 
-TEST_CASE("skin: no rebuild for small moves, exact lists after a large one", "[neighbours]") {
+TEST_CASE("skin: no rebuild for small moves and exact lists after a large one", "[neighbours]") {
   const double d = 0.01;
   Particles P = testing::latticeBlock(20, 20, d, 0.2);
   NeighbourSearch s(0.024, 0.0288);  // skin 0.48 d, rebuild when a particle moves > 0.24 d

@@ -70,7 +70,7 @@ TEST_CASE("uncorrected gradient of x is 0.9638 on the lattice", "[operators]") {
   }
 }
 
-TEST_CASE("calibrated Laplacian: x^2 -> 2, y^2 -> 2, x y -> 0, linear -> 0 on the lattice", "[operators]") {
+TEST_CASE("calibrated Laplacian: x^2 and y^2 give 2 while x y and linear fields give 0 on the lattice", "[operators]") {
   Setup s(0.0);
   for (auto type : {LaplacianType::Morris, LaplacianType::HigherOrder}) {
     const auto c = calibrateOnLattice(s.kernel, type, s.d);

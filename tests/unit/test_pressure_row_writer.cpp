@@ -33,7 +33,7 @@ void writeSystem(PressureRowWriter& w, PressureSystem& s) {
 }
 }  // namespace
 
-TEST_CASE("row writer: sorted columns, merged duplicates, link and diagonal semantics", "[ppe_row]") {
+TEST_CASE("row writer: sorted columns and merged duplicates and link and diagonal semantics", "[ppe_row]") {
   PressureRowWriter w;
   PressureSystem s;
   writeSystem(w, s);

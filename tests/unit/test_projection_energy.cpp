@@ -78,7 +78,7 @@ testing::ProjectionEnergy measure(const Scene& s) {
 }
 }  // namespace
 
-TEST_CASE("conservative projection: exact adjoint, pair forces, no energy from any u*", "[projection]") {
+TEST_CASE("conservative projection: exact adjoint and pair forces and no energy from any u*", "[projection]") {
   for (const double rhoIn : {1.0, 1000.0 / 1.1}) {
     for (const char* model : {"single_phase", "plain_multiphase"}) {
       INFO(model << " inner density " << rhoIn);

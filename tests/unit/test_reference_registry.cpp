@@ -37,7 +37,7 @@ TEST_CASE("docs/scene-reference.md carries the generated reference table", "[ref
   for (const ReferenceEntry& r : references()) CHECK(written.find("| `" + r.name + "` | " + r.summary + " |") != std::string::npos);
 }
 
-TEST_CASE("an unknown reference is refused with where it was written, the names and a suggestion", "[reference]") {
+TEST_CASE("an unknown reference is refused with where it was written and the names and a suggestion", "[reference]") {
   CHECK(setupError(kScene) ==
         "t.yaml:8:9: reference.type = 'colagrossi': must be one of none, hydrostatic, martin_moyce, "
         "drop_ellipse, liquid_front, bubbles, interfacial_wave");

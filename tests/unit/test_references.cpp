@@ -101,7 +101,7 @@ struct LayeredTank {
 
 }  // namespace
 
-TEST_CASE("hydrostatic reference: the exact layered pressure reads zero error, a 1 % pressure 1 %", "[reference]") {
+TEST_CASE("hydrostatic reference: the exact layered pressure reads zero error and a 1 % pressure 1 %", "[reference]") {
   LayeredTank tank;
   HydrostaticReference ref(tank.scene, tank.s.view());
   CHECK(ref.pressure(0.3) == Approx(LayeredTank::exact(0.3)).epsilon(1e-12));
@@ -117,7 +117,7 @@ TEST_CASE("hydrostatic reference: the exact layered pressure reads zero error, a
   CHECK(v[0] == Approx(0.01).epsilon(1e-10));
 }
 
-TEST_CASE("hydrostatic reference: speed, displacement and interface spread of known moves", "[reference]") {
+TEST_CASE("hydrostatic reference: speed and displacement and interface spread of known moves", "[reference]") {
   LayeredTank tank;
   HydrostaticReference ref(tank.scene, tank.s.view());
   // the top water particle of the fourth column rises by 0.4 d, one oil particle moves 0.3 d
@@ -161,7 +161,7 @@ TEST_CASE("hydrostatic reference: a closed tank is compared up to the gauge's co
 // The Shepard average of the pressure within one support: a constant field anywhere in the
 // fluid and a linear field at a point the lattice is symmetric about are read exactly;
 // dummies are left out; a point with no particle within the support reads NaN.
-TEST_CASE("pressure probe: constant and linear fields read exactly, dummies left out", "[reference]") {
+TEST_CASE("pressure probe: constant and linear fields read exactly with dummies left out", "[reference]") {
   Synthetic s(0.02);
   for (int j = 0; j < 20; ++j)
     for (int i = 0; i < 20; ++i) s.add((i + 0.5) * 0.02, (j + 0.5) * 0.02, 0, 1000.0);
@@ -219,7 +219,7 @@ double errorNamed(const Reference& r, const std::string& name) {
 // Bubbles are the light groups at t = 0, ordered by height; their centroid and mean vertical
 // velocity are volume averages over their members; they have merged when one group of light
 // particles holds members of two bubbles. A bubble torn into small pieces has not merged.
-TEST_CASE("bubble tracker: centroids, velocities, rise and merging of known moves", "[reference]") {
+TEST_CASE("bubble tracker: centroids and velocities and rise and merging of known moves", "[reference]") {
   BubbleTank tank({{{0.2, 0.4}}, {{0.2, 0.15}}});
   BubbleTracker tracker(tank.scene, tank.s.view());
   REQUIRE(tracker.bubbles() == 2);
@@ -269,7 +269,7 @@ TEST_CASE("bubble tracker: centroids, velocities, rise and merging of known move
 // support (liquid_front.hpp). A lone particle, a pair and the end particle of a single row
 // are scattered at every smoothing length a scene may choose (h = 1.2 .. 2 d): a splash of
 // them does not move the front; a block of 3 x 3 particles does.
-TEST_CASE("leading front: a splash of one or two particles does not move it, at any h", "[reference]") {
+TEST_CASE("leading front: a splash of one or two particles does not move it at any h", "[reference]") {
   for (const double hOverD : {1.2, 1.5, 2.0}) {
     INFO("h = " << hOverD << " d");
     Synthetic s(0.01, hOverD);

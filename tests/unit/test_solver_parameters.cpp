@@ -41,7 +41,7 @@ TEST_CASE("MueLu and Ifpack2 parameters: unknown names and wrong types are all r
              Catch::Contains("not a parameter of Ifpack2 (did you mean 'fact: ilut level-of-fill'?)"));
 }
 
-TEST_CASE("solver method and preconditioner names: both reported, where written, with a suggestion", "[solver_params]") {
+TEST_CASE("solver method and preconditioner names: both reported where written with a suggestion", "[solver_params]") {
   const std::string e = setupError("solver:\n  method: bicgstb\n  preconditioner: ilu\n");
   CHECK_THAT(e, Catch::Contains("t.yaml:6:11: solver.method: unknown value 'bicgstb'") &&
                     Catch::Contains("(did you mean 'BICGSTAB'?)") &&

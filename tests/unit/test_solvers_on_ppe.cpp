@@ -64,7 +64,7 @@ TEST_CASE("GMRES and BiCGStab with every preconditioner solve the consistent (no
   checkPairs(A, {"GMRES", "BICGSTAB"});
 }
 
-TEST_CASE("CG, GMRES and BiCGStab with every preconditioner solve the symmetric PPE", "[ppe][solvers]") {
+TEST_CASE("CG and GMRES and BiCGStab with every preconditioner solve the symmetric PPE", "[ppe][solvers]") {
   const PressureSystem A = damBreakSystem(LaplacianCorrection::SurfaceDiagonal);
   REQUIRE(A.symmetric);
   REQUIRE(asymmetry(A) < 1e-14);

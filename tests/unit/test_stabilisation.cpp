@@ -70,7 +70,7 @@ TEST_CASE("bounded DS still stops an approaching pair", "[stabilisation]") {
   CHECK(p.distance() == Approx(0.5 + 0.1 + 0.05 * kDDS).epsilon(1e-12));
 }
 
-TEST_CASE("DS across phases: by mass, or by volume next to an isolated particle", "[stabilisation]") {
+TEST_CASE("DS across phases: by mass or by volume next to an isolated particle", "[stabilisation]") {
   // a light particle (rho 1) against a heavy one (rho 1000), no same-phase neighbours
   Pair byMass(0.3, 1000.0, 1.0, 0.0, 0.0);
   Stabilisation ds;
@@ -83,7 +83,7 @@ TEST_CASE("DS across phases: by mass, or by volume next to an isolated particle"
   CHECK(byVolume.distance() == Approx(kDDS).epsilon(1e-12));
 }
 
-TEST_CASE("ADS stops a pair that would close inside d_DS in the next step, by velocity only", "[stabilisation]") {
+TEST_CASE("ADS stops a pair that would close inside d_DS in the next step by velocity only", "[stabilisation]") {
   // 1.0 apart (outside d_DS = 0.9), closing at 2 m/s: in the next step of 0.1 s they would be
   // 0.8 apart. DS leaves them alone; ADS changes only the velocities, so that the separation
   // predicted at the end of the next step is d_DS, with momentum conserved.

@@ -55,7 +55,7 @@ void checkDrift(const RunSummary& s, double l2, double speedRatio) {
 }
 }  // namespace
 
-TEST_CASE("column 1:1000, FIP stays at rest to round-off", "[validation][column]") {
+TEST_CASE("column 1:1000 with FIP stays at rest to round-off", "[validation][column]") {
   checkAtRest(column("fip_1000", {}));
 }
 
@@ -63,7 +63,7 @@ TEST_CASE("column 1:1000, FIP stays at rest to round-off", "[validation][column]
 // default) grows perturbations by 1.051 per step at 1:1000 (test_growth.cpp) and reaches speed
 // ratio 4.6e-4, L2 7.2e-6 (locked; inside the bound 1e-3, not round-off); the flux-balance row
 // (1.012 per step) stays below 1e-7 (speed ratio 4.8e-8, L2 3.2e-9).
-TEST_CASE("column 1:1000, FIP over 10 s: continuation drifts from round-off (locked), flux_balance stays", "[validation][column]") {
+TEST_CASE("column 1:1000 with FIP over 10 s: continuation drifts from round-off (locked) and flux_balance stays", "[validation][column]") {
   checkDrift(column("fip_1000_10s", {"time.end=10", "output.every=1"}), 7.19e-6, 4.60e-4);
   checkAtRest(column("fip_fb_1000_10s", {"time.end=10", "output.every=1", "interface.options.row=flux_balance"}), 1e-6, 1e-4);
 }
@@ -71,53 +71,53 @@ TEST_CASE("column 1:1000, FIP over 10 s: continuation drifts from round-off (loc
 // Near density ratio 1 the continuation row's rest state is stable (0.9999 per step at 1000:900):
 // the 10 s column stays at round-off, where the flux-balance row destroys it (speed ratio 0.82,
 // interface spread 22 d; docs/results-multiphase.md).
-TEST_CASE("column 1000:900, FIP stays at rest over 10 s", "[validation][column]") {
+TEST_CASE("column 1000:900 with FIP stays at rest over 10 s", "[validation][column]") {
   checkAtRest(column("fip_900_10s", {"time.end=10", "output.every=1", "fluids.1.density=900"}));
 }
 
-TEST_CASE("column 1:100, FIP stays at rest to round-off", "[validation][column]") {
+TEST_CASE("column 1:100 with FIP stays at rest to round-off", "[validation][column]") {
   checkAtRest(column("fip_100", {"fluids.1.density=100"}));
 }
 
-TEST_CASE("closed column 1:1000, FIP stays at rest to round-off", "[validation][column][closed]") {
+TEST_CASE("closed column 1:1000 with FIP stays at rest to round-off", "[validation][column][closed]") {
   checkAtRest(column("fip_1000_closed", {kClosedSides, kClosedBox}));
 }
 
-TEST_CASE("column 1:1000, plain multiphase with interface-aware links stays at rest", "[validation][column]") {
+TEST_CASE("column 1:1000 with plain multiphase and interface-aware links stays at rest", "[validation][column]") {
   checkAtRest(column("plain_ia_1000", {kPlain, kInterfaceAware}));
 }
 
-TEST_CASE("column 1:100, plain multiphase with interface-aware links stays at rest", "[validation][column]") {
+TEST_CASE("column 1:100 with plain multiphase and interface-aware links stays at rest", "[validation][column]") {
   checkAtRest(column("plain_ia_100", {kPlain, kInterfaceAware, "fluids.1.density=100"}));
 }
 
-TEST_CASE("closed column 1:1000, plain interface-aware stays at rest", "[validation][column][closed]") {
+TEST_CASE("closed column 1:1000 with plain interface-aware stays at rest", "[validation][column][closed]") {
   checkAtRest(column("plain_ia_1000_closed", {kPlain, kInterfaceAware, kClosedSides, kClosedBox}));
 }
 
-TEST_CASE("three layers, FIP stays at rest to round-off, open and closed", "[validation][column]") {
+TEST_CASE("three layers with FIP stay at rest to round-off open and closed", "[validation][column]") {
   checkAtRest(column("three_fip", {}, "three_layers.yaml"));
   checkAtRest(column("three_fip_closed", {kClosedSides, kClosedBox}, "three_layers.yaml"));
 }
 
-TEST_CASE("three layers, plain interface-aware stays at rest, open and closed", "[validation][column]") {
+TEST_CASE("three layers with plain interface-aware stay at rest open and closed", "[validation][column]") {
   checkAtRest(column("three_plain_ia", {kPlain, kInterfaceAware}, "three_layers.yaml"));
   checkAtRest(column("three_plain_ia_closed", {kPlain, kInterfaceAware, kClosedSides, kClosedBox}, "three_layers.yaml"));
 }
 
 // Known deviations, locked at their measured values (docs/results-multiphase.md).
-TEST_CASE("column 1:1000, plain multiphase with harmonic links drifts (locked)", "[validation][column]") {
+TEST_CASE("column 1:1000 with plain multiphase and harmonic links drifts (locked)", "[validation][column]") {
   // harmonic links are exact only for pairs straddling the interface symmetrically
   checkDrift(column("plain_h_1000", {kPlain}), 0.0868, 0.709);
 }
 
-TEST_CASE("column 1:1000, FIP row flux_continuity leaves rest at once (locked)", "[validation][column]") {
+TEST_CASE("column 1:1000 with FIP row flux_continuity leaves rest at once (locked)", "[validation][column]") {
   // the FIP paper's rows read as flux_continuity: no single aggregated FIP value balances the column
   // (docs/method.md section 11); over 0.2 s
   checkDrift(column("fip_h1a_1000", {"interface.options.row=flux_continuity", "time.end=0.2"}), 0.491, 1.88);
 }
 
-TEST_CASE("column 1:100, FIP row flux_continuity leaves rest (locked)", "[validation][column]") {
+TEST_CASE("column 1:100 with FIP row flux_continuity leaves rest (locked)", "[validation][column]") {
   checkDrift(column("fip_h1a_100", {"interface.options.row=flux_continuity", "fluids.1.density=100", "time.end=0.5"}), 0.617, 0.330);
 }
 
@@ -125,7 +125,7 @@ TEST_CASE("column 1:100, FIP row flux_continuity leaves rest (locked)", "[valida
 // links' finite stiffness (FIP-FIP pressure drop ~ rho_light g d / stiffness), asserted for
 // the first step with a direct solve; over 2 s a perturbation growing from the wall-interface
 // corners breaks the rest (locked).
-TEST_CASE("column 1:1000, FIP row stiff_interface solves the layered rest state in the first step", "[validation][column]") {
+TEST_CASE("column 1:1000 with FIP row stiff_interface solves the layered rest state in the first step", "[validation][column]") {
   const RunSummary s = column("fip_h2_step1", {"interface.options={row: stiff_interface, stiffness: 1.0e4}",
                                                "solver.method=direct", "time.max_steps=1"});
   INFO(formatSummary(s));
@@ -133,6 +133,6 @@ TEST_CASE("column 1:1000, FIP row stiff_interface solves the layered rest state 
   CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-6);
 }
 
-TEST_CASE("column 1:1000, FIP row stiff_interface over 2 s drifts (locked)", "[validation][column]") {
+TEST_CASE("column 1:1000 with FIP row stiff_interface over 2 s drifts (locked)", "[validation][column]") {
   checkDrift(column("fip_h2_1000", {"interface.options={row: stiff_interface, stiffness: 1.0e4}", "solver.method=direct"}), 0.0503, 0.181);
 }

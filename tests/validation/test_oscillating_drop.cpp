@@ -52,7 +52,7 @@ static void checkStability(const RunSummary& s, double volumeMean, double scatte
 }
 
 // One run per treatment, every measure of it in one test case (a drop period costs minutes).
-TEST_CASE("drop, FIP: period and a_max met, energy and clustering locked", "[validation][drop]") {
+TEST_CASE("drop with FIP: period and a_max met with energy and clustering locked", "[validation][drop]") {
   const RunSummary& s = drop("fip");
   INFO(formatSummary(s));
   report(s);
@@ -66,7 +66,7 @@ TEST_CASE("drop, FIP: period and a_max met, energy and clustering locked", "[val
   checkStability(s, 0.0480, 28.0, 0.00570);
 }
 
-TEST_CASE("drop, plain multiphase: bounds met, energy and clustering locked", "[validation][drop]") {
+TEST_CASE("drop with plain multiphase: bounds met with energy and clustering locked", "[validation][drop]") {
   const RunSummary& s = drop("plain_multiphase");
   INFO(formatSummary(s));
   report(s);

@@ -37,7 +37,7 @@ std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& file)
 
 }  // namespace
 
-TEST_CASE("CSV: doubles, nan/inf and integers read back exactly", "[io][csv]") {
+TEST_CASE("CSV: doubles and nan/inf and integers read back exactly", "[io][csv]") {
   const auto dir = freshDir("csv_roundtrip");
   const std::vector<double> values = {0.1,
                                       1.0 / 3.0,

@@ -55,7 +55,7 @@ bool isIsoUtc(const std::string& s) {
 
 }  // namespace
 
-TEST_CASE("Manifest: running at start, completed at end, every key parses", "[io][manifest]") {
+TEST_CASE("Manifest: running at start and completed at end with every key parsing", "[io][manifest]") {
   const auto dir = freshDir("manifest");
   const auto file = dir / "manifest.yaml";
   RunManifest m = sampleManifest();

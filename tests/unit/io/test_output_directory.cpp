@@ -186,7 +186,7 @@ TEST_CASE("OutputDirectory: unusable paths give errors naming the path", "[io][o
   CHECK(out.path("a/../b.txt") == out.stagingPath() / "b.txt");
 }
 
-TEST_CASE("OutputDirectory: a non-empty folder that is not a run folder is refused, --force adds to it",
+TEST_CASE("OutputDirectory: a non-empty folder that is not a run folder is refused and --force adds to it",
           "[io][outdir]") {
   const auto root = freshDir("outdir_foreign");
   const auto final = root / "project";
@@ -217,7 +217,7 @@ TEST_CASE("OutputDirectory: a non-empty folder that is not a run folder is refus
   CHECK(readFile(root / fmt::format("project.partial-{}", ::getpid()) / "manifest.yaml") == kManifest);
 }
 
-TEST_CASE("OutputDirectory: the current folder, the home folder and a project root are refused", "[io][outdir]") {
+TEST_CASE("OutputDirectory: the current folder and the home folder and a project root are refused", "[io][outdir]") {
   const auto root = freshDir("outdir_special");
   const auto project = root / "checkout";
   fs::create_directories(project);
@@ -234,7 +234,7 @@ TEST_CASE("OutputDirectory: the current folder, the home folder and a project ro
   CHECK(entries(project) == std::vector<std::string>{"CMakeLists.txt"});
 }
 
-TEST_CASE("OutputDirectory: a symbolic link names its target, which receives the output", "[io][outdir]") {
+TEST_CASE("OutputDirectory: a symbolic link names its target and the target receives the output", "[io][outdir]") {
   const auto root = freshDir("outdir_symlink");
   fs::create_directories(root / "real");
   fs::create_directory_symlink(root / "real", root / "link");

@@ -40,7 +40,7 @@ std::vector<Entry> readPvd(const std::filesystem::path& file) {
 
 }  // namespace
 
-TEST_CASE("PVD series: lists the frames in order, valid after every frame", "[io][pvd]") {
+TEST_CASE("PVD series: lists the frames in order and is valid after every frame", "[io][pvd]") {
   const auto dir = freshDir("pvd_order");
   PvdSeries series(dir / "drop.pvd");
   CHECK_FALSE(std::filesystem::exists(dir / "drop.pvd"));  // nothing before the first frame

@@ -145,7 +145,7 @@ TEST_CASE("VTU frame: every array reads back bit-exactly and the offsets tile th
   CHECK(std::strtod(time.payload.c_str(), nullptr) == 0.1 + 0.2);  // shortest round trip
 }
 
-TEST_CASE("VTU writer: reused across frames of different sizes, including empty", "[io][vtu]") {
+TEST_CASE("VTU writer: reused across frames of different sizes including empty ones", "[io][vtu]") {
   const auto dir = freshDir("vtu_reuse");
   VtuWriter w;
   for (const std::size_t n : {5000u, 3u, 0u, 4097u}) {

@@ -49,7 +49,7 @@ TEST_CASE("scene: rectangles are half-open so that neighbours tile the lattice",
   CHECK(count(whole, 0.1, 12) == 100);
 }
 
-TEST_CASE("scene: circles, unions and differences", "[scene]") {
+TEST_CASE("scene: circles and unions and differences", "[scene]") {
   const Region disc = circle({0, 0}, 1.0);
   CHECK(disc.contains(0.99, 0.0));
   CHECK_FALSE(disc.contains(1.0, 0.0));

@@ -71,7 +71,7 @@ TEST_CASE("every declared field of a block is written by toYaml and read back", 
   CHECK(again.substr(again.find('\n')) == yaml.substr(yaml.find('\n')));  // the first line names the source
 }
 
-TEST_CASE("a renamed choice is read with a note, and the allowed list names only current words", "[scene]") {
+TEST_CASE("a renamed choice is read with a note and the allowed list names only current words", "[scene]") {
   const Scene s = loadSceneFromText(kScene + "scheme: {stabilisation: shift}\n", "t.yaml");
   CHECK(s.scheme.stabilisation == StabilisationType::DsPositions);
   const std::string errors = test::errorText(kScene + "scheme: {stabilisation: shove}\n");

@@ -13,7 +13,7 @@
 
 using namespace fipsph;
 
-TEST_CASE("fuzz: mutated scenes are read or refused with file:line, never crash or hang", "[scene][fuzz]") {
+TEST_CASE("fuzz: mutated scenes are read or refused with file:line and never crash or hang", "[scene][fuzz]") {
   const std::vector<std::string> bases = testing::exampleScenes();
   REQUIRE(bases.size() >= 10);
   std::mt19937 rng(20261216);

@@ -22,7 +22,7 @@ TEST_CASE("a scene larger than 1 MiB is refused without being parsed", "[scene][
   CHECK_THAT(test::errorText(std::string(2u << 20, '\0')), Catch::Contains("larger than 1048576 bytes"));
 }
 
-TEST_CASE("nested aliases that expand past 100,000 nodes are refused quickly", "[scene][limits]") {
+TEST_CASE("nested aliases that expand past 100000 nodes are refused quickly", "[scene][limits]") {
   std::string s = kScene + "solver:\n  belos:\n    a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
   for (int i = 1; i <= 8; ++i) {  // 10^9 nodes once expanded
     s += "    a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
@@ -44,7 +44,7 @@ TEST_CASE("a resolution whose particles cannot fit in memory is refused naming i
                     Catch::Contains("GiB of memory is available"));
 }
 
-TEST_CASE("a second YAML document in the scene file is refused, not ignored", "[scene][limits]") {
+TEST_CASE("a second YAML document in the scene file is refused and not ignored", "[scene][limits]") {
   CHECK_THAT(test::errorText(kScene + "---\nname: other\n"), Catch::Contains("bad.yaml:6:1: the file holds 2 YAML documents"));
 }
 
@@ -76,7 +76,7 @@ TEST_CASE("regions nested 30 deep are read and 33 deep are refused as regions", 
   CHECK_THAT(test::errorText(nested(33)), Catch::Contains("regions nest deeper than 32"));
 }
 
-TEST_CASE("a name too long for a file name is refused by validation, not by the run", "[scene][limits]") {
+TEST_CASE("a name too long for a file name is refused by validation and not by the run", "[scene][limits]") {
   const std::string scene = "name: " + std::string(250, 'n') + "\nresolution: 0.05\nfluids:\n"
                             "  - {name: water, density: 1000, region: {rectangle: {min: [0, 0], max: [0.5, 0.5]}}}\n";
   CHECK_THAT(test::errorText(scene), Catch::Contains("field 'name'") && Catch::Contains("is 250 characters long: at most 100"));

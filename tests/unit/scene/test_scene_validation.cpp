@@ -145,7 +145,7 @@ TEST_CASE("scene: enumerated choices list the allowed names", "[scene]") {
               "must be an interface model name");
 }
 
-TEST_CASE("scene: fluid lists: duplicates, too many, none", "[scene]") {
+TEST_CASE("scene: fluid lists with duplicates or too many or none", "[scene]") {
   expectIssue(kHead + "fluids:\n  - {name: water, density: 1000, region: {rectangle: {min: [0, 0], max: [0.5, 0.5]}}}\n"
                       "  - {name: water, density: 1, region: {rectangle: {min: [0, 0.5], max: [0.5, 1]}}}\n",
               5, "fluids[1].name", "\"water\"", "duplicate fluid name (fluids[0] is also called that)");
@@ -245,7 +245,7 @@ TEST_CASE("scene: every issue in a file is reported in one pass", "[scene]") {
   }
 }
 
-TEST_CASE("scene: the bounded-DS, time-step-control and gauge fields report bad values", "[scene]") {
+TEST_CASE("scene: the bounded-DS and time-step-control and gauge fields report bad values", "[scene]") {
   expectIssue(kHead + kWater + "scheme:\n  stabilisation_cap: 2\n", 6, "scheme.stabilisation_cap", "2",
               "must be a finite number in [0, 1] [d_DS]");
   expectIssue(kHead + kWater + "scheme:\n  stabilisation_isolated: -1\n", 6, "scheme.stabilisation_isolated",
@@ -281,7 +281,7 @@ TEST_CASE("scene: effects.viscosity.phases is read as written (auto kept for the
                     Catch::Contains("within"));
 }
 
-TEST_CASE("scene: scheme.stabilisation ds_positions, and its first name shift, select one scheme", "[scene]") {
+TEST_CASE("scene: scheme.stabilisation ds_positions and its first name shift select one scheme", "[scene]") {
   for (const char* name : {"ds_positions", "shift"}) {
     INFO(name);
     const auto s = fipsph::loadSceneFromText(kHead + kWater + "scheme: {stabilisation: " + name + "}\n", "t.yaml", {});

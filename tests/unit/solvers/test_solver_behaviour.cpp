@@ -101,7 +101,7 @@ TEST_CASE("a warm start from the exact solution takes 0 or 1 iterations", "[solv
   }
 }
 
-TEST_CASE("non-convergence is reported, never silent", "[solvers]") {
+TEST_CASE("non-convergence is reported and never silent", "[solvers]") {
   const Reference& ref = test::symmetricReference();
   SolverSpec s = spec("CG", "jacobi");
   s.maxIterations = 2;
@@ -163,7 +163,7 @@ TEST_CASE("on_failure: fallback retries once with the fallback method", "[solver
   }
 }
 
-TEST_CASE("unknown names throw, naming the field, the value and the choices", "[solvers]") {
+TEST_CASE("unknown names throw naming the field and the value and the choices", "[solvers]") {
   SolverSpec s = spec("PCG", "jacobi");
   requireInvalid(s, {"solver.method", "PCG", "CG, GMRES, BICGSTAB, direct"});
   s = spec("CG", "amg");
@@ -369,7 +369,7 @@ TEST_CASE("MueLu gets the system's coordinates (repartitioning needs them)", "[s
   solveAndCheck(*solver, ref, p);
 }
 
-TEST_CASE("edge cases: no rows, zero right-hand side, malformed CSR", "[solvers]") {
+TEST_CASE("edge cases: no rows or zero right-hand side or malformed CSR", "[solvers]") {
   for (const std::string method : {"CG", "direct"}) {
     INFO(method);
     auto solver = makePressureSolver(spec(method, "muelu"));
