@@ -139,7 +139,7 @@ TEST_CASE("time.max_displacement: a step that moves a particle too far is retake
   CHECK(moved <= 0.05 * s.d * (1 + 1e-12));
 }
 
-TEST_CASE("time.pressure_acceleration bounds the next step by c sqrt(h / max|a_p|)", "[time]") {
+TEST_CASE("time.pressure_acceleration bounds the next step by c sqrt of h over max|a_p|", "[time]") {
   Scene s = testing::waterTank(0.02, 0.3, 0.3);
   s.time.pressureAccelerationLimit = 0.01;
   s.time.end = 10.0;

@@ -60,7 +60,7 @@ TEST_CASE("cross-phase source: the adjoint source cannot pump light-phase noise 
   }
 }
 
-TEST_CASE("cross-phase source: the published source pumps light-phase noise (locked)", "[source]") {
+TEST_CASE("cross-phase source: the published source pumps light-phase noise as locked", "[source]") {
   for (const char* model : {"fip", "plain_multiphase"}) {
     INFO(model);
     const Energies e = projectNoise(model, "number_density");

@@ -92,7 +92,7 @@ TEST_CASE("density consistency: interface-aware treatments tend to single phase 
 
 // FIP's flux-balance row depends on the interface fraction theta through its half-links at
 // any density ratio: it does not tend to single phase (measured 0.158 at both ratios).
-TEST_CASE("density consistency: FIP flux_balance does not tend to single phase (locked)", "[consistency]") {
+TEST_CASE("density consistency: FIP flux_balance does not tend to single phase as locked", "[consistency]") {
   for (const double rho2 : {999.0, 999.9}) {
     INFO(rho2);
     testing::checkLocked(difference(threeSteps(tank(rho2, "fip", "row", "flux_balance")), unlabelled()), 0.158);

@@ -37,7 +37,7 @@ struct Column {
 };
 }  // namespace
 
-TEST_CASE("interface distance is exact on the lattice: (m + 1/2) d for row m", "[interface_distance]") {
+TEST_CASE("interface distance is exact on the lattice: m + 1/2 spacings for row m", "[interface_distance]") {
   Column c(0.0);
   int rows = 0;
   for (Index i = 0; i < c.P.size(); ++i) {

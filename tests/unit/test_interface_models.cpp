@@ -30,7 +30,7 @@ IsphStepper makeStepper(const Scene& s, double jitter = 0.0) {
 }
 }  // namespace
 
-TEST_CASE("FIP: <rho_i> = rho_i n_i for every particle (FIP eq. 5)", "[fip]") {
+TEST_CASE("FIP eq. 5: <rho_i> = rho_i n_i for every particle", "[fip]") {
   Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
   IsphStepper st = makeStepper(s, 0.2);
   st.step();  // builds the FIP aggregates at x*
@@ -66,7 +66,7 @@ TEST_CASE("plain multiphase: <rho_i> differs from rho_i n_i next to the interfac
   CHECK(worst > 10.0);
 }
 
-TEST_CASE("FIP unknowns = particles with other-phase neighbours (FIP eq. 4)", "[fip]") {
+TEST_CASE("FIP eq. 4: FIP unknowns = particles with other-phase neighbours", "[fip]") {
   Scene s = testing::twoPhaseColumn(0.02, 0.3, 0.3, 1.0, "fip");
   s.interface.options = testing::params("row", "flux_balance");
   IsphStepper st = makeStepper(s, 0.2);

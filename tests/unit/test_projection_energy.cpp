@@ -125,7 +125,7 @@ TEST_CASE("conservative projection: one projection of random velocities", "[proj
 // source is not the gradient's adjoint, and one projection can multiply the kinetic energy of
 // some u* by the factor locked here; at 1:1000 hundreds of times, the mechanism behind the
 // energy gains of the multiphase runs (docs/method.md section 16).
-TEST_CASE("consistent projection: its adjoint defect and worst energy gain (locked)", "[projection]") {
+TEST_CASE("consistent projection: its adjoint defect and worst energy gain as locked", "[projection]") {
   struct Lock {
     const char* model;
     const char* row;  // FIP's row (nullptr: the default, continuation)

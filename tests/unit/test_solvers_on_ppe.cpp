@@ -58,7 +58,7 @@ void checkPairs(const PressureSystem& A, const std::vector<std::string>& methods
 }
 }  // namespace
 
-TEST_CASE("GMRES and BiCGStab with every preconditioner solve the consistent (non-symmetric) PPE", "[ppe][solvers]") {
+TEST_CASE("GMRES and BiCGStab with every preconditioner solve the consistent non-symmetric PPE", "[ppe][solvers]") {
   const PressureSystem A = damBreakSystem(LaplacianCorrection::Consistent);
   REQUIRE_FALSE(A.symmetric);
   checkPairs(A, {"GMRES", "BICGSTAB"});

@@ -70,7 +70,7 @@ const RunSummary& damBreak() {
 }
 }  // namespace
 
-TEST_CASE("dam break: front leads Martin & Moyce by the measured 0.27 for T <= 2.5 (locked)",
+TEST_CASE("dam break: front leads Martin & Moyce by the measured 0.27 for T <= 2.5 as locked",
           "[validation][dam_break]") {
   const RunSummary& s = damBreak();
   INFO(formatSummary(s));

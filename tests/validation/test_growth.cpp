@@ -31,7 +31,7 @@ TEST_CASE("growth: a single-phase tank at rest damps perturbations", "[validatio
   CHECK(r.factor < 1.0);
 }
 
-TEST_CASE("growth: FIP column 1:1000 at rest grows 1.051 per step at Courant 0.1 (locked)", "[validation][growth]") {
+TEST_CASE("growth: FIP column 1:1000 at rest grows 1.051 per step at Courant 0.1 as locked", "[validation][growth]") {
   const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {}, 150);
   WARN("FIP column growth factor per step " << r.factor << ", heavy-phase share " << r.phaseShare.at(0));
   checkLockedGrowth(r.factor, 1.0514);
@@ -71,7 +71,7 @@ TEST_CASE("growth: FIP column 1:1000 with velocities only is stable", "[validati
 // iterations): 1.012 at 1:1000, 1.015 at 1:100, 1.052 at 1000:500, 1.138 at 1000:999; a 10 s
 // column run reaches speed ratio 2.2e-3 at 1000:500 and 0.72 at 1000:900, while
 // interface-aware plain multiphase stays at round-off (3e-11 at 1000:500).
-TEST_CASE("growth: FIP column 1000:500 at rest grows 1.019 per step and flux_balance 1.052 (locked)", "[validation][growth]") {
+TEST_CASE("growth: FIP column 1000:500 at rest grows 1.019 per step and flux_balance 1.052 as locked", "[validation][growth]") {
   const GrowthResult r = growth(testing::experimentScene("hydrostatic_column"), {"fluids.1.density=500"}, 150);
   WARN("FIP column 1000:500 growth factor per step " << r.factor);
   checkLockedGrowth(r.factor, 1.0190);

@@ -63,7 +63,7 @@ TEST_CASE("column 1:1000 with FIP stays at rest to round-off", "[validation][col
 // default) grows perturbations by 1.051 per step at 1:1000 (test_growth.cpp) and reaches speed
 // ratio 4.6e-4, L2 7.2e-6 (locked; inside the bound 1e-3, not round-off); the flux-balance row
 // (1.012 per step) stays below 1e-7 (speed ratio 4.8e-8, L2 3.2e-9).
-TEST_CASE("column 1:1000 with FIP over 10 s: continuation drifts from round-off (locked) and flux_balance stays", "[validation][column]") {
+TEST_CASE("column 1:1000 with FIP over 10 s: continuation drifts from round-off as locked and flux_balance stays", "[validation][column]") {
   checkDrift(column("fip_1000_10s", {"time.end=10", "output.every=1"}), 7.19e-6, 4.60e-4);
   checkAtRest(column("fip_fb_1000_10s", {"time.end=10", "output.every=1", "interface.options.row=flux_balance"}), 1e-6, 1e-4);
 }
@@ -106,18 +106,18 @@ TEST_CASE("three layers with plain interface-aware stay at rest open and closed"
 }
 
 // Known deviations, locked at their measured values (docs/results-multiphase.md).
-TEST_CASE("column 1:1000 with plain multiphase and harmonic links drifts (locked)", "[validation][column]") {
+TEST_CASE("column 1:1000 with plain multiphase and harmonic links drifts as locked", "[validation][column]") {
   // harmonic links are exact only for pairs straddling the interface symmetrically
   checkDrift(column("plain_h_1000", {kPlain}), 0.0868, 0.709);
 }
 
-TEST_CASE("column 1:1000 with FIP row flux_continuity leaves rest at once (locked)", "[validation][column]") {
+TEST_CASE("column 1:1000 with FIP row flux_continuity leaves rest at once as locked", "[validation][column]") {
   // the FIP paper's rows read as flux_continuity: no single aggregated FIP value balances the column
   // (docs/method.md section 11); over 0.2 s
   checkDrift(column("fip_h1a_1000", {"interface.options.row=flux_continuity", "time.end=0.2"}), 0.491, 1.88);
 }
 
-TEST_CASE("column 1:100 with FIP row flux_continuity leaves rest (locked)", "[validation][column]") {
+TEST_CASE("column 1:100 with FIP row flux_continuity leaves rest as locked", "[validation][column]") {
   checkDrift(column("fip_h1a_100", {"interface.options.row=flux_continuity", "fluids.1.density=100", "time.end=0.5"}), 0.617, 0.330);
 }
 
@@ -133,6 +133,6 @@ TEST_CASE("column 1:1000 with FIP row stiff_interface solves the layered rest st
   CHECK(testing::errorOf(s, "speed_ratio_max") < 1e-6);
 }
 
-TEST_CASE("column 1:1000 with FIP row stiff_interface over 2 s drifts (locked)", "[validation][column]") {
+TEST_CASE("column 1:1000 with FIP row stiff_interface over 2 s drifts as locked", "[validation][column]") {
   checkDrift(column("fip_h2_1000", {"interface.options={row: stiff_interface, stiffness: 1.0e4}", "solver.method=direct"}), 0.0503, 0.181);
 }

@@ -180,7 +180,7 @@ TEST_CASE("scene: expressions round-trip through toYaml", "[scene]") {
   CHECK(again.substr(again.find('\n')) == yaml.substr(yaml.find('\n')));
 }
 
-TEST_CASE("scene: overrides (--set) reach expressions", "[scene]") {
+TEST_CASE("scene: --set overrides reach expressions", "[scene]") {
   const std::string text = kHead + fluidIn(expressionRegion("y < 0.5")) +
                            "initial_velocity: {type: expression, u: \"0\", v: \"0\"}\n";
   const Scene s = loadSceneFromText(

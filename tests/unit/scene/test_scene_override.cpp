@@ -23,7 +23,7 @@ Scene load(const std::vector<std::string>& overrides) {
 
 }  // namespace
 
-TEST_CASE("scene: overrides (--set) change fields before validation", "[scene]") {
+TEST_CASE("scene: --set overrides change fields before validation", "[scene]") {
   SECTION("a nested value, a list entry by index in both spellings") {
     const Scene s = load({"fluids.0.density=998", "fluids[0].viscosity=1.0e-3", "walls.0.layers=4"});
     CHECK(s.fluids[0].density == 998.0);
@@ -60,7 +60,7 @@ TEST_CASE("scene: overrides (--set) change fields before validation", "[scene]")
   }
 }
 
-TEST_CASE("scene: overrides (--set): errors name the override", "[scene]") {
+TEST_CASE("scene: --set override errors name the override", "[scene]") {
   SECTION("unknown key, with a suggestion") {
     const std::string e = errorText(kScene, {"fluids.0.densty=1"});
     CHECK(e == "--set fluids.0.densty=1: unknown key 'densty' (did you mean 'density'?)");

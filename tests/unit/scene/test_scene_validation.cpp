@@ -261,7 +261,7 @@ TEST_CASE("scene: the bounded-DS and time-step-control and gauge fields report b
               "must be a point [x, y] of two finite numbers [m]");
 }
 
-TEST_CASE("scene: effects.viscosity.phases is read as written (auto kept for the treatment) and names bad values", "[scene]") {
+TEST_CASE("scene: effects.viscosity.phases is read as written with auto kept for the treatment and names bad values", "[scene]") {
   // the viscous coupling is the viscosity effect's option; auto is resolved by the treatment
   // when the run is set up (tests/unit/test_model_options.cpp)
   const std::string two =

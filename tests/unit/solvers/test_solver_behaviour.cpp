@@ -354,7 +354,7 @@ TEST_CASE("a MueLu hierarchy from the kept parameter interpreter is a fresh one'
   }
 }
 
-TEST_CASE("MueLu gets the system's coordinates (repartitioning needs them)", "[solvers]") {
+TEST_CASE("MueLu gets the system's coordinates that repartitioning needs", "[solvers]") {
   // MueLu's repartitioning asks level 0 for "Coordinates" and throws without them
   // (trilinos-notes pitfall 4). The kept-interpreter builder must hand them on as MueLu's own
   // entry point does, in level 0's user data; measured: handed on at the top level of the list
