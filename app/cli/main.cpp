@@ -202,7 +202,8 @@ int ablationEnded(const Scene& scene, const AblationOptions& options, const std:
   std::error_code ec;
   if (DistributedDomain::launchedRank() == 0 && std::filesystem::exists("/usr/bin/python3", ec) &&
       std::filesystem::exists(script, ec)) {
-    const std::string cmd = fmt::format("/usr/bin/python3 '{}' '{}' > /dev/null 2>&1", script.string(), options.outDir);
+    const std::string cmd = fmt::format("/usr/bin/python3 {} {} > /dev/null 2>&1", io::shellQuote(script.string()),
+                                        io::shellQuote(options.outDir));
     if (std::system(cmd.c_str()) == 0)
       printOut(fmt::format("figure: {}/ablation.png\n", options.outDir));
     else
@@ -221,6 +222,13 @@ int ablationEnded(const Scene& scene, const AblationOptions& options, const std:
                    io::shellQuote(options.outDir));
       return 128 + r.summary.interruptedBy;
     }
+  }
+  if (const int sig = interruptSignal(); sig != 0 && rows.size() < options.models.size()) {
+    // the signal came as a treatment published: the ablation stopped before the next one
+    fmt::print(stderr, "fipsph: interrupted by {} after {}; the treatments after it did not run; continue the "
+                       "ablation with: fipsph resume {}\n",
+               signalName(sig), rows.empty() ? std::string("the start") : rows.back().model, io::shellQuote(options.outDir));
+    return 128 + sig;
   }
   return allRan ? kOk : kSceneError;
 }

@@ -58,6 +58,12 @@ std::vector<std::string> entriesOf(const fs::path& dir) {
   return names;
 }
 
+// An empty folder, or one that holds only a ledger (an empty folder a refused publish marked).
+bool holdsNothing(const fs::path& dir) {
+  const std::vector<std::string> names = entriesOf(dir);
+  return names.empty() || (names.size() == 1 && names[0] == kOutputsLedger);
+}
+
 // Relative paths ('/'-separated) of the files, links and empty folders under `dir`; folders are
 // recursed `depth` levels (a run writes one level: frames/).
 void filesUnder(const fs::path& dir, const std::string& prefix, int depth, std::vector<std::string>& out) {
@@ -153,11 +159,18 @@ void userEntries(const fs::path& dir, const ProgramFiles& program, const std::st
   }
 }
 
+// A ledger is whole or absent: a partial one (a full disk) would make a finished-output marker
+// of a folder that is not one, and list less than the program wrote.
 void writeLedger(const fs::path& file, const std::vector<std::string>& names) {
   std::ofstream out(file);
   for (const std::string& n : names)
     if (n != kOutputsLedger) out << n << "\n";
-  if (!out) throw std::runtime_error(fmt::format("cannot write {}", q(file)));
+  out.close();
+  if (!out) {
+    std::error_code ec;
+    fs::remove(file, ec);
+    throw std::runtime_error(fmt::format("cannot write {}", q(file)));
+  }
 }
 
 // Moves the entries `rel` from folder `from` to the same places in folder `to` (creating the
@@ -244,7 +257,7 @@ fs::path checkOutputTarget(const fs::path& given, bool force) {
   if (fs::exists(st) && !fs::is_directory(st)) {
     throw std::runtime_error(fmt::format("output directory {} exists and is not a directory", q(final)));
   }
-  if (fs::is_directory(st) && !force && !isRunFolder(final) && !entriesOf(final).empty()) {
+  if (fs::is_directory(st) && !force && !isRunFolder(final) && !holdsNothing(final)) {
     throw std::runtime_error(fmt::format(
         "output directory {} is not empty and is not a fipsph run folder (no manifest.yaml written "
         "by fipsph): give --out a new or empty folder, or add --force to write this run's files "
@@ -295,7 +308,8 @@ OutputDirectory::OutputDirectory(OutputDirectory&& other) noexcept
     : final_(std::move(other.final_)),
       staging_(std::move(other.staging_)),
       open_(std::exchange(other.open_, false)),
-      published_(other.published_) {
+      published_(other.published_),
+      force_(other.force_) {
   other.staging_.clear();
   other.final_.clear();
 }
@@ -308,6 +322,7 @@ OutputDirectory& OutputDirectory::operator=(OutputDirectory&& other) noexcept {
     staging_ = std::move(other.staging_);
     open_ = std::exchange(other.open_, false);
     published_ = other.published_;
+    force_ = other.force_;
     other.staging_.clear();
   other.final_.clear();
   }
@@ -360,7 +375,7 @@ void OutputDirectory::publish() {
     return;
   }
   if (!fs::is_directory(st)) throw kept("it exists now and is not a directory");
-  if (!isRunFolder(final_) && !entriesOf(final_).empty()) {
+  if (!isRunFolder(final_) && !holdsNothing(final_)) {
     if (!force_) throw kept("it is no longer empty and is not a run folder (a file appeared in it during the run)");
     publishInto();
     return;
@@ -379,6 +394,21 @@ void OutputDirectory::publish() {
       throw kept(fmt::format("{} there was not written by the previous run, and this run writes an entry of that "
                              "name; nothing in it was changed",
                              q(e)));
+    }
+  }
+
+  // The previous folder gets a ledger if it has none (an empty folder, a run folder of an older
+  // version): after the swap it lies at staging's name, where a ledger marks it finished.
+  if (!fs::exists(fs::symlink_status(final_ / kOutputsLedger, ec))) {
+    std::vector<std::string> theirs;
+    filesUnder(final_, "", kLedgerDepth, theirs);
+    std::vector<std::string> programs;
+    for (const std::string& e : theirs)
+      if (previous.wrote(e) || previous.wrote(e.substr(0, e.find('/')))) programs.push_back(e);
+    try {
+      writeLedger(final_ / kOutputsLedger, programs);
+    } catch (const std::exception& e) {
+      throw kept(e.what());
     }
   }
 
@@ -414,15 +444,33 @@ void OutputDirectory::publish() {
   finish();
   stopHereForTest(3);
 
-  // 4. The user's entries move from the previous output into the new one, then the previous
-  // output goes; whatever could not be moved stays in it, and it stays.
-  const std::vector<std::string> stuck = moveEntries(carried, old, final_);
+  // 4. The user's entries move from the previous output into the new one (listed again: a file
+  // saved there while the publish ran is the user's too), then the previous output goes;
+  // whatever could not be moved stays in it, and it stays.
+  carried.clear();
+  userEntries(old, previous, "", kLedgerDepth, carried);
+  std::vector<std::string> stuck;
+  for (const std::string& e : carried)  // (a name the new output took meanwhile: left where it is)
+    if (fs::exists(fs::symlink_status(final_ / e, ec))) stuck.push_back(fmt::format("{} (taken in the new output)", q(e)));
+  std::vector<std::string> movable;
+  for (const std::string& e : carried)
+    if (!fs::exists(fs::symlink_status(final_ / e, ec))) movable.push_back(e);
+  for (const std::string& f : moveEntries(movable, old, final_)) stuck.push_back(f);
   stopHereForTest(4);
   if (!stuck.empty()) {
     throw std::runtime_error(fmt::format(
         "output directory {} is published, but these entries of yours could not be moved into it: {}; they are "
         "still in the previous output, kept at {}",
         q(final_), joined(stuck), q(old)));
+  }
+  // 5. The previous output goes: first to a name resume never continues into the run folder, so
+  // that a kill in the middle of the deletion cannot leave it resumable.
+  if (old == staging_) {
+    const fs::path aside = final_.parent_path() / fmt::format("{}.old-{}", final_.filename().string(), ::getpid());
+    if (!fs::exists(fs::symlink_status(aside, ec))) {
+      fs::rename(old, aside, ec);
+      if (!ec) old = aside;
+    }
   }
   fs::remove_all(old, ec);
   if (ec) {
@@ -451,6 +499,12 @@ void OutputDirectory::publishInto() {
   std::error_code ec;
   if (!fs::exists(final_ / kOutputsLedger, ec)) fs::rename(staging_ / kOutputsLedger, final_ / kOutputsLedger, ec);
   finish();
+  if (ec) {
+    throw std::runtime_error(fmt::format(
+        "output directory {} (--force) has the new output, but its list of the run's files could not be put there "
+        "({}): it is in {}; move it there by hand, or a later run cannot tell your files from the run's",
+        q(final_), ec.message(), q(staging_ / kOutputsLedger)));
+  }
   fs::remove_all(staging_, ec);
 }
 

@@ -1,5 +1,6 @@
 #include "app/io/output_lock.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -98,6 +99,7 @@ OutputLock::OutputLock(const fs::path& finalDir, bool wait) : file_(fileFor(fina
       for (int k = 0; k < kSlots && path.size() < kPathBytes; ++k) {
         if (heldUsed[k] != 0) continue;
         std::memcpy(heldPath[k], path.c_str(), path.size() + 1);
+        std::atomic_signal_fence(std::memory_order_release);  // the path is whole before a handler sees the slot
         heldUsed[k] = 1;
         slot_ = k;
         break;

@@ -14,6 +14,7 @@
 #include "app/io/atomic_file.hpp"
 #include "app/io/output_directory.hpp"
 #include "app/io/output_lock.hpp"
+#include "app/run/interrupt.hpp"
 #include "core/parallel/distributed_domain.hpp"
 #include "core/scene/scene_parser.hpp"
 #include "core/state_archive.hpp"
@@ -69,6 +70,10 @@ void checkAblationFolder(const AblationOptions& options) {
 
 namespace {
 
+// What a continued ablation needs: the scene as the ablation resolved it and its treatments.
+constexpr const char* kAblationRecord = "ablation.yaml";
+constexpr std::uintmax_t kAblationRecordBytesMax = 64u << 20;
+
 // The scene treatment `spec` runs: "model" or "model:key=value+key=value" (options of that
 // treatment; the scene's own options belong to the scene's model).
 Scene sceneFor(const Scene& scene, const std::string& spec) {
@@ -107,6 +112,9 @@ std::string runFolderFor(const std::string& ablationDir, const std::string& spec
 std::vector<AblationRow> runTreatments(const Scene& scene, const AblationOptions& options, bool continuing) {
   std::vector<AblationRow> rows;
   for (const std::string& spec : options.models) {
+    // a signal that came while the previous treatment published (after its last check) stops
+    // the ablation here, before the next treatment starts
+    if (interruptSignal() != 0) break;
     AblationRow row;
     row.model = spec;
     RunOptions ro;
@@ -118,6 +126,10 @@ std::vector<AblationRow> runTreatments(const Scene& scene, const AblationOptions
       const Scene s = sceneFor(scene, spec);
       const std::string status = continuing ? runFolderStatus(ro.outDir) : std::string();
       const auto staged = continuing ? continuableStagingFolders(ro.outDir) : std::vector<std::string>{};
+      if (continuing && !status.empty() && !runFolderHoldsScene(ro.outDir, s))
+        throw StateError(fmt::format("{} holds a run of another scene than this ablation's record ({}): move it "
+                                     "away, then continue the ablation again (nothing was changed)",
+                                     ro.outDir, kAblationRecord));
       if (status == "completed" || status == "broke" || status == "stopped") {
         row.summary = summaryFromRunFolder(ro.outDir);
       } else if (!staged.empty() && std::filesystem::exists(std::filesystem::path(staged.front()) / "checkpoint.bin")) {
@@ -129,7 +141,11 @@ std::vector<AblationRow> runTreatments(const Scene& scene, const AblationOptions
       }
       row.ran = true;
     } catch (const std::exception& e) {
+      // several ranks: an error may be one rank's alone (the writer's lock, its files), and the
+      // others would wait for it in the next treatment's exchanges: the ablation stops on all
+      if (DistributedDomain::launchedRanks() > 1) throw;
       row.error = e.what();
+      if (const std::string left = outputAfterFailure(); !left.empty()) row.error += "; " + left;
     }
     const bool interrupted = row.ran && row.summary.interruptedBy != 0;
     rows.push_back(std::move(row));
@@ -138,9 +154,6 @@ std::vector<AblationRow> runTreatments(const Scene& scene, const AblationOptions
   return rows;
 }
 
-// What a continued ablation needs: the scene as the ablation resolved it and its treatments.
-constexpr const char* kAblationRecord = "ablation.yaml";
-constexpr std::uintmax_t kAblationRecordBytesMax = 64u << 20;
 
 void writeRecord(const std::filesystem::path& dir, const Scene& scene, const AblationOptions& options) {
   YAML::Emitter e;
@@ -184,7 +197,7 @@ bool isAblationFolder(const std::string& dir) {
   return std::filesystem::is_regular_file(std::filesystem::path(dir) / kAblationRecord, ec);
 }
 
-std::vector<AblationRow> resumeAblation(const std::string& dirName, AblationOptions options, Scene& scene) {
+std::vector<AblationRow> resumeAblation(const std::string& dirName, AblationOptions& options, Scene& scene) {
   namespace fs = std::filesystem;
   const fs::path dir = io::resolveOutputFolder(dirName);
   const fs::path record = dir / kAblationRecord;

@@ -36,9 +36,10 @@ bool isAblationFolder(const std::string& dir);
 // Continues the ablation in folder `dir` (interrupted, killed, or with a treatment that did not
 // finish): a treatment whose run ended is read from its folder, an interrupted or killed one is
 // resumed from its checkpoint, one that did not start runs; then ablation.csv/md are written
-// anew. `options` gives progress and the command line; `scene` receives the recorded scene.
+// anew. `options` gives progress and the command line and receives the recorded treatments and
+// folder; `scene` receives the recorded scene.
 // Throws StateError naming the folder when its record cannot be read.
-std::vector<AblationRow> resumeAblation(const std::string& dir, AblationOptions options, Scene& scene);
+std::vector<AblationRow> resumeAblation(const std::string& dir, AblationOptions& options, Scene& scene);
 
 // The table as Markdown, and as CSV (one row per model, every error and statistic a column).
 std::string ablationMarkdown(const Scene& scene, const std::vector<AblationRow>& rows);

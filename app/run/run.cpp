@@ -671,8 +671,15 @@ class FailureNote {
   }
   ~FailureNote() {
     if (std::uncaught_exceptions() == exceptions_ || !out_ || !out_->isOpen()) return;
-    const std::filesystem::path staging = out_->stagingPath();
     out_->keepStaging();
+    try {
+      note();
+    } catch (...) {
+      // out of memory while unwinding (a bad_alloc of the run): the staging folder is kept, unnamed
+    }
+  }
+  void note() const {
+    const std::filesystem::path staging = out_->stagingPath();
     std::error_code ec;
     const bool checkpoint = std::filesystem::exists(staging / kCheckpointFile, ec);
     failureNoteText() = fmt::format(
@@ -695,6 +702,7 @@ class FailureNote {
 // `held`: the output folder's lock, when the caller (resume) took it already.
 RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePoint* resume,
                    const io::OutputLock* held = nullptr) {
+  failureNoteText().clear();  // (a note of an earlier run of this process, an ablation's, is not this run's)
   const auto wallStart = Clock::now();
   const auto startTime = std::chrono::system_clock::now();  // the manifest's start_time
   const std::string outDir = options.outDir.empty() ? "runs/" + scene.name : options.outDir;
@@ -751,7 +759,16 @@ RunSummary runLoop(const Scene& scene, const RunOptions& options, const ResumePo
     std::vector<double> times;
     resume->archive.get("run.frame_times", times);
     frames.resumeAt(times);
-    if (out) carryOverOutput(*resume, *out, frames, scene.name, resume->archive.integer("run.rows"));
+    // a folder whose rows or frames do not match its checkpoint is refused: nothing of this
+    // resume is kept (the staging folder holds only copies)
+    if (out) {
+      try {
+        carryOverOutput(*resume, *out, frames, scene.name, resume->archive.integer("run.rows"));
+      } catch (...) {
+        outFolder->discard();
+        throw;
+      }
+    }
   }
   DiagnosticsTable table(out, scene, *reference, resume != nullptr);
   if (!resume) {
@@ -913,7 +930,7 @@ std::vector<std::filesystem::path> stagingFoldersOf(const std::filesystem::path&
   std::error_code ec;
   const std::filesystem::path parent = std::filesystem::absolute(dir, ec).parent_path();
   const std::string prefix = dir.filename().string() + ".partial-";
-  for (std::filesystem::directory_iterator it(parent, ec), end; !ec && it != end && found.size() < 4; it.increment(ec))
+  for (std::filesystem::directory_iterator it(parent, ec), end; !ec && it != end && found.size() < 10000; it.increment(ec))
     if (it->path().filename().string().rfind(prefix, 0) == 0 && !stagingTarget(it->path()).empty())
       found.push_back(dir.parent_path() / it->path().filename());
   std::sort(found.begin(), found.end());
@@ -942,6 +959,17 @@ std::string manifestScene(const std::filesystem::path& manifest) {
     return m["scene"].as<std::string>();
   } catch (const YAML::Exception& e) {
     throw StateError(fmt::format("{}: cannot be read: {}", manifest.string(), e.what()));
+  }
+}
+
+// start_time ("2026-12-24T05:40:50Z": ISO 8601 UTC, so it orders as text); empty if unknown.
+std::string manifestStartTime(const std::filesystem::path& manifest) {
+  try {
+    if (!std::filesystem::exists(manifest)) return {};
+    const YAML::Node m = loadManifest(manifest);
+    return m["start_time"] ? m["start_time"].as<std::string>() : std::string();
+  } catch (const std::exception&) {
+    return {};
   }
 }
 
@@ -995,6 +1023,17 @@ RunSummary summaryFromRunFolder(const std::string& dir) {
   return s;
 }
 
+bool runFolderHoldsScene(const std::string& dir, const Scene& scene) {
+  try {
+    const std::string folderScene = manifestScene(std::filesystem::path(dir) / "manifest.yaml");
+    // compared as resolved scenes, both read under one name (toYaml names its source)
+    return toYaml(loadSceneFromText(folderScene, "scene")) ==
+           toYaml(loadSceneFromText(toYaml(withTreatmentDefaults(scene)), "scene"));
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 std::string runFolderStatus(const std::string& dir) {
   return manifestStatus(std::filesystem::path(dir) / "manifest.yaml");
 }
@@ -1018,6 +1057,7 @@ const std::vector<std::string>& resumeSettableFields() {
 
 RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& overrides, const RunOptions& options) {
   namespace fs = std::filesystem;
+  failureNoteText().clear();
   std::error_code ec;
   const fs::path given(dir);
   if (!fs::is_directory(given, ec)) {
@@ -1039,6 +1079,15 @@ RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& ove
           "compare the two folders' manifest.yaml (start_time, status), keep what you need and delete the rest by hand",
           io::shellQuote(dir), io::shellQuote(into.string()), io::shellQuote(into.string())));
     target = into;
+    // a killed run is continued into its folder only if that folder does not hold a run started
+    // after it (the killed run would replace a newer result)
+    const std::string mine = manifestStartTime(source / "manifest.yaml");
+    const std::string theirs = manifestStartTime(into / "manifest.yaml");
+    if (!mine.empty() && !theirs.empty() && theirs > mine)
+      throw StateError(fmt::format(
+          "resume {}: {} holds a run started at {}, after this one (started at {}): continuing this one would "
+          "replace that newer result. Move {} away first if that is what you want (nothing was changed)",
+          io::shellQuote(dir), io::shellQuote(into.string()), theirs, mine, io::shellQuote(into.string())));
   } else if (!io::isRunFolder(source)) {
     throw StateError(fmt::format("resume {}: not a fipsph run folder (no manifest.yaml written by fipsph)", dir));
   }

@@ -78,6 +78,9 @@ RunSummary resumeRun(const std::string& dir, const std::vector<std::string>& ove
 // some of its treatments finished. Throws StateError naming the file if it cannot be read.
 RunSummary summaryFromRunFolder(const std::string& dir);
 
+// Does the run in folder `dir` (its manifest.yaml) run `scene`, as runScene would resolve it?
+bool runFolderHoldsScene(const std::string& dir, const Scene& scene);
+
 // The status a run folder's manifest.yaml records ("completed", "interrupted", ...; empty if
 // there is none or it cannot be read).
 std::string runFolderStatus(const std::string& dir);

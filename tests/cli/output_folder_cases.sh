@@ -102,6 +102,20 @@ grep -q '^status: "interrupted"' "s p/r/manifest.yaml" || fail "the resumed run 
 [ -e "s p/r.partial-1" ] && fail "the continued staging folder is still there"
 grep -q "continue with: fipsph resume '[^']*/s p/r'$" out.txt || fail "the continue command is not quoted"
 ok "a killed run is found from its name; commands are quoted"
+
+# 6b. A killed run is not continued over a result published after it started.
+"$fipsph" run "$scene" $long --set output.checkpoint_every=0.01 --out n > out.txt 2>&1 &
+pid=$!
+wait_for . "n.partial-$pid/checkpoint.bin"
+kill -9 $pid
+wait $pid
+sleep 1.1
+"$fipsph" run "$scene" --out n --quiet > out.txt 2>&1 || fail "the newer run into n failed"
+newer=$(md5sum n/manifest.yaml)
+"$fipsph" resume "n.partial-$pid" > out.txt 2>&1 && fail "a killed run was continued over a newer result"
+grep -q "holds a run started at .* after this one" out.txt || fail "the refusal does not say why"
+[ "$newer" = "$(md5sum n/manifest.yaml)" ] || fail "the refused resume changed n"
+ok "a killed run is not continued over a newer result"
 # 7. A run that fails mid-way (here: a folder where its next checkpoint goes, as a full disk or
 # a vanished mount would fail a write) leaves the folder as it was, keeps what it wrote and says
 # where, with the command that continues it.

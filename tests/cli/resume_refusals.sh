@@ -95,6 +95,8 @@ rm Z/checkpoint.bin && truncate -s 20G Z/checkpoint.bin
 refused "Z/checkpoint.bin: not a fipsph checkpoint" resume Z --set time.end=0.1
 rm -f Z/checkpoint.bin
 
+ls -d ./*.partial-* > /dev/null 2>&1 && fail "a refused resume left a staging folder"
+
 cp -r A "E.partial-$$"
 refused "resume E.partial-$$: this folder holds a finished output, not a run that was stopped" \
   resume "E.partial-$$" --set time.end=0.1

@@ -27,13 +27,14 @@ const char* kManifest = "# fipsph run manifest: written when the run starts, rew
 
 // The previous run folder: an interrupted run with a user's note beside its files and a
 // user's file among its frames.
-void writePreviousRun(const fs::path& dir) {
+void writePreviousRun(const fs::path& dir, bool withLedger) {
   fs::create_directories(dir / "frames");
   writeText(dir / "manifest.yaml", std::string(kManifest) + "interrupted\n");
   writeText(dir / "diagnostics.csv", "old rows");
   writeText(dir / "checkpoint.bin", "old state");
   writeText(dir / "frames" / "r_000000.vtu", "old frame");
-  writeText(dir / ".fipsph-outputs", "checkpoint.bin\ndiagnostics.csv\nframes/r_000000.vtu\nmanifest.yaml\n");
+  // (a run folder of an older version has no ledger: its files are known by their names)
+  if (withLedger) writeText(dir / ".fipsph-outputs", "checkpoint.bin\ndiagnostics.csv\nframes/r_000000.vtu\nmanifest.yaml\n");
   writeText(dir / "notes.txt", "user note");
   writeText(dir / "frames" / "picked.vtu", "user frame");
 }
@@ -72,12 +73,13 @@ std::vector<std::string> holders(const fs::path& root, const std::string& file, 
 }  // namespace
 
 TEST_CASE("Publish protocol: killed at every step no output and no user file is lost", "[io][outdir][publish]") {
-  for (const bool previous : {false, true}) {
+  for (const int kind : {0, 1, 2}) {  // no previous folder, a previous run folder, one without a ledger
+    const bool previous = kind > 0;
     for (const int step : {0, 1, 3, 4}) {
-      CAPTURE(previous, step);
-      const auto root = freshDir(fmt::format("publish_kill_{}_{}", previous, step));
+      CAPTURE(kind, step);
+      const auto root = freshDir(fmt::format("publish_kill_{}_{}", kind, step));
       const auto final = root / "r";
-      if (previous) writePreviousRun(final);
+      if (previous) writePreviousRun(final, kind == 1);
       const int status = publishKilledAt(final, step);
       // the hook's steps (docs/output.md): 1 ledger written, 3 swapped, 4 user files moved (a new
       // folder has no step 4)
