@@ -67,10 +67,13 @@ class Fuzz:
         sys.exit(1)
 
     def after_publish(self, folder, rc, out):
-        """A command that ended by itself: rc 0 / 3 / 128+N published; 1 or 2 changed nothing; a
-        signal that came before the handlers were installed (rc < 0) ended it as a kill does."""
+        """A command that ended by itself: rc 0 / 3 / 128+N published (128+N before its staging
+        folder existed: nothing); 1 or 2 changed nothing; a signal that came before the handlers
+        were installed (rc < 0) ended it as a kill does."""
         if rc < 0:
             self.killed(folder)
+        elif rc >= 128 and "no run output was being written" in out:
+            return  # a signal before the run's staging folder existed: nothing was published
         elif rc in (0, 3) or rc >= 128:
             self.published[folder] = self.manifest(folder)
             self.history.add(self.published[folder])
