@@ -449,12 +449,11 @@ void OutputDirectory::publish() {
   // whatever could not be moved stays in it, and it stays.
   carried.clear();
   userEntries(old, previous, "", kLedgerDepth, carried);
-  std::vector<std::string> stuck;
-  for (const std::string& e : carried)  // (a name the new output took meanwhile: left where it is)
+  std::vector<std::string> stuck, movable;
+  for (const std::string& e : carried) {  // (a name the new output took meanwhile: left where it is)
     if (fs::exists(fs::symlink_status(final_ / e, ec))) stuck.push_back(fmt::format("{} (taken in the new output)", q(e)));
-  std::vector<std::string> movable;
-  for (const std::string& e : carried)
-    if (!fs::exists(fs::symlink_status(final_ / e, ec))) movable.push_back(e);
+    else movable.push_back(e);
+  }
   for (const std::string& f : moveEntries(movable, old, final_)) stuck.push_back(f);
   stopHereForTest(4);
   if (!stuck.empty()) {

@@ -8,7 +8,6 @@
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
-#include <signal.h>
 #include <yaml-cpp/yaml.h>
 #include <cmath>
 #include <cstdio>
@@ -106,8 +105,9 @@ class FrameWriter {
   [[nodiscard]] std::vector<double> sizes() const {
     std::vector<double> bytes;
     for (int k = 0; out_ != nullptr && enabled_ && k < frame_; ++k) {
-      std::error_code ec;
-      bytes.push_back(static_cast<double>(std::filesystem::file_size(file(k), ec)));
+      std::error_code ec;  // (the staging path directly: out_->path would create folders)
+      const auto f = out_->stagingPath() / fmt::format("frames/{}_{:06d}.vtu", name_, k);
+      bytes.push_back(static_cast<double>(std::filesystem::file_size(f, ec)));
     }
     return bytes;
   }
