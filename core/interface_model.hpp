@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/pressure_gradient_terms.hpp"
 #include "core/scene/scene.hpp"
 #include "core/state_archive.hpp"
 #include "core/step_context.hpp"
@@ -79,6 +80,16 @@ class InterfaceModel {
   // Pressure gradient (grad p)_i [Pa/m] for every fluid particle from the solved system.
   virtual void pressureGradient(const StepContext& ctx, std::span<const double> solution,
                                 std::span<double> gradX, std::span<double> gradY) = 0;
+
+  // The same gradient as pressureGradient, written as terms (core/pressure_gradient_terms.hpp)
+  // for the exact projection (scheme.ppe: exact). Called after assemblePressureSystem, whose
+  // numbering the columns use. A treatment that cannot write its gradient this way returns
+  // false, and refuses scheme.ppe = exact in checkScene.
+  virtual bool pressureGradientTerms(const StepContext& ctx, PressureGradientTerms& terms) {
+    (void)ctx;
+    (void)terms;
+    return false;
+  }
 
   // Smoothed density <rho_i> = sum_j rho_j V_j W_ij as the treatment sees it [kg/m^3].
   virtual void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const = 0;

@@ -59,6 +59,13 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
   }
   // (everything above saw the whole scene; from here on a rank sees its share and halo)
   if (domain_ && domain_->ranks() == 1) domain_.reset();  // one rank: the one-core loops
+  if (scene.scheme.ppe == PpeType::Exact) {
+    if (domain_)
+      throw std::invalid_argument(
+          "scheme.ppe = exact runs on one rank only (its rows reach two supports, the halo holds "
+          "what one-support rows need); run without mpirun or use scheme.ppe: compact");
+    exact_ = std::make_unique<ExactProjection>();
+  }
   if (domain_) {
     // The halo holds the neighbours of the neighbours of every owned particle until the
     // next redistribution, which comes once a particle moved half the skin (haloOutgrown):
@@ -485,6 +492,12 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   {
     auto t = timer_.scope(Stage::Assembly);
     model_->assemblePressureSystem(ctx, system_);
+    if (exact_) {
+      if (!model_->pressureGradientTerms(ctx, gradientTerms_))
+        throw std::logic_error(fmt::format("scheme.ppe = exact: interface model {} wrote no gradient terms",
+                                           model_->name()));
+      exact_->assemble(ctx, gradientTerms_, system_);
+    }
     rep.gaugeRow = applyGauge();
   }
   if (domain_) {
@@ -513,7 +526,9 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
     auto t = timer_.scope(Stage::Exchange);
     completeOnHalo(solution_);
   }
-  if (closed_ && rep.solve.converged) compatibleSolve(rep);
+  // the exact projection's source G^T V (...) is compatible by construction (G 1 = 0): its pinned
+  // row's own equation follows from the others, so no second solve
+  if (closed_ && rep.solve.converged && !exact_) compatibleSolve(rep);
   if (closed_ && rep.solve.converged) shiftToGauge();
 }
 

@@ -21,6 +21,7 @@
 #include "core/body_force.hpp"
 #include "core/effects/effect.hpp"
 #include "core/energy_ledger.hpp"
+#include "core/exact_projection.hpp"
 #include "core/interface_distance.hpp"
 #include "core/interface_model.hpp"
 #include "core/kernel.hpp"
@@ -214,6 +215,9 @@ class IsphStepper {
   SupportList pairs_;       // at x* (PPE positions)
   SupportList pairsStart_;  // at x^n, only when needed
   PressureSystem system_;
+  // scheme.ppe: exact only: the treatment's gradient as terms, and the PPE built from it
+  std::unique_ptr<ExactProjection> exact_;
+  PressureGradientTerms gradientTerms_;
   ModelReport modelReport_;
   Stabilisation stabilisation_;
   ParticleShifting shifting_;

@@ -79,6 +79,21 @@ void ContinuumModel::pressureGradient(const StepContext& ctx, std::span<const do
   }
 }
 
+bool ContinuumModel::pressureGradientTerms(const StepContext& ctx, PressureGradientTerms& terms) {
+  const Particles& P = ctx.particles;
+  terms.clear(P.size());
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    const auto weight = [&](std::int64_t k) {
+      return P.rho[i] * linkInverseDensity(ctx, i, ctx.pairs.j[k]);
+    };
+    double sx = 0.0, sy = 0.0;
+    addPressureGradientTerms(ctx, L_, i, P.rho[i], allPairs, weight, terms, sx, sy);
+    terms.add(i, ctx.row[i], sx, sy);
+  }
+  return true;
+}
+
 void ContinuumModel::smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const {
   // FIP eq. 3: <rho_i> = sum_j rho_j V_j W_ij over every fluid neighbour, self included
   const Particles& P = ctx.particles;

@@ -25,6 +25,7 @@ class ContinuumModel : public InterfaceModel {
   // that the momentum update and the PPE see one operator.
   void pressureGradient(const StepContext& ctx, std::span<const double> solution,
                         std::span<double> gradX, std::span<double> gradY) override;
+  bool pressureGradientTerms(const StepContext& ctx, PressureGradientTerms& terms) override;
   void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const override;
   [[nodiscard]] ModelReport report() const override;
 

@@ -96,6 +96,11 @@ FipModel::FipModel(const ParamList& given) {
 
 void FipModel::checkScene(const Scene& scene) const {
   requireSeveralPhases(scene, name());
+  if (scene.scheme.ppe == PpeType::Exact && !continuation())
+    throw std::invalid_argument(
+        "scheme.ppe = exact: interface.options.row must be continuation with FIP (the other rows "
+        "keep FIP pressures as unknowns of their own, which the exact projection does not "
+        "build); use row: continuation or scheme.ppe: compact");
   for (std::size_t a = 0; a < scene.fluids.size(); ++a)
     for (std::size_t b = a + 1; b < scene.fluids.size(); ++b)
       if (scene.fluids[a].density == scene.fluids[b].density)
@@ -531,6 +536,49 @@ void FipModel::pressureGradient(const StepContext& ctx, std::span<const double> 
       gradY[i] += c * (lxy * ctx.pairs.dx[k] + lyy * ctx.pairs.dy[k]);
     }
   }
+}
+
+bool FipModel::pressureGradientTerms(const StepContext& ctx, PressureGradientTerms& terms) {
+  if (!continuation()) return false;
+  const Particles& P = ctx.particles;
+  const bool symmetric = ctx.scheme.gradient == GradientType::CorrectedSymmetric;
+  const auto one = [](std::int64_t) { return 1.0; };
+  terms.clear(P.size());
+  for (Index i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::Fluid) continue;
+    double sx = 0.0, sy = 0.0;  // the coefficient of p_i
+    if (symmetric) {
+      const auto all = [](Index, std::int64_t) { return true; };
+      addPressureGradientTerms(ctx, L_, i, P.rho[i], all, one, terms, sx, sy);
+      terms.add(i, ctx.row[i], sx, sy);
+      continue;
+    }
+    const auto same = [&](Index a, std::int64_t k) { return direct(P, a, ctx.pairs.j[k]); };
+    const auto weight = [&](std::int64_t k) { return P.rho[i] * seriesInverseDensity(P, ctx.phi, i, ctx.pairs.j[k]); };
+    addPressureGradientTerms(ctx, L_, i, P.rho[i], same, weight, terms, sx, sy);
+    if (active_[i]) {
+      // L_i sum_K V_k (q_k - p_i) grad W_ik, q_k as pressureGradient reads it
+      for (std::int64_t k = ctx.pairs.begin(i); k < ctx.pairs.end(i); ++k) {
+        const Index j = ctx.pairs.j[k];
+        if (direct(P, i, j)) continue;
+        const double c = P.V[j] * ctx.pairs.f[k];
+        const double ex = c * (L_.xx[i] * ctx.pairs.dx[k] + L_.xy[i] * ctx.pairs.dy[k]);
+        const double ey = c * (L_.xy[i] * ctx.pairs.dx[k] + L_.yy[i] * ctx.pairs.dy[k]);
+        if (pairContinuation(P, i, j)) {
+          const double g = pairGain(ctx, i, j);
+          terms.add(i, ctx.row[j], g * ex, g * ey);
+          sx -= g * ex;
+          sy -= g * ey;
+        } else {
+          continuationTerms(j, [&](Index m, double cm) { terms.add(i, ctx.row[m], cm * ex, cm * ey); });
+          sx -= ex;
+          sy -= ey;
+        }
+      }
+    }
+    terms.add(i, ctx.row[i], sx, sy);
+  }
+  return true;
 }
 
 void FipModel::smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const {

@@ -85,6 +85,8 @@ class FipModel final : public InterfaceModel {
   void assemblePressureSystem(const StepContext& ctx, PressureSystem& system) override;
   void pressureGradient(const StepContext& ctx, std::span<const double> solution,
                         std::span<double> gradX, std::span<double> gradY) override;
+  // row continuation only (the other rows keep FIP unknowns of their own)
+  bool pressureGradientTerms(const StepContext& ctx, PressureGradientTerms& terms) override;
   void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const override;
   // one FIP pressure per particle with other-phase neighbours (several ranks: the stepper
   // numbers them across ranks)

@@ -15,6 +15,7 @@
 #include <span>
 
 #include "core/gradient_correction.hpp"
+#include "core/pressure_gradient_terms.hpp"
 #include "core/step_context.hpp"
 #include "strategies/conservative_pairs.hpp"
 #include "strategies/pressure_poisson_row.hpp"
@@ -76,6 +77,53 @@ void addPressureGradient(const StepContext& ctx, const CorrectionMatrices& L,
   } else {
     gx += sx;
     gy += sy;
+  }
+}
+
+// addPressureGradient written as terms (core/pressure_gradient_terms.hpp): the same pairs,
+// weights and corrections, each pair's dependence on p_j and p_i emitted instead of summed, the
+// wall-pressure differences of Neumann neighbours into the offset. Adds (sx, sy) of i's own
+// column to selfX/selfY, which the caller emits once with whatever else multiplies p_i.
+template <class PairFilter, class PairWeight>
+void addPressureGradientTerms(const StepContext& ctx, const CorrectionMatrices& L, Index i, double rhoI,
+                              PairFilter include, PairWeight weight, PressureGradientTerms& terms,
+                              double& selfX, double& selfY) {
+  const Particles& P = ctx.particles;
+  const SupportList& pairs = ctx.pairs;
+  const bool symmetric = ctx.scheme.gradient == GradientType::CorrectedSymmetric;
+  const bool average = ctx.scheme.gradient != GradientType::CorrectedDifference;
+  const double lxxI = L.xx[i], lxyI = L.xy[i], lyyI = L.yy[i];
+  for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+    if (!include(i, k)) continue;
+    const Index j = pairs.j[k];
+    const bool neumann = ctx.role[j] == PpeRole::Neumann;
+    const double lxx = !average || neumann ? lxxI : 0.5 * (lxxI + L.xx[j]);
+    const double lxy = !average || neumann ? lxyI : 0.5 * (lxyI + L.xy[j]);
+    const double lyy = !average || neumann ? lyyI : 0.5 * (lyyI + L.yy[j]);
+    const double ex = lxx * pairs.dx[k] + lxy * pairs.dy[k], ey = lxy * pairs.dx[k] + lyy * pairs.dy[k];
+    // pair k adds (a_i p_i + a_j p_j + a_0) (ex, ey)
+    double ai = 0.0, aj = 0.0, a0 = 0.0;
+    const double vf = P.V[j] * pairs.f[k];
+    if (neumann) {
+      const double delta = wallPressureDifference(ctx, i, j, rhoI);
+      if (symmetric) {
+        ai = 2.0 * vf;
+        a0 = vf * delta;
+      } else {
+        a0 = weight(k) * vf * delta;
+      }
+    } else if (symmetric) {
+      const double w = conservativePairWeight(ctx, i, j);
+      ai = w * vf;
+      aj = (2.0 - w) * vf;
+    } else {
+      aj = weight(k) * vf;
+      ai = -aj;
+    }
+    if (aj != 0.0) terms.add(i, ctx.row[j], aj * ex, aj * ey);
+    selfX += ai * ex;
+    selfY += ai * ey;
+    if (a0 != 0.0) terms.addOffset(i, a0 * ex, a0 * ey);
   }
 }
 

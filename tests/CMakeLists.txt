@@ -103,6 +103,13 @@ foreach(c ${mpi_run_cases})
                    "${tolerances}" ${parts})
   set_tests_properties(cli.mpi_run_${name} PROPERTIES LABELS validation TIMEOUT 300 RUN_SERIAL TRUE)
 endforeach()
+# The exact projection runs on one rank only (its rows reach two supports): refused, naming the field.
+add_test(NAME cli.mpi_exact_ppe_refused
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${FIPSPH_MPIEXEC_FLAGS} $<TARGET_FILE:fipsph> run
+                 ${CMAKE_SOURCE_DIR}/experiments/hydrostatic_column/scene.yaml --set scheme.ppe=exact --set time.end=0.1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli/cases/mpi_exact_ppe_refused --force)
+set_tests_properties(cli.mpi_exact_ppe_refused PROPERTIES LABELS unit TIMEOUT 60 RUN_SERIAL TRUE
+                     PASS_REGULAR_EXPRESSION "scheme.ppe = exact runs on one rank only")
 # Checkpoints on several ranks: resumed on as many ranks, on one, and a one-rank checkpoint on
 # two, each within the PPE tolerance of the run that did not stop (tests/cli/mpi_resume_case.sh).
 add_test(NAME cli.mpi_resume_dam_break_np2

@@ -99,6 +99,11 @@ struct EffectsSpec {
 };
 
 // The shared ISPH discretisation (docs/method.md section 1). Defaults: docs/method.md.
+// How the PPE is built (docs/method.md section 17): compact, the treatment's own rows (a
+// Laplacian over one support); exact, G^T (V/rho) G from the treatment's pressure gradient G
+// (two supports), the projection that can never add kinetic energy.
+enum class PpeType { Compact, Exact };
+
 struct SchemeSpec {
   KernelType kernel = KernelType::WendlandC2;
   double hOverD = 1.2;                   // h / d [-]
@@ -106,6 +111,7 @@ struct SchemeSpec {
   GradientType gradient = GradientType::CorrectedDifference;
   double correctionMinDet = 0.1;         // det of the moment matrix below which L = identity [-]
   SourceType source = SourceType::HS;
+  PpeType ppe = PpeType::Compact;
   bool ecs = false;                      // error-compensating source (Khayyer & Gotoh 2011), with HS
   double densityInvariance = 0.0;        // gamma of the relaxed density-invariance source
                                          // gamma (n* - n0)/(n0 dt^2) (Asai et al. 2012); 0 = off [-]

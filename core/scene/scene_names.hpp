@@ -71,6 +71,10 @@ inline const NameTable<SourceType>& sourceNames() {
                                           {"corrected_divergence", SourceType::CorrectedDivergence}};
   return t;
 }
+inline const NameTable<PpeType>& ppeNames() {
+  static const NameTable<PpeType> t = {{"compact", PpeType::Compact}, {"exact", PpeType::Exact}};
+  return t;
+}
 inline const NameTable<LaplacianCorrection>& laplacianCorrectionNames() {
   static const NameTable<LaplacianCorrection> t = {
       {"consistent", LaplacianCorrection::Consistent},

@@ -488,6 +488,11 @@ const Block<SchemeSpec>& schemeBlock() {
         choice("source", &S::source, sourceNames,
                "the PPE source: hs, the number-density rate (Khayyer et al. 2009); corrected_divergence, "
                "-div u*/dt, exact for linear velocity fields (docs/method.md section 6)"),
+        choice("ppe", &S::ppe, ppeNames,
+               "how the PPE is built: compact, the treatment's rows (one support); exact, G^T (V/rho) G "
+               "from the treatment's pressure gradient G with the source G^T V u*/dt (two supports): the "
+               "velocity is projected orthogonally in the kinetic energy, so the projection never adds "
+               "kinetic energy (docs/method.md section 17)"),
         flag("ecs", &S::ecs, "error-compensating source with hs (Khayyer & Gotoh 2011; docs/method.md section 6)"),
         number("density_invariance", &S::densityInvariance, interval(0.0, false, 1.0, false, "-"),
                "gamma of the relaxed density-invariance source gamma (n* - n0)/(n0 dt^2) (Asai et al. "
@@ -537,6 +542,17 @@ const Block<SchemeSpec>& schemeBlock() {
     };
     k.check = [](const S& s, BlockRead& r, IssueLog& log) {
       const std::string low = "free_surface.beta_low";
+      if (s.ppe == PpeType::Exact) {
+        // the exact projection's source is the adjoint of the gradient alone
+        if (r.ok("ecs") && s.ecs)
+          log.add(r.mark("ecs"), r.path("ecs"), "true", "must be false with ppe: exact (its source is G^T V u*/dt)");
+        if (r.ok("density_invariance") && s.densityInvariance > 0.0)
+          log.add(r.mark("density_invariance"), r.path("density_invariance"), fmt::format("{}", s.densityInvariance),
+                  "must be 0 with ppe: exact (its source is G^T V u*/dt)");
+        if (r.ok("free_surface.zero_level") && s.freeSurfaceZeroLevel == S::ZeroLevel::HalfSpacing)
+          log.add(r.mark("free_surface.zero_level"), r.path("free_surface.zero_level"), "half_spacing",
+                  "must be centre with ppe: exact (p = 0 at the surface particles)");
+      }
       if (r.ok("free_surface.beta") && r.ok(low) && s.freeSurfaceBetaLow > s.freeSurfaceBeta)
         log.add(r.mark(low), r.path(low), fmt::format("{}", s.freeSurfaceBetaLow),
                 fmt::format("must be <= beta = {} (beta_low is the stricter threshold)", s.freeSurfaceBeta));

@@ -143,3 +143,41 @@ TEST_CASE("caged air in the column: each treatment completes with its energy ris
     testing::checkLocked(rise, l.rise);
   }
 }
+
+// The exact projection (scheme.ppe: exact, docs/method.md section 17) on the drop: no step adds
+// energy (the projection is orthogonal in the kinetic energy), but the particles cluster and
+// the flow loses energy faster than with the compact PPE: the adjoint divergence G^T V u does
+// not see particle-scale compression, and is not exact for the drop's linear velocity field
+// where supports are truncated. Locked at their measured values against the compact run of
+// the same treatment (which keeps mean volume error and energy loss several times smaller).
+TEST_CASE("drop with the exact projection never gains energy and clusters as locked", "[stability][exact]") {
+  struct Lock {
+    const char* model;
+    double end, drift, volumeMax, volumeMean;
+  };
+  // measured: single phase (0.25 s) drift -0.0416, volume error max 0.201, mean max 0.0562
+  // (compact -0.0131, 0.078, 0.0083); FIP (0.1 s) -0.481, 0.172, 0.0198 (compact +0.00026,
+  // 0.074, 0.0034): FIP's loss is its first step, where the core's strain field meets the
+  // annulus through the continuation's large cross-phase gains
+  for (const Lock& l : {Lock{"single_phase", 0.25, -0.0416, 0.201, 0.0562}, Lock{"fip", 0.1, -0.481, 0.172, 0.0198}}) {
+    INFO(l.model);
+    const std::string end = "time.end=" + std::to_string(l.end);
+    const RunSummary exact = drop(std::string("exact_") + l.model, {std::string("interface.model=") + l.model, "scheme.ppe=exact", end});
+    const RunSummary compact = drop(std::string("compact_") + l.model, {std::string("interface.model=") + l.model, end});
+    INFO(formatSummary(exact));
+    REQUIRE(exact.completed);
+    REQUIRE(compact.completed);
+    WARN(l.model << " exact / compact: drift " << testing::statisticOf(exact, "diagnostics_energy_drift_final") << " / "
+                 << testing::statisticOf(compact, "diagnostics_energy_drift_final") << ", volume error max "
+                 << testing::statisticOf(exact, "volume_error_max") << " / " << testing::statisticOf(compact, "volume_error_max")
+                 << ", mean max " << testing::statisticOf(exact, "volume_error_mean_max") << " / "
+                 << testing::statisticOf(compact, "volume_error_mean_max") << ", PPE iterations "
+                 << testing::statisticOf(exact, "ppe_iterations_mean") << " / " << testing::statisticOf(compact, "ppe_iterations_mean"));
+    CHECK(testing::statisticOf(exact, "energy_rise_max") == 0.0);
+    testing::checkLocked(testing::statisticOf(exact, "diagnostics_energy_drift_final"), l.drift);
+    testing::checkLocked(testing::statisticOf(exact, "volume_error_max"), l.volumeMax);
+    testing::checkLocked(testing::statisticOf(exact, "volume_error_mean_max"), l.volumeMean);
+    CHECK(testing::statisticOf(exact, "diagnostics_energy_drift_final") < testing::statisticOf(compact, "diagnostics_energy_drift_final"));
+    CHECK(testing::statisticOf(exact, "volume_error_mean_max") > testing::statisticOf(compact, "volume_error_mean_max"));
+  }
+}

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/exact_projection.hpp"
 #include "core/isph_stepper.hpp"
 #include "core/scene/scene.hpp"
 #include "strategies/registry.hpp"
@@ -38,6 +39,16 @@ struct ProjectionOperators {
   double dt = 0.0;
 };
 
+// The PPE the stepper solves: the treatment's rows, or with scheme.ppe = exact the exact
+// projection's built from the treatment's gradient terms.
+inline void assembleAsStepper(const Scene& scene, InterfaceModel& model, const StepContext& ctx, PressureSystem& sys) {
+  model.assemblePressureSystem(ctx, sys);
+  if (scene.scheme.ppe != PpeType::Exact) return;
+  PressureGradientTerms terms;
+  if (!model.pressureGradientTerms(ctx, terms)) throw std::logic_error("no gradient terms");
+  ExactProjection().assemble(ctx, terms, sys);
+}
+
 // Probes the treatment of `scene` at the stepper's current geometry (refreshGeometry first).
 inline ProjectionOperators probeProjection(const Scene& scene, const IsphStepper& st) {
   const StepContext c0 = st.context();
@@ -49,7 +60,7 @@ inline ProjectionOperators probeProjection(const Scene& scene, const IsphStepper
     if (Q.kind[i] == Kind::Fluid) Q.u[i] = Q.v[i] = 0.0;
   model->prepare(ctx);
   PressureSystem sys;
-  model->assemblePressureSystem(ctx, sys);
+  assembleAsStepper(scene, *model, ctx, sys);
   // unknown rows: every row that is not an identity row
   const std::int32_t n = sys.numRows;
   std::vector<int> unknownOf(n, -1);
@@ -101,14 +112,14 @@ inline ProjectionOperators probeProjection(const Scene& scene, const IsphStepper
       (c == 0 ? Q.u : Q.v)[i] = 1.0;
       model->prepare(ctx);
       PressureSystem s;
-      model->assemblePressureSystem(ctx, s);
+      assembleAsStepper(scene, *model, ctx, s);
       (c == 0 ? Q.u : Q.v)[i] = 0.0;
       for (int a = 0; a < nu; ++a) op.B(a, k) = s.rhs[unknownRows[a]] - op.b0(a);
     }
   // the gradient, column by column
   model->prepare(ctx);
   PressureSystem again;
-  model->assemblePressureSystem(ctx, again);  // a treatment may keep per-system state
+  assembleAsStepper(scene, *model, ctx, again);  // a treatment may keep per-system state
   std::vector<double> sol(n, 0.0), gx0(Q.size()), gy0(Q.size()), gx(Q.size()), gy(Q.size());
   model->pressureGradient(ctx, sol, gx0, gy0);
   op.F0.resize(nc);

@@ -105,6 +105,30 @@ TEST_CASE("three layers with plain interface-aware stay at rest open and closed"
   checkAtRest(column("three_plain_ia_closed", {kPlain, kInterfaceAware, kClosedSides, kClosedBox}, "three_layers.yaml"));
 }
 
+// The exact projection (scheme.ppe: exact, docs/method.md section 17) solves a hydrostatic
+// column's rows exactly with the consistent gradient: rest to the solver's tolerance. Its
+// operator G^T (V/rho) G is worse conditioned than the compact rows, so PPE tolerance 1e-10
+// leaves a speed ratio of 1e-8 after 2 s; at 1e-12 it is 1.3e-10 (FIP 1:1000, open).
+TEST_CASE("columns with the exact projection stay at rest at every ratio open and closed", "[validation][column]") {
+  const std::vector<std::string> exact = {"scheme.ppe=exact", "solver.tolerance=1e-12"};
+  const auto with = [&](std::vector<std::string> more) {
+    more.insert(more.end(), exact.begin(), exact.end());
+    return more;
+  };
+  checkAtRest(column("fip_exact_1000", with({})));
+  checkAtRest(column("fip_exact_1000_closed", with({kClosedSides, kClosedBox})));
+  checkAtRest(column("fip_exact_100", with({"fluids.1.density=100"})));
+  checkAtRest(column("fip_exact_900", with({"fluids.1.density=900"})));
+  // plain interface-aware: L2 2.6e-8, speed ratio 6.9e-9 (its compact rows grow a perturbation
+  // at rest by 1.007 per step, test_growth.cpp; here too the error is above the solver's)
+  const RunSummary plain = column("plain_ia_exact_1000", with({kPlain, kInterfaceAware}));
+  INFO(formatSummary(plain));
+  REQUIRE(plain.completed);
+  CHECK(testing::errorOf(plain, "pressure_l2_error_max") < 1e-7);
+  CHECK(testing::errorOf(plain, "speed_ratio_max") < 1e-8);
+  checkAtRest(column("three_fip_exact", with({}), "three_layers.yaml"));
+}
+
 // Known deviations, locked at their measured values (docs/results-multiphase.md).
 TEST_CASE("column 1:1000 with plain multiphase and harmonic links drifts as locked", "[validation][column]") {
   // harmonic links are exact only for pairs straddling the interface symmetrically
