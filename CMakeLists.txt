@@ -22,6 +22,8 @@ find_package(Catch2 2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
+include(GNUInstallDirs)
+
 # Warnings apply to the project's own code only; Trilinos headers are included as SYSTEM.
 set(FIPSPH_WARNINGS -Wall -Wextra)
 
@@ -47,6 +49,47 @@ add_subdirectory(core)
 add_subdirectory(strategies)
 add_subdirectory(app)
 add_subdirectory(experiments)
+
+# cmake --install: the libraries, their headers (under include/fipsph, as in the source tree),
+# the fipsph program, a CMake package (find_package(fipsph): fipsph::solvers, fipsph::core,
+# fipsph::strategies, fipsph::app and the parts they need) and the Python reader of run folders
+# (lib/python3/dist-packages/fipsph_output.py). docs/architecture.md, "Using fipsph from another
+# project"; tests/install/ builds a program against the installed package.
+set(FIPSPH_LIBRARIES fipsph_solvers fipsph_scene fipsph_core fipsph_parallel fipsph_strategies fipsph_io fipsph_app)
+foreach(lib ${FIPSPH_LIBRARIES})
+  string(REPLACE "fipsph_" "" short ${lib})
+  set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
+endforeach()
+install(TARGETS ${FIPSPH_LIBRARIES} EXPORT fipsphTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fipsph)
+install(TARGETS fipsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY solvers core strategies app DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fipsph
+        FILES_MATCHING PATTERN "*.hpp")
+set(FIPSPH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fipsph)
+install(EXPORT fipsphTargets NAMESPACE fipsph:: DESTINATION ${FIPSPH_CMAKE_DIR})
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fipsphConfig.cmake @ONLY CONTENT [=[
+# fipsph's CMake package: find_package(fipsph) gives fipsph::solvers, fipsph::core,
+# fipsph::strategies, fipsph::app (and fipsph::scene, fipsph::parallel, fipsph::io, which they use).
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(fmt)
+find_dependency(yaml-cpp)
+find_dependency(Boost 1.74)
+find_dependency(MPI COMPONENTS CXX)
+find_dependency(Trilinos COMPONENTS Teuchos Tpetra Belos Ifpack2 MueLu Zoltan2)
+find_dependency(PkgConfig)
+if(NOT TARGET PkgConfig::MUPARSER)
+  pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+endif()
+include("${CMAKE_CURRENT_LIST_DIR}/fipsphTargets.cmake")
+]=])
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fipsphConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fipsphConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fipsphConfigVersion.cmake
+        DESTINATION ${FIPSPH_CMAKE_DIR})
+install(FILES experiments/python/fipsph_output.py DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 
 enable_testing()
 add_subdirectory(tests)

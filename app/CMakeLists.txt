@@ -4,7 +4,7 @@
 # Output: VTU/PVD frames, CSV diagnostics, run manifest, staged output directories.
 file(GLOB FIPSPH_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(fipsph_io STATIC ${FIPSPH_IO_SOURCES})
-target_include_directories(fipsph_io PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(fipsph_io PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fipsph>)
 target_link_libraries(fipsph_io PUBLIC fmt::fmt)
 target_compile_options(fipsph_io PRIVATE ${FIPSPH_WARNINGS})
 target_compile_definitions(fipsph_io PRIVATE FIPSPH_GIT_REVISION="${FIPSPH_GIT_REVISION}"
@@ -18,7 +18,7 @@ file(GLOB FIPSPH_APP_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/references/*.cpp)
 add_library(fipsph_app STATIC ${FIPSPH_APP_SOURCES})
-target_include_directories(fipsph_app PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(fipsph_app PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fipsph>)
 target_link_libraries(fipsph_app PUBLIC fipsph_strategies fipsph_parallel fipsph_core fipsph_io PRIVATE Boost::headers)
 target_compile_options(fipsph_app PRIVATE ${FIPSPH_WARNINGS})
 target_compile_definitions(fipsph_app PRIVATE FIPSPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -2,7 +2,7 @@
 # core/scene/expression.hpp): its own library so that it builds and tests alone.
 file(GLOB FIPSPH_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
 add_library(fipsph_scene STATIC ${FIPSPH_SCENE_SOURCES})
-target_include_directories(fipsph_scene PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(fipsph_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fipsph>)
 target_link_libraries(fipsph_scene PUBLIC fmt::fmt yaml-cpp PRIVATE PkgConfig::MUPARSER)
 target_compile_options(fipsph_scene PRIVATE ${FIPSPH_WARNINGS})
 
@@ -12,7 +12,7 @@ file(GLOB FIPSPH_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/effects/*.cpp)
 add_library(fipsph_core STATIC ${FIPSPH_CORE_SOURCES})
-target_include_directories(fipsph_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(fipsph_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fipsph>)
 target_link_libraries(fipsph_core PUBLIC Eigen3::Eigen fmt::fmt fipsph_scene fipsph_solvers)
 target_compile_options(fipsph_core PRIVATE ${FIPSPH_WARNINGS})
 
@@ -20,7 +20,7 @@ target_compile_options(fipsph_core PRIVATE ${FIPSPH_WARNINGS})
 # its own library, the one part of core/ that includes Trilinos (core/parallel/*.cpp).
 file(GLOB FIPSPH_PARALLEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
 add_library(fipsph_parallel STATIC ${FIPSPH_PARALLEL_SOURCES})
-target_include_directories(fipsph_parallel PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(fipsph_parallel PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fipsph>)
 target_include_directories(fipsph_parallel SYSTEM PRIVATE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
 target_link_libraries(fipsph_parallel PUBLIC fipsph_core PRIVATE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
 target_compile_options(fipsph_parallel PRIVATE ${FIPSPH_WARNINGS})

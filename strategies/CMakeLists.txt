@@ -1,5 +1,5 @@
 file(GLOB FIPSPH_STRATEGY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(fipsph_strategies STATIC ${FIPSPH_STRATEGY_SOURCES})
-target_include_directories(fipsph_strategies PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(fipsph_strategies PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fipsph>)
 target_link_libraries(fipsph_strategies PUBLIC fipsph_core)
 target_compile_options(fipsph_strategies PRIVATE ${FIPSPH_WARNINGS})

@@ -1,5 +1,8 @@
 #include "strategies/registry.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -17,8 +20,9 @@ const std::vector<ModelOption>& noOptions() {
 }
 }  // namespace
 
-const std::vector<TreatmentEntry>& treatments() {
-  static const std::vector<TreatmentEntry> table{
+namespace {
+std::vector<TreatmentEntry>& table() {
+  static std::vector<TreatmentEntry> entries{
       {"single_phase", "one fluid (the densest); the others are void", noOptions,
        [](const ParamList& o) -> std::unique_ptr<InterfaceModel> {
          (void)ModelOptions("single_phase", noOptions(), o);  // takes none: refuse any
@@ -34,17 +38,39 @@ const std::vector<TreatmentEntry>& treatments() {
        [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<FipModel>(o); },
        ViscositySpec::Phases::Within},
   };
-  return table;
+  return entries;
 }
 
-const std::vector<std::string>& interfaceModelNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const TreatmentEntry& t : treatments()) n.push_back(t.name);
-    return n;
+std::vector<std::string>& names() {
+  static std::vector<std::string> n = [] {
+    std::vector<std::string> all;
+    for (const TreatmentEntry& t : table()) all.push_back(t.name);
+    return all;
   }();
-  return names;
+  return n;
 }
+}  // namespace
+
+const std::vector<TreatmentEntry>& treatments() { return table(); }
+
+void registerTreatment(TreatmentEntry entry) {
+  const bool identifier = !entry.name.empty() && entry.name.size() <= 64 &&
+                          std::all_of(entry.name.begin(), entry.name.end(), [](char c) {
+                            return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                          });
+  if (!identifier)
+    throw std::invalid_argument(fmt::format(
+        "registerTreatment: name '{}' is not a treatment name (1 to 64 letters, digits and '_')", entry.name));
+  if (!entry.options || !entry.make)
+    throw std::invalid_argument(fmt::format("registerTreatment: '{}' has no options list or constructor", entry.name));
+  for (const TreatmentEntry& t : table())
+    if (t.name == entry.name)
+      throw std::invalid_argument(fmt::format("registerTreatment: '{}' is already a treatment", entry.name));
+  names().push_back(entry.name);
+  table().push_back(std::move(entry));
+}
+
+const std::vector<std::string>& interfaceModelNames() { return names(); }
 
 Scene withTreatmentDefaults(Scene scene) {
   auto& viscosity = scene.effects.viscosity;

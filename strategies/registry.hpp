@@ -22,8 +22,14 @@ struct TreatmentEntry {
   ViscositySpec::Phases viscosityPhases;
 };
 
-// Every treatment, in the order help texts and default ablations list them.
+// Every treatment, in the order help texts and default ablations list them: the three of this
+// library, then any registered since.
 const std::vector<TreatmentEntry>& treatments();
+
+// Adds a treatment defined outside this library (a program or library built against the
+// installed package, docs/architecture.md); from then on scenes may name it. Throws
+// std::invalid_argument when the name is not an identifier or is already taken.
+void registerTreatment(TreatmentEntry entry);
 
 // Builds the treatment the scene names and checks the scene against it. Throws
 // std::invalid_argument naming `interface.model` and the allowed names for an unknown name.

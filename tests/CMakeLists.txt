@@ -103,6 +103,19 @@ foreach(c ${mpi_run_cases})
                    "${tolerances}" ${parts})
   set_tests_properties(cli.mpi_run_${name} PROPERTIES LABELS validation TIMEOUT 300 RUN_SERIAL TRUE)
 endforeach()
+# The installed package (cmake --install): a program outside the tree built with
+# find_package(fipsph), registering a treatment of its own and running a scene with it; then the
+# installed Python reader on that program's run folder.
+add_test(NAME install.downstream_program
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/downstream_case.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install ${CMAKE_SOURCE_DIR}/experiments/hydrostatic_column/scene.yaml)
+set_tests_properties(install.downstream_program PROPERTIES LABELS unit TIMEOUT 600 FIXTURES_SETUP installed_package
+                     PASS_REGULAR_EXPRESSION "outside_continuum: completed")
+add_test(NAME install.python_reader
+         COMMAND ${FIPSPH_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_python_reader.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/install/run ${CMAKE_CURRENT_BINARY_DIR}/install/prefix/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+set_tests_properties(install.python_reader PROPERTIES LABELS unit TIMEOUT 120 FIXTURES_REQUIRED installed_package)
+
 # The exact projection runs on one rank only (its rows reach two supports): refused, naming the field.
 add_test(NAME cli.mpi_exact_ppe_refused
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${FIPSPH_MPIEXEC_FLAGS} $<TARGET_FILE:fipsph> run
