@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
 # fipsph quick start: install what is missing (Debian 12 packages only), build (Release), then
-#   ./quickstart.sh run [fipsph run options]   run the built-in default scene (dam break)
+#   ./quickstart.sh run [fipsph ablate options]
+#                                              the three interface treatments side by side on the
+#                                              built-in two-phase drop: runs/quickstart/ablation.md,
+#                                              .csv and the figure ablation.png
+#   ./quickstart.sh run dam_break [fipsph run options]
+#                                              the built-in single-phase dam break
 #   ./quickstart.sh test [ctest options]       run the whole test suite, then the scene-reader and
 #                                              I/O tests (the fuzz test among them) again, built
 #                                              with AddressSanitizer + UBSan (build-sanitize/)
@@ -33,7 +38,18 @@ cmake --build build -j "$jobs" >> build.log 2>&1 || { tail -50 build.log; exit 1
 what="${1:-run}"
 [ $# -gt 0 ] && shift
 case "$what" in
-  run)  exec ./build/fipsph run --out runs/dam_break "$@" ;;
+  run)
+    if [ "${1:-}" = dam_break ]; then
+      shift
+      exec ./build/fipsph run --out runs/dam_break "$@"
+    fi
+    # single phase, plain multiphase and FIP on identical particles (about 30 s on two cores)
+    ./build/fipsph ablate --out runs/quickstart --quiet "$@"
+    if [ -f runs/quickstart/ablation.png ]; then
+      echo "quickstart: the ablation's figure is runs/quickstart/ablation.png (its table runs/quickstart/ablation.md);"
+      echo "  made by: ./build/fipsph ablate --out runs/quickstart && /usr/bin/python3 experiments/ablation/plot_ablation.py runs/quickstart"
+    fi
+    ;;
   test)
     ctest --test-dir build --output-on-failure -j "$jobs" "$@"
     # The code that reads untrusted input (scene files, --set) under the sanitizers. The other
@@ -47,5 +63,5 @@ case "$what" in
     UBSAN_OPTIONS=print_stacktrace=1 ./build-sanitize/tests/scene_tests
     UBSAN_OPTIONS=print_stacktrace=1 ./build-sanitize/tests/io_tests
     ;;
-  *)    echo "usage: ./quickstart.sh run|test [options]" >&2; exit 2 ;;
+  *)    echo "usage: ./quickstart.sh run [dam_break]|test [options]" >&2; exit 2 ;;
 esac

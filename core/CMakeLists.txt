@@ -1,7 +1,13 @@
 # Scene parsing and validation (yaml-cpp; muParser for expressions, behind
 # core/scene/expression.hpp): its own library so that it builds and tests alone.
 file(GLOB FIPSPH_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
-add_library(fipsph_scene STATIC ${FIPSPH_SCENE_SOURCES})
+# the default scene of `fipsph ablate`: experiments/oscillating_drop/scene.yaml compiled in
+set(FIPSPH_ABLATION_SCENE ${CMAKE_SOURCE_DIR}/experiments/oscillating_drop/scene.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FIPSPH_ABLATION_SCENE})
+file(READ ${FIPSPH_ABLATION_SCENE} FIPSPH_DROP_SCENE)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/scene/builtin_ablation_scene.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/builtin_ablation_scene.cpp @ONLY)
+add_library(fipsph_scene STATIC ${FIPSPH_SCENE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_ablation_scene.cpp)
 target_include_directories(fipsph_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fipsph>)
 target_link_libraries(fipsph_scene PUBLIC fmt::fmt yaml-cpp PRIVATE PkgConfig::MUPARSER)
 target_compile_options(fipsph_scene PRIVATE ${FIPSPH_WARNINGS})

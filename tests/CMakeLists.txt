@@ -116,6 +116,13 @@ add_test(NAME install.python_reader
                  ${CMAKE_CURRENT_BINARY_DIR}/install/run ${CMAKE_CURRENT_BINARY_DIR}/install/prefix/${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 set_tests_properties(install.python_reader PROPERTIES LABELS unit TIMEOUT 120 FIXTURES_REQUIRED installed_package)
 
+# The README's figure (docs/figures/quickstart_ablation.png) is drawn from the ablation that
+# ./quickstart.sh run makes: its table must still be what the program gives.
+add_test(NAME cli.quickstart_figure_current
+         COMMAND ${FIPSPH_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/quickstart_figure_current.py $<TARGET_FILE:fipsph>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli/cases/quickstart_figure)
+set_tests_properties(cli.quickstart_figure_current PROPERTIES LABELS validation TIMEOUT 300)
+
 # The exact projection runs on one rank only (its rows reach two supports): refused, naming the field.
 add_test(NAME cli.mpi_exact_ppe_refused
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${FIPSPH_MPIEXEC_FLAGS} $<TARGET_FILE:fipsph> run

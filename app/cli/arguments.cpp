@@ -24,7 +24,8 @@ Usage:
 Commands:
   run        run a scene file (without SCENE: the built-in dam break)
   validate   check a scene file without running it
-  ablate     run one scene with several interface treatments, side by side
+  ablate     run one scene with several interface treatments, side by side (without SCENE:
+             the built-in two-phase drop)
   growth     growth factor of one step at rest and where its mode sits (power iteration)
   resume     continue a run folder from its checkpoint (after an interrupt, or to a later end)
 
@@ -114,7 +115,9 @@ Exit codes: 0 valid, 1 invalid, 2 usage error.
 
 const char* kAblateUsage = R"(Usage: fipsph ablate [SCENE] [--models A,B,...] [--set KEY=VALUE ...] [--out DIR] [--force] [--quiet]
 
-Runs SCENE once per interface treatment from identical initial particles (single_phase
+Runs SCENE (without it the built-in oscillating drop: a 1000 kg/m^3 core in a 1 kg/m^3
+annulus, d = 0.04 m, one period, against its exact semi-axes; experiments/oscillating_drop/
+scene.yaml) once per interface treatment from identical initial particles (single_phase
 simulates only the densest fluid) and writes DIR/<treatment>/ (each a full run output),
 DIR/ablation.md and DIR/ablation.csv (error against the reference, energy drift, volume
 error, mixing, scattered particles, PPE iterations, FIP unknowns, wall time per step), and

@@ -84,11 +84,13 @@ int runtimeError(const std::exception& e) {
   return stopAllRanks(kSceneError);
 }
 
-// The scene named on the command line, or the built-in one. A missing file is a usage error
-// (the caller checks first); anything wrong inside it throws SceneError.
+// The scene named on the command line, or the built-in one (the dam break; for `ablate` the
+// two-phase drop). A missing file is a usage error (the caller checks first); anything wrong
+// inside it throws SceneError.
 Scene loadRequestedScene(const cli::Arguments& args) {
   if (args.scenePath.empty())
-    return loadSceneFromText(builtinDefaultSceneText(), "<built-in>", args.overrides);
+    return loadSceneFromText(args.command == cli::Command::Ablate ? builtinAblationSceneText() : builtinDefaultSceneText(),
+                             "<built-in>", args.overrides);
   return loadScene(args.scenePath, args.overrides);
 }
 
