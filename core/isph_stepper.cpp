@@ -45,8 +45,9 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
   if (scene.fluids.size() > 1) distance_ = std::make_unique<InterfaceDistance>(kernel_, scene.d);
   effectAx_.resize(effects_.size());
   effectAy_.resize(effects_.size());
+  Point gaugePoint;  // closed domains [m]
   if (scene.gauge.point) {
-    gaugePoint_ = *scene.gauge.point;
+    gaugePoint = *scene.gauge.point;
   } else {  // the top centre of the fluid
     double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, yhi = -xlo;
     for (Index i = 0; i < n; ++i)
@@ -55,10 +56,11 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
         xhi = std::max(xhi, P_.x[i]);
         yhi = std::max(yhi, P_.y[i]);
       }
-    gaugePoint_ = {0.5 * (xlo + xhi), yhi};
+    gaugePoint = {0.5 * (xlo + xhi), yhi};
   }
   // (everything above saw the whole scene; from here on a rank sees its share and halo)
   if (domain_ && domain_->ranks() == 1) domain_.reset();  // one rank: the one-core loops
+  gauge_.emplace(scene_.gauge, gaugePoint, domain_.get());
   if (scene.scheme.ppe == PpeType::Exact) {
     if (domain_)
       throw std::invalid_argument(
@@ -498,7 +500,7 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
                                            model_->name()));
       exact_->assemble(ctx, gradientTerms_, system_);
     }
-    rep.gaugeRow = applyGauge();
+    rep.gaugeRow = gauge_->pin(P_, ownedCount(), role_, row_, system_);
   }
   if (domain_) {
     if (const std::vector<std::int32_t>* unknowns = model_->particleUnknowns()) {
@@ -528,8 +530,10 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   }
   // the exact projection's source G^T V (...) is compatible by construction (G 1 = 0): its pinned
   // row's own equation follows from the others, so no second solve
-  if (closed_ && rep.solve.converged && !exact_) compatibleSolve(rep);
-  if (closed_ && rep.solve.converged) shiftToGauge();
+  if (gauge_->closed() && rep.solve.converged && !exact_)
+    rep.uniformSource = gauge_->compatibleSolve(ownedCount(), role_, row_, rep.gaugeRow, system_, *solver_, solution_, timer_,
+                                                rep.solve, [this](std::vector<double>& x) { completeOnHalo(x); });
+  if (gauge_->closed() && rep.solve.converged) gauge_->shift(P_, ownedCount(), row_, solution_);
 }
 
 // 6. corrector: u = u* - (dt / rho) grad p, x = x* + dt (u - u*)
@@ -584,7 +588,7 @@ void IsphStepper::bookPressureSource(double dt, EnergyLedger& ledger) const {
   const std::vector<double>& source = domain_ ? ledgerSource_ : system_.source;
   if (source.empty() || solution_.empty()) return;
   const std::vector<std::int32_t>* extra = model_->particleUnknowns();
-  const double lambda = closed_ ? lastUniformSource_ : 0.0;
+  const double lambda = gauge_->closed() ? gauge_->lastUniformSource() : 0.0;
   for (Index i = 0; i < ownedCount(); ++i) {
     if (P_.kind[i] == Kind::Dummy) continue;
     const int phase = P_.phase[i];
@@ -685,152 +689,6 @@ StepReport::Mover IsphStepper::describeOwnMover(double displacement, Index i) co
     else if (P_.kind[j] == Kind::Fluid) ++m.otherPhaseNeighbours;
   }
   return m;
-}
-
-// A closed domain has no p = 0 row: the matrix has the constants in its null space and the
-// PPE fixes the pressure only up to one, and it is solvable only when the right-hand side is
-// compatible (z . b = 0, z the left null vector, not known in closed form for the consistent,
-// non-symmetric matrix). Pinning one pressure makes the matrix regular but drops that
-// particle's continuity equation: the incompatible part of b then lands on it, and the rest
-// state is unstable there (measured with `fipsph growth`: 1.10 per step on a closed tank
-// pinned at the top). Instead we solve for the pressure and a uniform source correction
-// lambda together:
-//   A p + lambda w = b (every row, the pinned one included),  p_pin = p_gauge,
-// w = 1 on the particles' unknown rows, by two solves with the pinned matrix A_pin:
-//   A_pin x1 = b,  A_pin x2 = w,  p = x1 - lambda x2,
-//   lambda = ((A x1)_pin - b_pin) / ((A x2)_pin - w_pin),
-// which satisfies every original equation up to the uniform lambda. Returns the pinned row,
-// or -1 when the domain has a free surface.
-//
-// Several ranks: closed when no rank has a free-surface particle; the pinned particle is the
-// nearest to the gauge point over all ranks (ties: the lowest global id), and its rank alone
-// changes its row; every rank takes part in the second solve. Returns the local pinned row on
-// the rank that holds it, -1 elsewhere (closed_ says whether the system is closed).
-std::int32_t IsphStepper::applyGauge() {
-  const Index n = ownedCount();  // several ranks: the rows this rank keeps are the owned ones
-  closed_ = false;
-  pinned_ = -1;
-  bool surface = false;
-  for (Index i = 0; i < n && !surface; ++i)
-    surface = P_.kind[i] == Kind::Fluid && (role_[i] == PpeRole::Dirichlet || role_[i] == PpeRole::Surface);
-  if (domain_ ? domain_->any(surface) : surface) return -1;
-  // the pinned particle: nearest to the gauge point among interior fluid particles
-  Index pin = -1;
-  double best = std::numeric_limits<double>::infinity();
-  for (Index i = 0; i < n; ++i) {
-    if (P_.kind[i] != Kind::Fluid || role_[i] != PpeRole::Solved) continue;
-    const double dx = P_.x[i] - gaugePoint_.x, dy = P_.y[i] - gaugePoint_.y;
-    if (dx * dx + dy * dy < best) {
-      best = dx * dx + dy * dy;
-      pin = i;
-    }
-  }
-  if (domain_) {
-    const double mine[2] = {best, pin >= 0 ? static_cast<double>(P_.gid[pin]) : -1.0};
-    const std::span<const double> all = domain_->allGather(mine);
-    std::size_t chosen = 0;
-    for (std::size_t q = 1; q < all.size() / 2; ++q)
-      if (all[2 * q] < all[2 * chosen] || (all[2 * q] == all[2 * chosen] && all[2 * q + 1] < all[2 * chosen + 1]))
-        chosen = q;
-    if (!(all[2 * chosen + 1] >= 0.0)) return -1;  // no interior fluid particle anywhere
-    closed_ = true;
-    pinRank_ = static_cast<int>(chosen);
-    if (static_cast<int>(chosen) != domain_->rank()) pin = -1;
-  } else {
-    if (pin < 0) return -1;
-    closed_ = true;
-  }
-  pinned_ = pin;
-  std::int32_t r = -1;
-  if (pin >= 0) {
-    r = row_[pin];
-    // keep the original row, then replace it by  s p_pin = s p_guess  (s: its diagonal)
-    pinRowCols_.clear();
-    pinRowVals_.clear();
-    double diag = 0.0;
-    for (std::int64_t q = system_.rowPtr[r]; q < system_.rowPtr[r + 1]; ++q) {
-      pinRowCols_.push_back(system_.col[q]);
-      pinRowVals_.push_back(system_.val[q]);
-      if (system_.col[q] == r) diag = system_.val[q];
-    }
-    if (!(diag > 0.0)) diag = 1.0;
-    pinRhs_ = system_.rhs[r];
-    for (std::int64_t q = system_.rowPtr[r]; q < system_.rowPtr[r + 1]; ++q)
-      system_.val[q] = system_.col[q] == r ? diag : 0.0;
-    system_.rhs[r] = diag * system_.guess[r];
-  }
-  return r;
-}
-
-// The second solve of a closed domain (see applyGauge) and the combination p = x1 - lambda x2.
-void IsphStepper::compatibleSolve(StepReport& rep) {
-  const std::int32_t r = rep.gaugeRow;
-  // the uniform source w: 1 on the unknown particle rows (0 on the pinned row, identity rows
-  // and extra unknowns)
-  uniformSource_.assign(static_cast<std::size_t>(system_.numRows), 0.0);
-  for (Index i = 0; i < ownedCount(); ++i)
-    if (row_[i] >= 0 && role_[i] == PpeRole::Solved && i != pinned_) uniformSource_[row_[i]] = 1.0;
-  std::swap(system_.rhs, uniformSource_);  // rhs <- w, keeps b in uniformSource_
-  std::swap(system_.guess, uniformResponse_);
-  system_.guess.resize(static_cast<std::size_t>(system_.numRows), 0.0);
-  gaugeSolution_.assign(system_.guess.begin(), system_.guess.end());
-  const SolveStats second = solver_->solve(system_, gaugeSolution_);
-  std::swap(system_.guess, uniformResponse_);
-  std::swap(system_.rhs, uniformSource_);
-  rep.solve.iterations += second.iterations;
-  rep.solve.setupSeconds += second.setupSeconds;
-  rep.solve.solveSeconds += second.solveSeconds;
-  timer_.add(Stage::SolverSetup, second.setupSeconds);
-  timer_.add(Stage::Solve, second.solveSeconds);
-  if (!second.converged) {
-    rep.solve.converged = false;
-    rep.solve.message = "closed domain, uniform-source solve: " + second.message;
-    return;
-  }
-  uniformResponse_ = gaugeSolution_;  // warm start of the next step's second solve
-  if (domain_) {
-    // x2 in the layout solution_ has (the pinned row reads the halo's entries)
-    auto t = timer_.scope(Stage::Exchange);
-    completeOnHalo(gaugeSolution_);
-  }
-  // the pinned row's original equation: sum_c a_c p_c = b_pin - lambda w_pin, w_pin = 1
-  double lambda = 0.0;
-  if (r >= 0) {
-    double ax1 = 0.0, ax2 = 0.0;
-    for (std::size_t q = 0; q < pinRowCols_.size(); ++q) {
-      ax1 += pinRowVals_[q] * solution_[pinRowCols_[q]];
-      ax2 += pinRowVals_[q] * gaugeSolution_[pinRowCols_[q]];
-    }
-    const double denominator = ax2 - 1.0;
-    lambda = denominator != 0.0 ? (ax1 - pinRhs_) / denominator : 0.0;
-  }
-  if (domain_) lambda = domain_->allGather(std::span<const double>(&lambda, 1))[static_cast<std::size_t>(pinRank_)];
-  for (std::size_t k = 0; k < solution_.size(); ++k) solution_[k] -= lambda * gaugeSolution_[k];
-  rep.uniformSource = lambda;
-  lastUniformSource_ = lambda;
-}
-
-void IsphStepper::shiftToGauge() {
-  const Index n = ownedCount();
-  double shift = 0.0;
-  if (scene_.gauge.type == GaugeSpec::Type::Point) {
-    if (pinned_ >= 0) shift = scene_.gauge.pressure - solution_[row_[pinned_]];
-    if (domain_) shift = domain_->allGather(std::span<const double>(&shift, 1))[static_cast<std::size_t>(pinRank_)];
-  } else {
-    double vp = 0.0, vs = 0.0;
-    for (Index i = 0; i < n; ++i)
-      if (P_.kind[i] == Kind::Fluid) {
-        vp += P_.V[i] * solution_[row_[i]];
-        vs += P_.V[i];
-      }
-    if (domain_) {
-      vp = domain_->sum(vp);
-      vs = domain_->sum(vs);
-    }
-    shift = scene_.gauge.pressure - vp / vs;
-  }
-  // constants are in the null space of every row of a closed system (particle and extra rows)
-  for (double& p : solution_) p += shift;
 }
 
 }  // namespace fipsph

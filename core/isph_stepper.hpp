@@ -14,11 +14,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/body_force.hpp"
+#include "core/closed_domain_gauge.hpp"
 #include "core/effects/effect.hpp"
 #include "core/energy_ledger.hpp"
 #include "core/exact_projection.hpp"
@@ -161,9 +163,6 @@ class IsphStepper {
   void bookCorrection(LedgerStage stage, EnergyLedger& ledger) const;
   void reorderParticles();
   void findWetting();  // what wets walls and dummies; the model sets their phase and density
-  std::int32_t applyGauge();
-  void compatibleSolve(StepReport& rep);
-  void shiftToGauge();
   [[nodiscard]] StepReport::Mover describeMover(double displacement, Index i) const;  // over every rank
   [[nodiscard]] StepReport::Mover describeOwnMover(double displacement, Index i) const;
   // step rejection (time.max_displacement)
@@ -242,14 +241,7 @@ class IsphStepper {
   } saved_;
   double maxPressureAcceleration_ = 0.0;
   double lastDt_ = 0.0;  // the time step of the last step [s]
-  Point gaugePoint_;  // closed domains [m]
-  Index pinned_ = -1;  // several ranks: -1 on the ranks that do not hold it
-  int pinRank_ = 0;    // several ranks: the rank that holds the pinned particle
-  bool closed_ = false;  // the last system had no free surface (every rank knows)
-  std::vector<std::int32_t> pinRowCols_;
-  std::vector<double> pinRowVals_, uniformSource_, uniformResponse_, gaugeSolution_;
-  double pinRhs_ = 0.0;
-  double lastUniformSource_ = 0.0;  // lambda of the last closed-domain solve [1/s^2]
+  std::optional<ClosedDomainGauge> gauge_;  // the pressure constant of a closed domain
   // reorder scratch
   std::vector<double> scratch_;
   std::vector<std::uint8_t> scratchBytes_;

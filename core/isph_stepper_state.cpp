@@ -95,7 +95,7 @@ void IsphStepper::saveState(StateArchive& a) const {
   a.put("stepper.search_x", domain_ ? std::span<const double>(gathered.fields[0]) : std::span<const double>(search_.buildX()));
   a.put("stepper.search_y", domain_ ? std::span<const double>(gathered.fields[1]) : std::span<const double>(search_.buildY()));
   a.put("stepper.system_layout", static_cast<std::int64_t>(system_.layout));
-  a.put("stepper.uniform_response", std::span<const double>(uniformResponse_));
+  a.put("stepper.uniform_response", std::span<const double>(gauge_->uniformResponse()));
   std::vector<double> stages;
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages.push_back(timer_.seconds(static_cast<Stage>(s)));
   if (domain_) domain_->max(std::span<double>(stages));  // the slowest rank's, as the run reports
@@ -163,7 +163,7 @@ void IsphStepper::restoreState(const StateArchive& a) {
   // a new preconditioner unless the solver's kept one comes back with it (one rank from one rank)
   const bool solverKept = !domain_ && savedRanks == 1;
   reordered_ = !solverKept;  // (the next system then gets a new layout number)
-  a.get("stepper.uniform_response", uniformResponse_);
+  a.get("stepper.uniform_response", gauge_->uniformResponse());
   std::vector<double> stages;
   a.get("stepper.stage_seconds", stages);
   for (int s = 0; s < static_cast<int>(Stage::Count) && s < static_cast<int>(stages.size()); ++s)
