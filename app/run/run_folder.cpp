@@ -25,10 +25,6 @@ bool frameIsWhole(const std::filesystem::path& file) {
   return std::string_view(tail, got).find("</VTKFile>") != std::string_view::npos;
 }
 
-// The files of the checkpointed run that the continued run keeps: its first frames (hard
-// links: frames are never rewritten, and a link costs no space) and the first rows of
-// diagnostics.csv, each checked against the checkpoint (a frame cut short, a row duplicated,
-// missing or not a row is refused: the continued run would carry it forward).
 void carryOverOutput(const ResumePoint& from, const io::OutputDirectory& out, const FrameWriter& frames,
                      const std::string& sceneName, std::int64_t rows) {
   std::vector<double> sizes;
@@ -118,7 +114,6 @@ std::filesystem::path stagingTarget(const std::filesystem::path& dir) {
   return dir.parent_path() / name.substr(0, at);
 }
 
-// The staging folders `<dir>.partial-*` next to `dir` (a killed run's output), at most a few.
 std::vector<std::filesystem::path> stagingFoldersOf(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> found;
   std::error_code ec;
@@ -145,7 +140,6 @@ YAML::Node loadManifest(const std::filesystem::path& manifest) {
   return YAML::LoadFile(manifest.string());
 }
 
-// The scene text embedded in a run folder's manifest.yaml.
 std::string manifestScene(const std::filesystem::path& manifest) {
   try {
     const YAML::Node m = loadManifest(manifest);
@@ -156,7 +150,6 @@ std::string manifestScene(const std::filesystem::path& manifest) {
   }
 }
 
-// start_time ("2026-12-24T05:40:50Z": ISO 8601 UTC, so it orders as text); empty if unknown.
 std::string manifestStartTime(const std::filesystem::path& manifest) {
   try {
     if (!std::filesystem::exists(manifest)) return {};

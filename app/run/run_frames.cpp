@@ -31,8 +31,6 @@ void writeMatrixMarket(const std::string& matrixFile, const std::string& rhsFile
   std::fclose(f);
 }
 
-// One state as a VTU file outside the series (the last good and the failing state of a run
-// that broke): the fields a post-mortem needs.
 void writeState(const std::string& file, const Particles& P, double time) {
   io::VtuWriter vtu;
   addParticleFields(vtu, P);
@@ -40,10 +38,6 @@ void writeState(const std::string& file, const Particles& P, double time) {
   vtu.write(file);
 }
 
-// The state of a run that broke, with what a post-mortem needs: the acceleration of every
-// particle in the failing step by cause, and the PPE of that step (Matrix Market) when the
-// solve is what failed. Several ranks: the particles alone, gathered on the first rank (the
-// split and the system are per rank; `out` null on the others).
 void writeFailingState(const io::OutputDirectory* out, const IsphStepper& s, bool ppeFailed) {
   if (s.distributed()) {
     GatheredState g;
