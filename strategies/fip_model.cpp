@@ -270,7 +270,8 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       return model.interfaceNode() || model.continuation() ? seriesInverseDensity(P, ctx.phi, i, j)
                                                            : inverseDensity(P, i, j);
     }
-    void addOwnLinks(Index i, const RowCoefficients& row, PressureRowWriter& w) const {
+    // (keeps each fluid row's diagonal: the scale of its identity rows)
+    void addOwnLinks(Index i, const RowCoefficients& row, PressureRowWriter& w) {
       if (model.continuation()) {
         // the other-phase neighbours through their FIPs, in i's own phase (its density):
         // a (p_i - q_k), q_k = sum_m c_m p_m written out (continuationTerms)

@@ -4,26 +4,12 @@
 //   surface row    S (p_i + delta n . grad p_i) = 0          (half-spacing zero level)
 //   Dirichlet row  S p_i = 0                                  (free surface, dry wall)
 // and then the treatment's extra unknowns (FIP pressures). What differs between treatments is
-// a RowRecipe, a plain struct with these members (all called inside the loop, so keep them
-// inline; see ContinuumModel and FipModel):
-//
-//   bool   sees(Index i, std::int64_t k)       does pair k enter row i directly?
-//   double hiddenKernelCoefficient(std::int64_t k)
-//                                               density-free weight with which a pair the row
-//                                               does not see still counts in the row's moment
-//                                               (0: it does not; pressure_poisson_row.hpp)
-//   double beta(Index i, std::int64_t k)       the link's inverse density (1/rho)_ij
-//   void   addOwnLinks(Index i, const RowCoefficients& row, PressureRowWriter& w)
-//                                               links of row i to the treatment's unknowns
-//                                               (row: the moment m_i of the row's support)
-//   double source(Index i)                      b_i of an unknown row (pressureSource)
-//   std::int32_t extraRows()                    number of extra unknowns, after the particle rows
-//   bool   keepsSymmetry()                      the treatment's own rows are symmetric
-//   bool   oneSidedCouplings()                  some links appear in one row only
-//   bool   renumbered()                         extra unknowns moved since the last system
-//   void   writeExtraRows(PressureRowWriter& w) the extra unknowns' rows, in order
+// a row recipe, a plain struct that meets the concept PressureRowRecipe below (its members are
+// called inside the loop, so keep them inline; see ContinuumModel and FipModel). A recipe that
+// misses a member, or gives one the wrong type, does not compile.
 #pragma once
 
+#include <concepts>
 #include <cstdint>
 #include <vector>
 
@@ -35,9 +21,35 @@
 
 namespace fipsph {
 
+template <class R>
+concept PressureRowRecipe = requires(R& recipe, const R& view, Index i, std::int64_t k, const RowCoefficients& row,
+                                     PressureRowWriter& w) {
+  // does pair k enter row i directly?
+  { view.sees(i, k) } -> std::convertible_to<bool>;
+  // the density-free weight with which a pair the row does not see still counts in the row's
+  // moment (0: it does not; pressure_poisson_row.hpp)
+  { view.hiddenKernelCoefficient(k) } -> std::convertible_to<double>;
+  // the link's inverse density (1/rho)_ij [m^3/kg]
+  { view.beta(i, k) } -> std::convertible_to<double>;
+  // the links of row i to the treatment's own unknowns (row: the moment m_i of the row's support)
+  recipe.addOwnLinks(i, row, w);
+  // b_i of an unknown row (pressureSource) [1/s^2]
+  { view.source(i) } -> std::convertible_to<double>;
+  // the number of extra unknowns, after the particle rows
+  { view.extraRows() } -> std::convertible_to<std::int32_t>;
+  // the treatment's own rows are symmetric
+  { view.keepsSymmetry() } -> std::convertible_to<bool>;
+  // some links appear in one row only
+  { view.oneSidedCouplings() } -> std::convertible_to<bool>;
+  // the extra unknowns moved since the last system
+  { view.renumbered() } -> std::convertible_to<bool>;
+  // the extra unknowns' rows, in order
+  recipe.writeExtraRows(w);
+};
+
 class PressureSystemAssembler {
  public:
-  template <class RowRecipe>
+  template <PressureRowRecipe RowRecipe>
   void assemble(const StepContext& ctx, const CorrectionMatrices& L, RowRecipe& recipe,
                 PressureSystem& system) {
     const Particles& P = ctx.particles;

@@ -13,30 +13,25 @@
 
 namespace fipsph {
 
-namespace {
-const std::vector<ModelOption>& noOptions() {
+const std::vector<ModelOption>& noModelOptions() {
   static const std::vector<ModelOption> none;
   return none;
 }
-}  // namespace
+
+void refuseModelOptions(const std::string& model, const ParamList& options) {
+  (void)ModelOptions(model, noModelOptions(), options);  // takes none: refuse any
+}
 
 namespace {
 std::vector<TreatmentEntry>& table() {
+  using P = ViscositySpec::Phases;
   static std::vector<TreatmentEntry> entries{
-      {"single_phase", "one fluid (the densest); the others are void", noOptions,
-       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> {
-         (void)ModelOptions("single_phase", noOptions(), o);  // takes none: refuse any
-         return std::make_unique<SinglePhaseModel>();
-       },
-       ViscositySpec::Phases::Across},
+      {"single_phase", "one fluid (the densest); the others are void", optionsOf<SinglePhaseModel>,
+       makeTreatment<SinglePhaseModel>, P::Across},
       {"plain_multiphase", "all phases one continuum, harmonic-mean links (the conventional scheme)",
-       PlainMultiphaseModel::declaredOptions,
-       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<PlainMultiphaseModel>(o); },
-       ViscositySpec::Phases::Across},
+       optionsOf<PlainMultiphaseModel>, makeTreatment<PlainMultiphaseModel>, P::Across},
       {"fip", "Fluid Interphase Particles: phases meet through virtual particles with their own pressures",
-       FipModel::declaredOptions,
-       [](const ParamList& o) -> std::unique_ptr<InterfaceModel> { return std::make_unique<FipModel>(o); },
-       ViscositySpec::Phases::Within},
+       optionsOf<FipModel>, makeTreatment<FipModel>, P::Within},
   };
   return entries;
 }

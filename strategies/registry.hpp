@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/interface_model.hpp"
@@ -21,6 +22,29 @@ struct TreatmentEntry {
   // meet through the pressure only, docs/method.md section 11), across for the others.
   ViscositySpec::Phases viscosityPhases;
 };
+
+// A treatment's options: T::declaredOptions() when T declares any, else none.
+const std::vector<ModelOption>& noModelOptions();
+template <class T>
+const std::vector<ModelOption>& optionsOf() {
+  if constexpr (requires { T::declaredOptions(); })
+    return T::declaredOptions();
+  else
+    return noModelOptions();
+}
+// A treatment's constructor for the table: T(interface.options) when T takes them, else T()
+// after refusing any option (it declares none).
+void refuseModelOptions(const std::string& model, const ParamList& options);
+template <class T>
+std::unique_ptr<InterfaceModel> makeTreatment(const ParamList& options) {
+  if constexpr (std::is_constructible_v<T, const ParamList&>) {
+    return std::make_unique<T>(options);
+  } else {
+    auto model = std::make_unique<T>();
+    refuseModelOptions(std::string(model->name()), options);
+    return model;
+  }
+}
 
 // Every treatment, in the order help texts and default ablations list them: the three of this
 // library, then any registered since.

@@ -13,12 +13,8 @@ struct OutsideModel final : fipsph::ContinuumModel {
 
 int main(int argc, char** argv) {
   if (argc != 3) return 2;
-  static const std::vector<fipsph::ModelOption> none;
   fipsph::registerTreatment({"outside_continuum", "a treatment registered by a downstream program",
-                             []() -> const std::vector<fipsph::ModelOption>& { return none; },
-                             [](const fipsph::ParamList&) -> std::unique_ptr<fipsph::InterfaceModel> {
-                               return std::make_unique<OutsideModel>();
-                             },
+                             fipsph::optionsOf<OutsideModel>, fipsph::makeTreatment<OutsideModel>,
                              fipsph::ViscositySpec::Phases::Across});
   const fipsph::Scene scene = fipsph::loadScene(argv[1], {"interface.model=outside_continuum", "time.end=0.1"});
   fipsph::RunOptions options;
