@@ -69,29 +69,29 @@ double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
 FipModel::FipModel(const ParamList& given) {
   const ModelOptions options(name(), declaredOptions(), given);
   crossPhaseSource_ = crossPhaseSourceFrom(options);
-  const std::string row = options.choice("row", "continuation");
+  const std::string row = options.choice("row");
   row_ = row == "flux_continuity" ? Row::FluxContinuity
          : row == "split_source"  ? Row::SplitSource
          : row == "stiff_interface" ? Row::StiffInterface
          : row == "continuation"  ? Row::Continuation
                                    : Row::FluxBalance;
-  interfaceAware_ = options.choice("interface_coefficient", "harmonic") == "interface_aware";
+  interfaceAware_ = options.choice("interface_coefficient") == "interface_aware";
   // an interface node's gradient continues i's own-phase field through the FIP, so it needs
   // the moment of the whole support
   correction_ = options.choice("correction", interfaceNode() || continuation() ? "all" : "same_phase") == "all"
                     ? Correction::All
                     : Correction::SamePhase;
   // the FIP term of the consistent correction (fipMomentCorrection), off only for ablations
-  momentTerm_ = options.choice("moment_term", "on") == "on";
-  heavyPair_ = options.choice("heavy_side", "fip") == "pair";
-  const std::string isolated = options.choice("isolated", "fip");
+  momentTerm_ = options.choice("moment_term") == "on";
+  heavyPair_ = options.choice("heavy_side") == "pair";
+  const std::string isolated = options.choice("isolated");
   if (isolated != "fip" && !continuation())
     throw std::invalid_argument(fmt::format(
         "interface.options.isolated = {}: applies to row continuation only (row = {}); leave it "
         "out or use row: continuation",
         isolated, row));
   if (isolated != "fip") isolated_ = isolated == "direct" ? Isolated::Direct : Isolated::DirectLighter;
-  stiffness_ = options.positive("stiffness", stiffness_);
+  stiffness_ = options.positive("stiffness");
 }
 
 void FipModel::checkScene(const Scene& scene) const {

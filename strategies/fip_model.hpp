@@ -169,7 +169,7 @@ class FipModel final : public InterfaceModel {
   [[nodiscard]] static double interfaceFraction(const StepContext& ctx, Index i, Index j);
 
   Row row_ = Row::Continuation;
-  double stiffness_ = 1.0e3;  // row stiff_interface: B_ik = stiffness k_ik / min(rho_i, rho_k)
+  double stiffness_ = 0.0;  // row stiff_interface: B_ik = stiffness k_ik / min(rho_i, rho_k) (its default: declaredOptions)
   Correction correction_ = Correction::SamePhase;
   bool momentTerm_ = true;  // option moment_term (fipMomentCorrection)
   bool heavyPair_ = false;  // option heavy_side = pair (pairContinuation)

@@ -70,6 +70,20 @@ std::string ModelOptions::choice(const std::string& key, const std::string& fall
                                           where(key), key, shown(e->value), fmt::join(o.choices, ", "), model_));
 }
 
+std::string ModelOptions::choice(const std::string& key) const {
+  const ModelOption& o = declaration(key);
+  if (std::find(o.choices.begin(), o.choices.end(), o.defaultValue) == o.choices.end())
+    throw std::logic_error(fmt::format("interface.options.{} of {}: its declared default '{}' is not one of its "
+                                       "choices; the model must give the default",
+                                       key, model_, o.defaultValue));
+  return choice(key, o.defaultValue);
+}
+
+double ModelOptions::positive(const std::string& key) const {
+  const ModelOption& o = declaration(key);
+  return positive(key, std::stod(o.defaultValue));
+}
+
 double ModelOptions::positive(const std::string& key, double fallback) const {
   const ModelOption& o = declaration(key);
   const ParamEntry* e = options_.find(key);

@@ -33,8 +33,13 @@ class ModelOptions {
   // The given word (a renamed one mapped to its new name), else `fallback`; throws for a value
   // the declaration does not allow.
   [[nodiscard]] std::string choice(const std::string& key, const std::string& fallback) const;
+  // The same with the declared default (one of its choices), so that the default is written
+  // once, in the declaration.
+  [[nodiscard]] std::string choice(const std::string& key) const;
   // The given number, else `fallback`; throws unless finite and > 0.
   [[nodiscard]] double positive(const std::string& key, double fallback) const;
+  // The same with the declared default (a number as the scene writes it).
+  [[nodiscard]] double positive(const std::string& key) const;
 
  private:
   [[nodiscard]] const ModelOption& declaration(const std::string& key) const;

@@ -26,7 +26,7 @@ const std::vector<ModelOption>& PlainMultiphaseModel::declaredOptions() {
 PlainMultiphaseModel::PlainMultiphaseModel(const ParamList& given) {
   const ModelOptions options(name(), declaredOptions(), given);
   crossPhaseSource_ = crossPhaseSourceFrom(options);
-  interfaceAware_ = options.choice("interface_coefficient", "harmonic") == "interface_aware";
+  interfaceAware_ = options.choice("interface_coefficient") == "interface_aware";
 }
 
 void PlainMultiphaseModel::checkScene(const Scene& scene) const {

@@ -190,7 +190,7 @@ struct SurfaceMoment {
 // is the same estimate the corrector uses, so a~_ij = beta_ij (k_ij - V_j m_i . L_i grad W_ij).
 // In one fluid beta is constant and this is the plain correction.
 //
-// `excludedKernelCoefficient(k)` is the density-free weight with which an excluded pair still
+// `hiddenKernelCoefficient(k)` is the density-free weight with which a pair the row does not see still
 // counts in the moment (FIP: the other-phase neighbours are represented by the FIP, so the
 // support is not lopsided there and no correction must absorb the flux through the interface).
 struct RowCoefficients {
@@ -198,10 +198,10 @@ struct RowCoefficients {
   double mx = 0.0, my = 0.0;   // m_i = sum_j k_ij (x_j - x_i), every pair of the support
 };
 
-template <class Coefficient, class Beta, class PairFilter, class ExcludedMoment>
+template <class Coefficient, class Beta, class PairFilter, class HiddenCoefficient>
 RowCoefficients pressureRowCoefficients(const StepContext& ctx, Index i, double lxx, double lxy, double lyy,
                                Coefficient kernelCoefficient, Beta beta, PairFilter include,
-                               ExcludedMoment excludedKernelCoefficient, std::vector<double>& a) {
+                               HiddenCoefficient hiddenKernelCoefficient, std::vector<double>& a) {
   const SupportList& pairs = ctx.pairs;
   const std::int64_t b = pairs.begin(i), e = pairs.end(i);
   a.resize(static_cast<std::size_t>(e - b));
@@ -212,7 +212,7 @@ RowCoefficients pressureRowCoefficients(const StepContext& ctx, Index i, double 
   for (std::int64_t k = b; k < e; ++k) {
     if (!include(i, k)) {
       a[k - b] = 0.0;
-      const double c = excludedKernelCoefficient(k);
+      const double c = hiddenKernelCoefficient(k);
       mx -= c * pairs.dx[k];
       my -= c * pairs.dy[k];
       bmx -= c / rhoI * pairs.dx[k];
