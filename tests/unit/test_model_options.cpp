@@ -8,6 +8,7 @@
 #include "core/scene/scene_parser.hpp"
 #include "core/isph_stepper.hpp"
 #include "strategies/registry.hpp"
+#include "strategies/single_phase_model.hpp"
 #include "strategies/run_parts.hpp"
 #include "tests/support/generated_docs.hpp"
 
@@ -91,4 +92,21 @@ TEST_CASE("effects.viscosity.phases auto follows the run's treatment also when a
   CHECK(withTreatmentDefaults(across).effects.viscosity->phases == Phases::Across);
   // a stepper built from an unresolved scene refuses, instead of guessing
   CHECK_THROWS_WITH(IsphStepper(plain, buildRunParts(plain)), Catch::Contains("withTreatmentDefaults"));
+}
+
+TEST_CASE("registerTreatment refuses a name that is taken or not a name and a missing constructor", "[model_options]") {
+  // (only refusals here: a registration would change the table the docs test reads)
+  const auto entry = [](std::string name) {
+    return TreatmentEntry{std::move(name), "a test treatment", optionsOf<SinglePhaseModel>, makeTreatment<SinglePhaseModel>,
+                          ViscositySpec::Phases::Across};
+  };
+  const std::size_t before = treatments().size();
+  CHECK_THROWS_WITH(registerTreatment(entry("fip")), Catch::Contains("'fip' is already a treatment"));
+  CHECK_THROWS_WITH(registerTreatment(entry("my model")), Catch::Contains("is not a treatment name"));
+  CHECK_THROWS_WITH(registerTreatment(entry("")), Catch::Contains("is not a treatment name"));
+  TreatmentEntry none = entry("no_constructor");
+  none.make = nullptr;
+  CHECK_THROWS_WITH(registerTreatment(none), Catch::Contains("has no options list or constructor"));
+  CHECK(treatments().size() == before);
+  CHECK(interfaceModelNames().size() == before);
 }
