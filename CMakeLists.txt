@@ -53,7 +53,7 @@ add_subdirectory(experiments)
 # cmake --install: the libraries, their headers (under include/fipsph, as in the source tree),
 # the fipsph program, a CMake package (find_package(fipsph): fipsph::solvers, fipsph::core,
 # fipsph::strategies, fipsph::app and the parts they need) and the Python reader of run folders
-# (lib/python3/dist-packages/fipsph_output.py). docs/architecture.md, "Using fipsph from another
+# (lib/python3.X/dist-packages/fipsph_output.py). docs/architecture.md, "Using fipsph from another
 # project"; tests/install/ builds a program against the installed package.
 set(FIPSPH_LIBRARIES fipsph_solvers fipsph_scene fipsph_core fipsph_parallel fipsph_strategies fipsph_io fipsph_app)
 foreach(lib ${FIPSPH_LIBRARIES})
@@ -89,7 +89,16 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fipsphConfigVersion
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fipsphConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fipsphConfigVersion.cmake
         DESTINATION ${FIPSPH_CMAKE_DIR})
-install(FILES experiments/python/fipsph_output.py DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+# Debian's python3 reads <prefix>/lib/python3.X/dist-packages for the default prefix /usr/local;
+# for another prefix, put this folder on PYTHONPATH.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  set(FIPSPH_PYTHON_DEFAULT "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages")
+else()
+  set(FIPSPH_PYTHON_DEFAULT "lib/python3/dist-packages")
+endif()
+set(FIPSPH_PYTHON_INSTALL_DIR ${FIPSPH_PYTHON_DEFAULT} CACHE STRING "where cmake --install puts the Python reader (relative to the prefix)")
+install(FILES experiments/python/fipsph_output.py DESTINATION ${FIPSPH_PYTHON_INSTALL_DIR})
 
 enable_testing()
 add_subdirectory(tests)

@@ -57,6 +57,7 @@ std::int32_t ClosedDomainGauge::pin(const Particles& P, Index owned, std::span<c
     for (std::int64_t q = system.rowPtr[r]; q < system.rowPtr[r + 1]; ++q)
       system.val[q] = system.col[q] == r ? diag : 0.0;
     system.rhs[r] = diag * system.guess[r];
+    system.symmetric = false;  // its column still holds the row's old entries
   }
   return r;
 }

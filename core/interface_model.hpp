@@ -83,13 +83,15 @@ class InterfaceModel {
 
   // The same gradient as pressureGradient, written as terms (core/pressure_gradient_terms.hpp)
   // for the exact projection (scheme.ppe: exact). Called after assemblePressureSystem, whose
-  // numbering the columns use. A treatment that cannot write its gradient this way returns
-  // false, and refuses scheme.ppe = exact in checkScene.
+  // numbering the columns use. A treatment that writes them says so in
+  // writesPressureGradientTerms (the stepper refuses scheme.ppe = exact otherwise, before the
+  // first step); one that can for some options only refuses the others in checkScene.
   virtual bool pressureGradientTerms(const StepContext& ctx, PressureGradientTerms& terms) {
     (void)ctx;
     (void)terms;
     return false;
   }
+  [[nodiscard]] virtual bool writesPressureGradientTerms() const { return false; }
 
   // Smoothed density <rho_i> = sum_j rho_j V_j W_ij as the treatment sees it [kg/m^3].
   virtual void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const = 0;

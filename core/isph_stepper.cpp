@@ -66,6 +66,11 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
       throw std::invalid_argument(
           "scheme.ppe = exact runs on one rank only (its rows reach two supports, the halo holds "
           "what one-support rows need); run without mpirun or use scheme.ppe: compact");
+    if (!model_->writesPressureGradientTerms())
+      throw std::invalid_argument(fmt::format(
+          "scheme.ppe = exact: interface.model = {} does not write its pressure gradient as terms "
+          "(InterfaceModel::pressureGradientTerms), which the exact projection is built from; use scheme.ppe: compact",
+          model_->name()));
     exact_ = std::make_unique<ExactProjection>();
   }
   if (domain_) {
@@ -500,7 +505,10 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
                                            model_->name()));
       exact_->assemble(ctx, gradientTerms_, system_);
     }
-    rep.gaugeRow = gauge_->pin(P_, ownedCount(), role_, row_, system_);
+    // the exact projection with the symmetric gradient has no constant in its null space (a
+    // uniform pressure pushes where supports are truncated): nothing to pin, nothing to shift
+    if (!exact_ || scene_.scheme.gradient != GradientType::CorrectedSymmetric)
+      rep.gaugeRow = gauge_->pin(P_, ownedCount(), role_, row_, system_);
   }
   if (domain_) {
     if (const std::vector<std::int32_t>* unknowns = model_->particleUnknowns()) {
@@ -528,8 +536,8 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
     auto t = timer_.scope(Stage::Exchange);
     completeOnHalo(solution_);
   }
-  // the exact projection's source G^T V (...) is compatible by construction (G 1 = 0): its pinned
-  // row's own equation follows from the others, so no second solve
+  // the exact projection's source G^T V (...) is compatible by construction (G 1 = 0 with the
+  // difference gradients): its pinned row's own equation follows from the others, so no second solve
   if (gauge_->closed() && rep.solve.converged && !exact_)
     rep.uniformSource = gauge_->compatibleSolve(ownedCount(), role_, row_, rep.gaugeRow, system_, *solver_, solution_, timer_,
                                                 rep.solve, [this](std::vector<double>& x) { completeOnHalo(x); });

@@ -26,6 +26,7 @@ class ContinuumModel : public InterfaceModel {
   void pressureGradient(const StepContext& ctx, std::span<const double> solution,
                         std::span<double> gradX, std::span<double> gradY) override;
   bool pressureGradientTerms(const StepContext& ctx, PressureGradientTerms& terms) override;
+  [[nodiscard]] bool writesPressureGradientTerms() const override { return true; }
   void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const override;
   [[nodiscard]] ModelReport report() const override;
 

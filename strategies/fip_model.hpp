@@ -87,6 +87,7 @@ class FipModel final : public InterfaceModel {
                         std::span<double> gradX, std::span<double> gradY) override;
   // row continuation only (the other rows keep FIP unknowns of their own)
   bool pressureGradientTerms(const StepContext& ctx, PressureGradientTerms& terms) override;
+  [[nodiscard]] bool writesPressureGradientTerms() const override { return continuation(); }
   void smoothedDensity(const StepContext& ctx, std::span<double> rhoAvg) const override;
   // one FIP pressure per particle with other-phase neighbours (several ranks: the stepper
   // numbers them across ranks)

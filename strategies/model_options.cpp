@@ -81,7 +81,18 @@ std::string ModelOptions::choice(const std::string& key) const {
 
 double ModelOptions::positive(const std::string& key) const {
   const ModelOption& o = declaration(key);
-  return positive(key, std::stod(o.defaultValue));
+  std::size_t used = 0;
+  double value = std::nan("");
+  try {
+    value = std::stod(o.defaultValue, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != o.defaultValue.size() || !(value > 0.0) || !std::isfinite(value))
+    throw std::logic_error(fmt::format("interface.options.{} of {}: its declared default '{}' is not a number > 0; "
+                                       "the model must give the default",
+                                       key, model_, o.defaultValue));
+  return positive(key, value);
 }
 
 double ModelOptions::positive(const std::string& key, double fallback) const {

@@ -25,7 +25,7 @@ template <class R>
 concept PressureRowRecipe = requires(R& recipe, const R& view, Index i, std::int64_t k, const RowCoefficients& row,
                                      PressureRowWriter& w) {
   // does pair k enter row i directly?
-  { view.sees(i, k) } -> std::convertible_to<bool>;
+  { view.sees(i, k) } -> std::same_as<bool>;
   // the density-free weight with which a pair the row does not see still counts in the row's
   // moment (0: it does not; pressure_poisson_row.hpp)
   { view.hiddenKernelCoefficient(k) } -> std::convertible_to<double>;
@@ -38,11 +38,11 @@ concept PressureRowRecipe = requires(R& recipe, const R& view, Index i, std::int
   // the number of extra unknowns, after the particle rows
   { view.extraRows() } -> std::convertible_to<std::int32_t>;
   // the treatment's own rows are symmetric
-  { view.keepsSymmetry() } -> std::convertible_to<bool>;
+  { view.keepsSymmetry() } -> std::same_as<bool>;
   // some links appear in one row only
-  { view.oneSidedCouplings() } -> std::convertible_to<bool>;
+  { view.oneSidedCouplings() } -> std::same_as<bool>;
   // the extra unknowns moved since the last system
-  { view.renumbered() } -> std::convertible_to<bool>;
+  { view.renumbered() } -> std::same_as<bool>;
   // the extra unknowns' rows, in order
   recipe.writeExtraRows(w);
 };

@@ -17,10 +17,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-try:  # the installed reader (cmake --install, or pip install experiments/python)
-    import fipsph_output  # noqa: F401
-except ImportError:  # a source checkout: experiments/python
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+# the checkout's own reader first (installed: cmake --install, or pip install experiments/python)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 from fipsph_output import read_diagnostics, read_manifest, save_figure  # noqa: E402
 
 

@@ -30,10 +30,8 @@ import sys
 
 import numpy as np
 
-try:  # the installed reader (cmake --install, or pip install experiments/python)
-    import fipsph_output  # noqa: F401
-except ImportError:  # a source checkout: experiments/python
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "experiments", "python"))
+# the checkout's own reader first (installed: cmake --install, or pip install experiments/python)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "experiments", "python"))
 from fipsph_output import read_diagnostics, read_series, read_vtu  # noqa: E402
 
 # a dimensionless ratio of sums over a support of ~50 particles that is exact up to rounding

@@ -11,6 +11,7 @@ cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 cmake -S "$src/tests/install/downstream" -B "$work/downstream-build" -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/downstream-build" > "$work/build.log" 2>&1 || { tail -40 "$work/build.log"; exit 1; }
-"$work/downstream-build/downstream" "$scene" "$work/run"
+"$work/downstream-build/downstream" "$scene" "$work/run" | tee "$work/run.log"
+grep -q "^outside_continuum: completed" "$work/run.log" || { echo "downstream: the run did not complete with its own treatment"; exit 1; }
 test -f "$work/run/manifest.yaml"
 echo "downstream: built against $work/prefix, ran into $work/run"

@@ -37,7 +37,7 @@ struct NoExtraRows {
   void writeExtraRows(PressureRowWriter&) const {}
 };
 struct SeesReturnsAString : Minimal {
-  [[nodiscard]] const char* sees(Index, std::int64_t) const = delete;
+  [[nodiscard]] const char* sees(Index, std::int64_t) const { return "yes"; }
 };
 }  // namespace
 
