@@ -20,6 +20,37 @@ inline Scene twoPhaseColumn(double d, double w, double h, double rhoLight, const
   return s;
 }
 
+// Heavy fluid (rho 1000) in the square [0, 0.6]^2 with a free surface all round, around a circle
+// of radius 0.15 of another fluid of density rhoIn; d = 0.05 m, the direct solver, no DS (the
+// projection tests' particle set, disordered by the tests themselves).
+inline Scene blobInSquare(double rhoIn, const std::string& model) {
+  Scene s;
+  s.name = "blob";
+  s.sourceFile = "<test>";
+  s.d = 0.05;
+  Region circle;
+  circle.shape = Region::Shape::Circle;
+  circle.center = {0.3, 0.3};
+  circle.radius = 0.15;
+  FluidSpec heavy;
+  heavy.name = "heavy";
+  heavy.density = 1000.0;
+  heavy.region.shape = Region::Shape::Difference;
+  heavy.region.parts = {rectangle({0.0, 0.0}, {0.6, 0.6}), circle};
+  FluidSpec inner;
+  inner.name = "inner";
+  inner.density = rhoIn;
+  inner.region = circle;
+  s.fluids = {heavy, inner};
+  s.latticeOrigin = {0.025, 0.025};
+  s.domainMin = {-1.0, -1.0};
+  s.domainMax = {2.0, 2.0};
+  s.solver.method = "direct";
+  s.scheme.stabilisation = StabilisationType::None;
+  s.interface.model = model;
+  return s;
+}
+
 // A one-entry option list, e.g. params("row", "flux_continuity") for interface.options.
 inline ParamList params(const std::string& key, const std::string& value) {
   ParamList p;

@@ -18,35 +18,11 @@
 using namespace fipsph;
 
 namespace {
-using testing::rectangle;
 
-// heavy square [0, 0.6]^2 around a circle of radius 0.15 of density rhoIn, d = 0.05 m
+// the blob of tests/support/two_phase.hpp, with the conservative projection or not
 Scene disorderedBlob(double rhoIn, const std::string& model, bool conservative) {
-  Scene s;
-  s.name = "blob";
-  s.sourceFile = "<test>";
-  s.d = 0.05;
-  Region circle;
-  circle.shape = Region::Shape::Circle;
-  circle.center = {0.3, 0.3};
-  circle.radius = 0.15;
-  FluidSpec heavy;
-  heavy.name = "heavy";
-  heavy.density = 1000.0;
-  heavy.region.shape = Region::Shape::Difference;
-  heavy.region.parts = {rectangle({0.0, 0.0}, {0.6, 0.6}), circle};
-  FluidSpec inner;
-  inner.name = "inner";
-  inner.density = rhoIn;
-  inner.region = circle;
-  s.fluids = {heavy, inner};
-  s.latticeOrigin = {0.025, 0.025};
-  s.domainMin = {-1.0, -1.0};
-  s.domainMax = {2.0, 2.0};
-  s.solver.method = "direct";
-  s.scheme.stabilisation = StabilisationType::None;
+  Scene s = testing::blobInSquare(rhoIn, model);
   if (conservative) s.scheme.gradient = GradientType::CorrectedSymmetric;
-  s.interface.model = model;
   return s;
 }
 

@@ -25,16 +25,8 @@ struct Minimal {
 struct NoSource : Minimal {
   void source() const = delete;
 };
-struct NoExtraRows {
-  [[nodiscard]] bool sees(Index, std::int64_t) const { return true; }
-  [[nodiscard]] double hiddenKernelCoefficient(std::int64_t) const { return 0.0; }
-  [[nodiscard]] double beta(Index, std::int64_t) const { return 1e-3; }
-  void addOwnLinks(Index, const RowCoefficients&, PressureRowWriter&) {}
-  [[nodiscard]] double source(Index) const { return 0.0; }
-  [[nodiscard]] bool keepsSymmetry() const { return true; }
-  [[nodiscard]] bool oneSidedCouplings() const { return false; }
-  [[nodiscard]] bool renumbered() const { return false; }
-  void writeExtraRows(PressureRowWriter&) const {}
+struct NoExtraRows : Minimal {
+  void extraRows() const = delete;
 };
 struct SeesReturnsAString : Minimal {
   [[nodiscard]] const char* sees(Index, std::int64_t) const { return "yes"; }
