@@ -12,9 +12,10 @@ namespace fipsph {
 
 namespace {
 
-// How one pair is separated: along the unit direction (ex, ey), from j to i, by gap [m].
+// How one pair is separated: along the unit direction (ex, ey), from j to i, by gap [m], of
+// which `approach` [m] undoes what the pair closed in this step (dt times its approach speed).
 struct PairSeparation {
-  double ex = 0.0, ey = 0.0, gap = 0.0;
+  double ex = 0.0, ey = 0.0, gap = 0.0, approach = 0.0;
 };
 
 // The separation DS (or ADS) gives the pair (i, j) whose separation after the corrector is
@@ -47,12 +48,11 @@ struct PairSeparation {
   // pair closed in this step (dt times its approach speed), so that a bounded DS still stops
   // every approach (the kick then cancels the approach velocity, bounded by the flow's own
   // speed) while the accumulated overlap is removed at most cap per step.
-  double bound = maxGap;
-  if (std::isfinite(maxGap)) {
-    const double approach = -dt * ((P.u[i] - (fluidJ ? P.u[j] : 0.0)) * ex + (P.v[i] - (fluidJ ? P.v[j] : 0.0)) * ey);
-    bound += std::max(0.0, approach);
-  }
-  out = {ex, ey, std::min(std::sqrt(dDS2 - perp2) - rPar, bound)};
+  const double approach =
+      std::max(0.0, -dt * ((P.u[i] - (fluidJ ? P.u[j] : 0.0)) * ex + (P.v[i] - (fluidJ ? P.v[j] : 0.0)) * ey));
+  const double bound = std::isfinite(maxGap) ? maxGap + approach : maxGap;
+  const double gap = std::min(std::sqrt(dDS2 - perp2) - rPar, bound);
+  out = {ex, ey, gap, std::min(gap, approach)};
   return out.gap > 0.0;
 }
 
@@ -88,7 +88,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
   if (active) {
     du_.assign(n, 0.0);
     dv_.assign(n, 0.0);
-    if (type == StabilisationType::DsPositions) {
+    if (type == StabilisationType::DsPositions || type == StabilisationType::DsSplit) {
       pendingX_.assign(n, 0.0);
       pendingY_.assign(n, 0.0);
     }
@@ -106,7 +106,7 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
     res.maxDisplacement = std::sqrt(maxShift2);
     return res;
   }
-  const bool movePositions = type == StabilisationType::DS;
+  const bool movePositions = type == StabilisationType::DS || type == StabilisationType::DsSplit;
   for (Index i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::Fluid) continue;
     P.u[i] += du_[i];
@@ -115,6 +115,14 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
       P.x[i] += dt * du_[i];
       P.y[i] += dt * dv_[i];
     }
+  }
+  if (type == StabilisationType::DsSplit) {
+    // the rest of the separation, accumulated in pendingX_, pendingY_, moves positions only
+    for (Index i = 0; i < n; ++i) {
+      du_[i] = pendingX_[i] / dt;
+      dv_[i] = pendingY_[i] / dt;
+    }
+    shift(dt, params.minDet, P, pairs, surface);
   }
   return res;
 }
@@ -161,13 +169,24 @@ bool Stabilisation::accumulate(const StabilisationParams& params, double dt, con
         mj = P.V[j];
       }
       const double shareI = fluidJ ? mj / (mi + mj) : 1.0;
-      const double dvel = sep.gap / dt;  // [m/s]
+      // split: the velocity change stops the approach only, the rest is a displacement
+      const double kick = type == StabilisationType::DsSplit ? sep.approach : sep.gap;
+      const double dvel = kick / dt;  // [m/s]
       du_[i] += shareI * dvel * sep.ex;
       dv_[i] += shareI * dvel * sep.ey;
+      const double rest = sep.gap - kick;  // [m]
+      if (rest > 0.0) {
+        pendingX_[i] += shareI * rest * sep.ex;
+        pendingY_[i] += shareI * rest * sep.ey;
+      }
       if (fluidJ) {
         const double shareJ = mi / (mi + mj);
         du_[j] -= shareJ * dvel * sep.ex;
         dv_[j] -= shareJ * dvel * sep.ey;
+        if (rest > 0.0) {
+          pendingX_[j] -= shareJ * rest * sep.ex;
+          pendingY_[j] -= shareJ * rest * sep.ey;
+        }
       }
     }
   }

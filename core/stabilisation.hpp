@@ -21,8 +21,9 @@
 namespace fipsph {
 
 // scheme.stabilisation: none, ds, ads, ds_positions (the DS displacement applied to positions
-// only; not Fickian shifting, which is scheme.shifting).
-enum class StabilisationType { None, DS, ADS, DsPositions };
+// only; not Fickian shifting, which is scheme.shifting), ds_split (the velocity change only
+// stops a pair's approach; the rest of its separation moves positions only).
+enum class StabilisationType { None, DS, ADS, DsPositions, DsSplit };
 
 struct StabilisationParams {
   StabilisationType type = StabilisationType::DS;

@@ -8,6 +8,7 @@
 #include "app/references/drop_ellipse_reference.hpp"
 #include "app/references/hydrostatic_reference.hpp"
 #include "app/references/interfacial_wave_reference.hpp"
+#include "app/references/rising_bubble_reference.hpp"
 #include "app/references/static_drop_reference.hpp"
 #include "app/references/liquid_front_reference.hpp"
 #include "app/references/martin_moyce_reference.hpp"
@@ -50,6 +51,8 @@ const std::vector<ReferenceEntry>& references() {
        make<InterfacialWaveReference>},
       {"static_drop", "a drop held by surface tension (the fluid reference.phase names, or else the first whose region is a circle or a rectangle; a rectangle relaxes to the circle of its area): the pressure jump against Laplace's sigma / R and the spurious currents (docs/cases.md 3.7)",
        make<StaticDropReference>},
+      {"rising_bubble", "a bubble (the fluid reference.phase names, or else the lightest) rising through a heavier fluid: its centroid, mean rise velocity, circularity and area as Hysing et al.'s benchmark defines them; with benchmark: hysing_1, their errors against test case 1's reference values (docs/cases.md 3.9)",
+       make<RisingBubbleReference>},
   };
   return table;
 }

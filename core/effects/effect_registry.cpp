@@ -5,6 +5,7 @@
 #include "core/effects/surface_tension.hpp"
 #include "core/effects/viscosity.hpp"
 #include "core/lattice_calibration.hpp"
+#include "core/scene/scene_checks.hpp"
 
 #include <stdexcept>
 
@@ -31,7 +32,12 @@ std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kern
           "effects.viscosity.phases = auto reached the run unresolved: pass the scene through "
           "withTreatmentDefaults (strategies/registry.hpp) first");
     const bool acrossPhases = e.viscosity->phases != ViscositySpec::Phases::Within;
-    effects.push_back(std::make_unique<Viscosity>(std::move(mu), std::move(rho), cK, acrossPhases));
+    std::vector<SlipWall> slip;
+    for (const WallSpec& w : scene.walls)
+      if (w.anySlip())
+        slip.push_back({w.min, w.max, scene_detail::resolvedWallLayers(w, kernel.h() / scene.d) * scene.d,
+                        w.slipLeft, w.slipRight, w.slipBottom, w.slipTop});
+    effects.push_back(std::make_unique<Viscosity>(std::move(mu), std::move(rho), cK, acrossPhases, std::move(slip)));
   }
   if (e.surfaceTension) {
     // the scene parser refuses it with another number of fluids

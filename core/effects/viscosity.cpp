@@ -8,8 +8,8 @@
 namespace fipsph {
 
 Viscosity::Viscosity(std::vector<double> muPerPhase, std::vector<double> rhoPerPhase,
-                     double cKMorris, bool acrossPhases)
-    : mu_(std::move(muPerPhase)), cK_(cKMorris), acrossPhases_(acrossPhases) {
+                     double cKMorris, bool acrossPhases, std::vector<SlipWall> slipWalls)
+    : mu_(std::move(muPerPhase)), slipWalls_(std::move(slipWalls)), cK_(cKMorris), acrossPhases_(acrossPhases) {
   for (std::size_t k = 0; k < mu_.size(); ++k) nuMax_ = std::max(nuMax_, mu_[k] / rhoPerPhase[k]);
 }
 
@@ -33,12 +33,26 @@ void Viscosity::accumulate(const EffectContext& ctx, std::span<double> ax,
       // Morris weight whatever Laplacian the PPE uses: positive for every pair, so viscosity
       // only ever dissipates.
       const double c = cK * P.V[j] * laplacianWeight(LaplacianType::Morris, ctx.kernel, r2, pairs.f[k]) * muIJ;
-      const double uj = fluidJ ? P.u[j] : 0.0, vj = fluidJ ? P.v[j] : 0.0;
+      double uj = fluidJ ? P.u[j] : 0.0, vj = fluidJ ? P.v[j] : 0.0;
+      if (!fluidJ && !slipWalls_.empty()) wallVelocity(P.x[j], P.y[j], P.u[i], P.v[i], uj, vj);
       sx += c * (uj - P.u[i]);
       sy += c * (vj - P.v[i]);
     }
     ax[i] += sx / P.rho[i];
     ay[i] += sy / P.rho[i];
+  }
+}
+
+void Viscosity::wallVelocity(double x, double y, double u, double v, double& uw, double& vw) const {
+  uw = vw = 0.0;
+  for (const SlipWall& w : slipWalls_) {
+    if (x < w.min.x - w.reach || x > w.max.x + w.reach || y < w.min.y - w.reach || y > w.max.y + w.reach)
+      continue;  // not this tank's particle
+    const bool outL = x < w.min.x, outR = x > w.max.x, outB = y < w.min.y, outT = y > w.max.y;
+    if ((outL && !w.left) || (outR && !w.right) || (outB && !w.bottom) || (outT && !w.top)) return;  // no-slip
+    uw = outL || outR ? -u : u;  // the normal component reversed, the tangential one kept
+    vw = outB || outT ? -v : v;
+    return;
   }
 }
 

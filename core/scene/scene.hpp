@@ -72,6 +72,9 @@ struct WallSpec {
   Point min, max;  // inner faces of the tank [m]
   bool left = true, right = true, bottom = true, top = false;
   int layers = 0;  // 0 = ceil(r_s / d), enough to fill the kernel support
+  // free-slip sides (a subset of the sides): no shear stress there; the others are no-slip
+  bool slipLeft = false, slipRight = false, slipBottom = false, slipTop = false;
+  [[nodiscard]] bool anySlip() const { return slipLeft || slipRight || slipBottom || slipTop; }
 };
 
 struct GravitySpec {
@@ -195,6 +198,9 @@ struct ReferenceSpec {
   std::string phase;          // the fluid measured (the drop, the liquid); "" = the densest
   Point probe;                // optional pressure probe [m]
   bool hasProbe = false;
+  // published target values a reference reports its errors against (rising_bubble)
+  enum class Benchmark { None, Hysing1 };
+  Benchmark benchmark = Benchmark::None;
 };
 
 // Limits beyond which a run is declared broken (docs/output.md).

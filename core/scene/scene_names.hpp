@@ -34,7 +34,8 @@ inline const NameTable<StabilisationType>& stabilisationNames() {
   static const NameTable<StabilisationType> t = {{"none", StabilisationType::None},
                                                  {"ds", StabilisationType::DS},
                                                  {"ads", StabilisationType::ADS},
-                                                 {"ds_positions", StabilisationType::DsPositions}};
+                                                 {"ds_positions", StabilisationType::DsPositions},
+                                                 {"ds_split", StabilisationType::DsSplit}};
   return t;
 }
 inline const NameTable<WallPressureType>& wallPressureNames() {
@@ -51,6 +52,11 @@ inline const NameTable<ViscositySpec::Phases>& viscosityPhasesNames() {
   static const NameTable<ViscositySpec::Phases> t = {{"auto", ViscositySpec::Phases::Auto},
                                                       {"within", ViscositySpec::Phases::Within},
                                                       {"across", ViscositySpec::Phases::Across}};
+  return t;
+}
+inline const NameTable<ReferenceSpec::Benchmark>& benchmarkNames() {
+  static const NameTable<ReferenceSpec::Benchmark> t = {{"none", ReferenceSpec::Benchmark::None},
+                                                        {"hysing_1", ReferenceSpec::Benchmark::Hysing1}};
   return t;
 }
 inline const NameTable<GaugeSpec::Type>& gaugeNames() {

@@ -5,6 +5,8 @@
 // until the page is regenerated).
 #include "core/scene/scene_schema.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <set>
@@ -357,6 +359,64 @@ const Block<InitialVelocitySpec>& initialVelocityBlock() {
   return b;
 }
 
+namespace {
+
+const std::vector<std::string> kSideNames = {"left", "right", "bottom", "top"};
+
+// A list of a tank's sides into four flags (left, right, bottom, top). An empty list is refused
+// for the sides themselves (within == nullptr) and allowed for a subset of them (within: the
+// sides the tank has; a side it does not have is refused).
+bool readSides(MapNode& w, const std::string& key, const std::array<bool*, 4>& flags,
+               const std::array<bool, 4>* within) {
+  const YAML::Node list = w.get(key);
+  const std::string path = w.childPath(key);
+  if (!list.IsSequence() || (within == nullptr && list.size() == 0)) {
+    w.log().add(w.markOf(key), path, displayValue(list),
+                std::string(within == nullptr ? "must be a non-empty list of " : "must be a list of ") +
+                    joinNames(kSideNames));
+    return false;
+  }
+  bool ok = true;
+  for (bool* f : flags) *f = false;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string sp = fmt::format("{}[{}]", path, i);
+    std::string side;
+    if (!readString(w.log(), list[i], sp, w.markOf(key), side)) {
+      ok = false;
+      continue;
+    }
+    const auto at = std::find(kSideNames.begin(), kSideNames.end(), side);
+    if (at == kSideNames.end()) {
+      std::string message = "must be one of " + joinNames(kSideNames);
+      if (const std::string near = closestMatch(side, kSideNames); !near.empty())
+        message += " (did you mean '" + near + "'?)";
+      w.log().add(markOr(list[i], w.markOf(key)), sp, side, message);
+      ok = false;
+      continue;
+    }
+    const auto s = static_cast<std::size_t>(at - kSideNames.begin());
+    if (*flags[s]) {
+      w.log().add(markOr(list[i], w.markOf(key)), sp, side, "is listed twice");
+      ok = false;
+    } else if (within != nullptr && !(*within)[s]) {
+      w.log().add(markOr(list[i], w.markOf(key)), sp, side, "is not one of the tank's sides (walls[i].sides)");
+      ok = false;
+    } else {
+      *flags[s] = true;
+    }
+  }
+  return ok;
+}
+
+std::string sidesText(const std::array<bool, 4>& on) {
+  std::string s;
+  for (std::size_t k = 0; k < on.size(); ++k)
+    if (on[k]) s += (s.empty() ? "" : ", ") + kSideNames[k];
+  return "[" + s + "]";
+}
+
+}  // namespace
+
 const Block<WallSpec>& wallBlock() {
   static const Block<WallSpec> b = [] {
     Block<WallSpec> k{"walls[i]", "", {}, nullptr};
@@ -382,63 +442,42 @@ const Block<WallSpec>& wallBlock() {
     };
     box.write = [](const WallSpec& w) { return boxText(w.min, w.max); };
 
-    static const std::vector<std::string> kSides = {"left", "right", "bottom", "top"};
     Field<WallSpec> sides = field<WallSpec>("sides", "list of `left` \\| `right` \\| `bottom` \\| `top`", "", "non-empty, no side twice",
         "the sides the tank has");
     sides.defaultText = "`[left, right, bottom]` (open top)";
     sides.read = [](MapNode& w, const std::string& key, WallSpec& wall, FieldReadContext&) {
       if (!w.has(key)) {
         if (!w.present(key)) return true;
-        w.requiredMissing(key, "a non-empty list of " + joinNames(kSides));
+        w.requiredMissing(key, "a non-empty list of " + joinNames(kSideNames));
         return false;
       }
-      const YAML::Node list = w.get(key);
-      const std::string path = w.childPath(key);
-      if (!list.IsSequence() || list.size() == 0) {
-        w.log().add(w.markOf(key), path, displayValue(list), "must be a non-empty list of " + joinNames(kSides));
-        return false;
-      }
-      bool ok = true;
-      wall.left = wall.right = wall.bottom = wall.top = false;
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const std::string sp = fmt::format("{}[{}]", path, i);
-        std::string side;
-        if (!readString(w.log(), list[i], sp, w.markOf(key), side)) {
-          ok = false;
-          continue;
-        }
-        bool* on = side == "left"     ? &wall.left
-                   : side == "right"  ? &wall.right
-                   : side == "bottom" ? &wall.bottom
-                   : side == "top"    ? &wall.top
-                                      : nullptr;
-        if (on == nullptr) {
-          std::string message = "must be one of " + joinNames(kSides);
-          if (const std::string near = closestMatch(side, kSides); !near.empty())
-            message += " (did you mean '" + near + "'?)";
-          w.log().add(markOr(list[i], w.markOf(key)), sp, side, message);
-          ok = false;
-        } else if (*on) {
-          w.log().add(markOr(list[i], w.markOf(key)), sp, side, "is listed twice");
-          ok = false;
-        } else {
-          *on = true;
-        }
-      }
-      return ok;
+      return readSides(w, key, {&wall.left, &wall.right, &wall.bottom, &wall.top}, nullptr);
     };
-    sides.write = [](const WallSpec& w) {
-      std::string s;
-      for (const auto& [on, name] : {std::pair{w.left, "left"}, std::pair{w.right, "right"},
-                                     std::pair{w.bottom, "bottom"}, std::pair{w.top, "top"}})
-        if (on) s += (s.empty() ? "" : ", ") + std::string(name);
-      return "[" + s + "]";
+    sides.write = [](const WallSpec& w) { return sidesText({w.left, w.right, w.bottom, w.top}); };
+    Field<WallSpec> slip = field<WallSpec>("free_slip", "list of `left` \\| `right` \\| `bottom` \\| `top`", "",
+        "sides the tank has, no side twice",
+        "the sides with a free-slip condition (no shear stress: the viscous term sees the wall mirror the "
+        "fluid's velocity); the others are no-slip");
+    slip.defaultText = "`[]` (every side no-slip)";
+    slip.read = [](MapNode& w, const std::string& key, WallSpec& wall, FieldReadContext&) {
+      if (!w.has(key)) {
+        if (!w.present(key)) return true;
+        w.requiredMissing(key, "a list of " + joinNames(kSideNames));
+        return false;
+      }
+      const std::array<bool, 4> has = {wall.left, wall.right, wall.bottom, wall.top};
+      return readSides(w, key, {&wall.slipLeft, &wall.slipRight, &wall.slipBottom, &wall.slipTop}, &has);
+    };
+    slip.write = [](const WallSpec& w) {
+      const bool any = w.slipLeft || w.slipRight || w.slipBottom || w.slipTop;
+      return any ? sidesText({w.slipLeft, w.slipRight, w.slipBottom, w.slipTop}) : std::string();
     };
     k.fields = {
         box,
         sides,
         integer("layers", &WallSpec::layers, between(0, 20),
                 "rows of wall particles; 0 = ceil(2 h / d), enough to fill the kernel support (3 at h/d = 1.2)"),
+        slip,
     };
     return k;
   }();
@@ -508,8 +547,9 @@ const Block<SchemeSpec>& schemeBlock() {
                "2012), a restoring term for clustered particles; 0 = off"),
         choice("stabilisation", &S::stabilisation, stabilisationNames,
                "dynamic stabilisation (docs/method.md section 9); ds_positions applies the DS displacement "
-               "to positions only (Fickian shifting is `shifting`); its first name shift is still read, "
-               "with a note",
+               "to positions only (Fickian shifting is `shifting`), its first name shift still read with a "
+               "note; ds_split changes velocities only to stop a pair's approach and moves positions for "
+               "the rest",
                {{"shift", "ds_positions"}}),
         number("stabilisation_distance", &S::stabilisationDistance, interval(0.0, true, 1.0, false, "d"),
                "d_DS / d, the pair distance DS restores"),
@@ -695,12 +735,19 @@ const Block<ReferenceSpec>& referenceBlock() {
       return r.hasProbe;
     };
     probe.write = [](const R& r) { return r.hasProbe ? yamlPoint(r.probe.x, r.probe.y) : std::string(); };
+    Field<R> benchmark = choice("benchmark", &R::benchmark, benchmarkNames,
+        "published target values the reference reports its errors against: hysing_1, Hysing et al. (2009) "
+        "test case 1, for rising_bubble");
+    benchmark.write = [](const R& r) {
+      return r.benchmark == R::Benchmark::None ? std::string() : nameOf(benchmarkNames(), r.benchmark);
+    };
     k.fields = {
         registeredName("type", &R::type, &R::typeWhere, "reference",
                        "what the run's error is measured against: a registered reference (docs/scene-reference.md lists them)"),
         width,
         phase,
         probe,
+        benchmark,
     };
     return k;
   }();

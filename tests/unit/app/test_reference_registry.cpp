@@ -40,7 +40,7 @@ TEST_CASE("docs/scene-reference.md carries the generated reference table", "[ref
 TEST_CASE("an unknown reference is refused with where it was written and the names and a suggestion", "[reference]") {
   CHECK(setupError(kScene) ==
         "t.yaml:8:9: reference.type = 'colagrossi': must be one of none, hydrostatic, martin_moyce, "
-        "drop_ellipse, liquid_front, bubbles, interfacial_wave, static_drop");
+        "drop_ellipse, liquid_front, bubbles, interfacial_wave, static_drop, rising_bubble");
   CHECK_THAT(setupError(kScene, {"reference.type=hydrostatc"}),
              Catch::StartsWith("--set reference.type=hydrostatc: reference.type = 'hydrostatc'") &&
                  Catch::EndsWith("(did you mean 'hydrostatic'?)"));

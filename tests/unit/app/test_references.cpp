@@ -9,12 +9,14 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "app/pressure_probe.hpp"
 #include "app/references/bubble_tracker.hpp"
 #include "app/references/hydrostatic_reference.hpp"
 #include "app/references/liquid_front.hpp"
+#include "app/references/rising_bubble_reference.hpp"
 #include "app/references/static_drop_reference.hpp"
 #include "core/lattice_calibration.hpp"
 #include "core/neighbour_search.hpp"
@@ -353,4 +355,67 @@ TEST_CASE("static drop reference: the exact Laplace jump reads 1 and its mean ov
   again.sample(s.view(0.5), v);
   CHECK(std::isnan(v[0]));
   CHECK(error(again, "laplace_jump_error") == error(ref, "laplace_jump_error"));
+}
+
+TEST_CASE("rising bubble reference: centroid and velocity and circularity of a moving lattice disc and the extrema of known series", "[reference]") {
+  const double R = 0.25, d = 0.0125;  // R = 20 d
+  Scene scene = testing::waterTank(d, 1.0, 2.0);
+  scene.fluids[0].name = "liquid";
+  FluidSpec bubble;
+  bubble.name = "bubble";
+  bubble.density = 100.0;
+  bubble.region.shape = Region::Shape::Circle;
+  bubble.region.center = {0.5, 0.5};
+  bubble.region.radius = R;
+  scene.fluids.push_back(bubble);
+  scene.reference.benchmark = ReferenceSpec::Benchmark::Hysing1;
+  Synthetic s(d);
+  for (int j = 0; j < 160; ++j)
+    for (int i = 0; i < 80; ++i) {
+      const double x = (i + 0.5) * d, y = (j + 0.5) * d;
+      const bool inside = std::hypot(x - 0.5, y - 0.5) < R;
+      s.add(x, y, inside ? 1 : 0, inside ? 100.0 : 1000.0);
+    }
+  RisingBubbleReference ref(scene, s.view());  // the lightest fluid is the bubble
+  // the disc rises at v(t) = 0.2 - (t - 1)^2 [m/s] and moves up with it: the maximum 0.2 m/s
+  // at t = 1 s, whatever the lattice; the circularity is the disc's throughout
+  std::vector<double> v;
+  double y0 = 0.0;
+  for (int step = 0; step <= 40; ++step) {
+    const double t = 0.05 * step, speed = 0.2 - (t - 1.0) * (t - 1.0);
+    for (Index i = 0; i < s.P.size(); ++i)
+      if (s.P.phase[i] == 1) s.P.v[i] = speed;
+    v.clear();
+    ref.sample(s.view(t), v);
+    if (step == 0) y0 = v[0];
+    CHECK(v[0] == Approx(y0).epsilon(1e-12));
+    CHECK(v[1] == Approx(speed).epsilon(1e-12));
+    CHECK(std::abs(v[2] - 1.0) < 0.005);                                 // circularity
+    CHECK(std::abs(v[3] / (std::numbers::pi * R * R) - 1.0) < 0.01);      // area
+  }
+  CHECK(std::abs(y0 - 0.5) < 1e-12);  // the lattice disc is symmetric about its centre
+  const auto error = [](const Reference& r, const std::string& name) {
+    for (const auto& [key, value] : r.errors())
+      if (key == name) return value;
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  // a parabola is fitted exactly
+  CHECK(error(ref, "rise_velocity_max") == Approx(0.2).epsilon(1e-9));
+  CHECK(error(ref, "rise_velocity_max_time") == Approx(1.0).epsilon(1e-9));
+  CHECK(error(ref, "rise_velocity_max_error") == Approx(0.2 / 0.2417 - 1.0).epsilon(1e-9));
+  CHECK(error(ref, "centroid_y_final") == Approx(0.5).epsilon(1e-12));
+  CHECK(error(ref, "centroid_y_final_error") == Approx(0.5 / 1.0813 - 1.0).epsilon(1e-12));
+  CHECK(error(ref, "bubble_area_change_max") < 1e-12);
+  CHECK(std::abs(error(ref, "circularity_min") - 1.0) < 0.005);
+  // a checkpoint carries the series
+  StateArchive archive;
+  ref.saveState(archive, "ref.");
+  RisingBubbleReference again(scene, s.view());
+  again.restoreState(archive, "ref.");
+  CHECK(error(again, "rise_velocity_max") == error(ref, "rise_velocity_max"));
+  CHECK(error(again, "circularity_min") == error(ref, "circularity_min"));
+  // without a benchmark no relative errors
+  scene.reference.benchmark = ReferenceSpec::Benchmark::None;
+  RisingBubbleReference plain(scene, s.view());
+  CHECK(std::isnan(error(plain, "rise_velocity_max_error")));
 }

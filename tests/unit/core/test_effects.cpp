@@ -124,3 +124,54 @@ TEST_CASE("viscosity phases within: no viscous force across phases", "[effects]"
     if (std::abs(b.P.y[i] - yMid) < b.d) felt = std::max(felt, std::abs(ax[i]));
   CHECK(felt > 1e-3);
 }
+
+TEST_CASE("viscosity at a free-slip wall: no shear stress and the normal velocity damped", "[effects]") {
+  // a block with three rows of wall particles left of x = 0 (the tank's left face) and below
+  // y = 0 (its bottom face); the fluid slides along the left wall at v = 1 m/s
+  Block b(0.0, 1.0);
+  const double d = b.d;
+  for (int layer = 1; layer <= 3; ++layer)
+    for (int j = -3; j < b.ny; ++j) b.P.add(-(layer - 0.5) * d, (j + 0.5) * d, 0.0, 0.0, d * d, 1.0, 0, Kind::Wall, 100000 + layer * 1000 + j);
+  for (int layer = 1; layer <= 3; ++layer)
+    for (int i = 0; i < b.nx; ++i) b.P.add((i + 0.5) * d, -(layer - 0.5) * d, 0.0, 0.0, d * d, 1.0, 0, Kind::Wall, 200000 + layer * 1000 + i);
+  b.rebuild();
+  const double mu = 0.5;
+  const SlipWall leftSlips{{0.0, 0.0}, {b.nx * d, b.ny * d}, 3.0 * d, true, false, false, false};
+  const auto nearLeft = [&](Index i) { return b.P.kind[i] == Kind::Fluid && b.P.x[i] < 2.0 * d && b.P.y[i] > 4.0 * d && b.P.y[i] < (b.ny - 4) * d; };
+  std::vector<double> ax(b.P.size(), 0.0), ay(b.P.size(), 0.0);
+  for (Index i = 0; i < b.P.size(); ++i) b.P.v[i] = b.P.kind[i] == Kind::Fluid ? 1.0 : 0.0;
+  // free slip: the uniform slide along the wall feels nothing
+  Viscosity({mu}, {1.0}, b.lattice.cK, true, {leftSlips}).accumulate(b.context(), ax, ay);
+  int checked = 0;
+  for (Index i = 0; i < b.P.size(); ++i)
+    if (nearLeft(i)) {
+      ++checked;
+      CHECK(ax[i] == 0.0);
+      CHECK(ay[i] == 0.0);
+    }
+  CHECK(checked >= 2 * (b.ny - 8));
+  // no-slip (the default): the wall drags the slide
+  std::fill(ay.begin(), ay.end(), 0.0);
+  Viscosity({mu}, {1.0}, b.lattice.cK, true).accumulate(b.context(), ax, ay);
+  for (Index i = 0; i < b.P.size(); ++i)
+    if (nearLeft(i)) CHECK(ay[i] < -0.1);
+  // a velocity into the free-slip wall is damped, as by its mirror image
+  for (Index i = 0; i < b.P.size(); ++i) {
+    b.P.v[i] = 0.0;
+    b.P.u[i] = b.P.kind[i] == Kind::Fluid ? -1.0 : 0.0;
+  }
+  std::fill(ax.begin(), ax.end(), 0.0);
+  Viscosity({mu}, {1.0}, b.lattice.cK, true, {leftSlips}).accumulate(b.context(), ax, ay);
+  for (Index i = 0; i < b.P.size(); ++i)
+    if (nearLeft(i)) CHECK(ax[i] > 0.1);
+  // the corner, where the no-slip bottom meets the free-slip left: no-slip
+  std::fill(ax.begin(), ax.end(), 0.0);
+  std::fill(ay.begin(), ay.end(), 0.0);
+  for (Index i = 0; i < b.P.size(); ++i) {
+    b.P.u[i] = 0.0;
+    b.P.v[i] = b.P.kind[i] == Kind::Fluid ? 1.0 : 0.0;
+  }
+  Viscosity({mu}, {1.0}, b.lattice.cK, true, {leftSlips}).accumulate(b.context(), ax, ay);
+  for (Index i = 0; i < b.P.size(); ++i)
+    if (b.P.kind[i] == Kind::Fluid && b.P.x[i] < d && b.P.y[i] < d) CHECK(ay[i] < -0.1);
+}

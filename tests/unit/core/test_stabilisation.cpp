@@ -2,7 +2,8 @@
 // DS that cannot run away, and the rule for isolated particles. References: the definitions
 // (DS separates a pair closer than d_DS along its line of centres, shares by mass so linear
 // momentum is conserved); the bound (beyond undoing the pair's approach in the step, at most
-// cap * d_DS per pair and step).
+// cap * d_DS per pair and step); the split variant (the velocity change stops the approach
+// only, the rest of the separation moves positions only).
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -99,4 +100,28 @@ TEST_CASE("ADS stops a pair that would close inside d_DS in the next step by vel
   CHECK(ads.distance() == Approx(1.0).epsilon(1e-15));  // positions untouched
   CHECK(std::abs(ads.momentum()) < 1e-9);
   CHECK(ads.distance() + kDt * (ads.P.u[1] - ads.P.u[0]) == Approx(kDDS).epsilon(1e-12));
+}
+
+TEST_CASE("split DS moves an overlap by positions only and stops an approach without a kick", "[stabilisation]") {
+  // at rest and 0.3 apart: the bounded DS's separation, with no velocity (DS kicks the pair
+  // apart at cap d_DS / dt, kinetic energy the flow then has to dissipate)
+  Pair still(0.3, 1000.0, 1000.0, 0.0, 0.0);
+  Stabilisation split;
+  const StabilisationResult r =
+      split.apply({StabilisationType::DsSplit, kDDS, 0.05, 0}, kDt, still.P, still.pairs, still.xs, still.ys, still.surface);
+  CHECK(r.activations == 1);
+  CHECK(still.distance() == Approx(0.3 + 0.05 * kDDS).epsilon(1e-12));
+  CHECK(still.P.u[0] == 0.0);
+  CHECK(still.P.u[1] == 0.0);
+  CHECK(std::abs(still.P.x[0] + still.P.x[1] - 0.3) < 1e-12);  // the centre of mass stays
+  // closing at 1 m/s, 0.5 apart: the approach is stopped (relative velocity 0, DS makes it
+  // +cap d_DS / dt), the pair ends where bounded DS puts it, and kinetic energy only falls
+  Pair closing(0.5, 1000.0, 1000.0, 0.5, -0.5);
+  const double kinetic0 = 0.5 * closing.P.m[0] * (0.25 + 0.25);
+  split.apply({StabilisationType::DsSplit, kDDS, 0.05, 0}, kDt, closing.P, closing.pairs, closing.xs, closing.ys, closing.surface);
+  CHECK(std::abs(closing.P.u[1] - closing.P.u[0]) < 1e-12);
+  CHECK(std::abs(closing.momentum()) < 1e-9);
+  CHECK(closing.distance() == Approx(0.5 + 0.1 + 0.05 * kDDS).epsilon(1e-12));
+  const double kinetic = 0.5 * closing.P.m[0] * (closing.P.u[0] * closing.P.u[0] + closing.P.u[1] * closing.P.u[1]);
+  CHECK(kinetic <= kinetic0);
 }

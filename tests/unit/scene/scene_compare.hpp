@@ -86,7 +86,8 @@ inline std::string diffGeometry(const Scene& a, const Scene& b) {
     const WallSpec& wb = b.walls[i];
     FIPSPH_SAME(same(wa.min, wb.min) && same(wa.max, wb.max) && wa.left == wb.left &&
                     wa.right == wb.right && wa.bottom == wb.bottom && wa.top == wb.top &&
-                    wa.layers == wb.layers,
+                    wa.layers == wb.layers && wa.slipLeft == wb.slipLeft && wa.slipRight == wb.slipRight &&
+                    wa.slipBottom == wb.slipBottom && wa.slipTop == wb.slipTop,
                 fmt::format("walls[{}]", i));
   }
   return "";
@@ -159,7 +160,7 @@ inline std::string diffRunControl(const Scene& a, const Scene& b) {
               "output");
   FIPSPH_SAME(a.reference.type == b.reference.type &&
                   same(a.reference.columnWidth, b.reference.columnWidth) &&
-                  a.reference.hasProbe == b.reference.hasProbe &&
+                  a.reference.hasProbe == b.reference.hasProbe && a.reference.benchmark == b.reference.benchmark &&
                   (!a.reference.hasProbe || same(a.reference.probe, b.reference.probe)),
               "reference");
   FIPSPH_SAME(same(a.guard.maxVolumeError, b.guard.maxVolumeError) &&

@@ -46,7 +46,7 @@ fluids:
         - union: [{rectangle: {min: [-0.05, 0.9], max: [0.05, 1.0]}}, {circle: {center: [0.95, 0], radius: 0.02}}]
 initial_velocity: {type: strain, rate: 1.0, center: [0, 0]}
 walls:
-  - {box: {min: [-2, -2], max: [2, 2]}, sides: [left, bottom, top], layers: 4}
+  - {box: {min: [-2, -2], max: [2, 2]}, sides: [left, bottom, top], layers: 4, free_slip: [left, top]}
 effects:
   central_force: {omega: 1, center: [0, 0]}
   viscosity:
@@ -84,7 +84,7 @@ solver:
   preconditioner_params: {"fact: ilut level-of-fill": 2.0, "fact: drop tolerance": 1e-4, "true": yes}
 time: {end: 30, courant: 0.2, dt_max: 0.001, dt_min: 1.0e-12, max_steps: 1000000}
 output: {every: 0, vtu: false, progress_seconds: 0}
-reference: {type: hydrostatic, probe: [0.1, -0.2]}
+reference: {type: hydrostatic, probe: [0.1, -0.2], benchmark: hysing_1}
 guard: {max_volume_error: .inf, max_scattered: 12, max_energy_growth: 3.5}
 )yaml";
 
@@ -142,6 +142,8 @@ TEST_CASE("scene: toYaml round-trips a scene that uses every field", "[scene]") 
   CHECK(s.scheme.laplacianCorrection == LaplacianCorrection::SurfaceDiagonal);
   CHECK(s.scheme.gradient == GradientType::CorrectedSymmetric);
   CHECK((s.walls[0].left && !s.walls[0].right && s.walls[0].bottom && s.walls[0].top));
+  CHECK((s.walls[0].slipLeft && !s.walls[0].slipRight && !s.walls[0].slipBottom && s.walls[0].slipTop));
+  CHECK(s.reference.benchmark == ReferenceSpec::Benchmark::Hysing1);
   CHECK(std::isinf(s.guard.maxVolumeError));
   CHECK(s.time.dtMax == 0.001);
   CHECK(s.time.maxSteps == 1000000);

@@ -148,6 +148,14 @@ TEST_CASE("scene: enumerated choices list the allowed names", "[scene]") {
               "must be one of zero, uniform, strain");
   expectIssue(kHead + kWater + "walls:\n  - {box: {min: [0, 0], max: [1, 1]}, sides: [left, rigth]}\n", 6,
               "walls[0].sides[1]", "rigth", "must be one of left, right, bottom, top (did you mean 'right'?)");
+  expectIssue(kHead + kWater + "walls:\n  - {box: {min: [0, 0], max: [1, 1]}, free_slip: [top]}\n", 6,
+              "walls[0].free_slip[0]", "top", "is not one of the tank's sides (walls[i].sides)");
+  expectIssue(kHead + kWater + "walls:\n  - {box: {min: [0, 0], max: [1, 1]}, free_slip: [left, left]}\n", 6,
+              "walls[0].free_slip[1]", "left", "is listed twice");
+  expectIssue(kHead + kWater + "walls:\n  - {box: {min: [0, 0], max: [1, 1]}, free_slip: left}\n", 6,
+              "walls[0].free_slip", "left", "must be a list of left, right, bottom, top");
+  expectIssue(kHead + kWater + "reference: {type: rising_bubble, benchmark: hysing_3}\n", 5, "reference.benchmark",
+              "hysing_3", "must be one of none, hysing_1");
   expectIssue(kHead + kWater + "interface:\n  model: 2phase\n", 6, "interface.model", "\"2phase\"",
               "must be an interface model name");
 }

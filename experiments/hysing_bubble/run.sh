@@ -1,0 +1,53 @@
+#!/bin/sh
+# The rising-bubble study (README.md): Hysing et al.'s test case 1 with plain multiphase and FIP
+# at R = 10 and 20 d (plain multiphase also at 40 d) and test case 2 at R = 10 d, each with three
+# stabilisations: the default dynamic stabilisation (ds), its displacement applied to positions
+# only (dspos: scheme.stabilisation = ds_positions), and split DS (split: ds_split, the velocity
+# change stops a pair's approach only), into ROOT (default runs/hysing_bubble), then the
+# figures. A run's folder is caseC_MODEL_STAB_D. Resumable: a run whose folder says completed
+# (or broke) is not run again, an interrupted one continues from its last checkpoint. Case 1 at
+# R = 40 d is about an hour a run on one core; the rest about 45 minutes on 2 cores.
+#   experiments/hysing_bubble/run.sh [ROOT]
+#   FIPSPH_HYSING_RUNS="case1_fip_split_0.0125" experiments/hysing_bubble/run.sh   (a subset)
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+root=${1:-runs/hysing_bubble}
+fipsph=${FIPSPH:-$top/build/fipsph}
+all=""
+for stab in ds dspos split; do
+  for model in plain_multiphase fip; do
+    all="$all case1_${model}_${stab}_0.025 case1_${model}_${stab}_0.0125 case2_${model}_${stab}_0.025"
+  done
+done
+all="$all case1_plain_multiphase_ds_0.00625 case1_plain_multiphase_split_0.00625"
+runs=${FIPSPH_HYSING_RUNS:-$all}
+mkdir -p "$root"
+for name in $runs; do
+  case_=${name%%_*}
+  d=${name##*_}
+  rest=${name#*_}
+  rest=${rest%_*}
+  stab=${rest##*_}
+  model=${rest%_*}
+  case $stab in
+    ds) stabilisation=ds ;;
+    dspos) stabilisation=ds_positions ;;
+    split) stabilisation=ds_split ;;
+    *) echo "run.sh: $name: the stabilisation must be ds, dspos or split" >&2; exit 2 ;;
+  esac
+  out=$root/$name
+  # a finished run (completed, or broke: its manifest says when and why) is not run again
+  if [ -f "$out/manifest.yaml" ] && grep -q 'status: "completed"\|status: "broke"' "$out/manifest.yaml"; then continue; fi
+  echo "hysing bubble: $case_, $model, $stabilisation, d = $d m"
+  # a run that breaks is a result (the study goes on); its manifest says when and why
+  if [ -f "$out/checkpoint.bin" ] && grep -q 'status: "interrupted"' "$out/manifest.yaml"; then
+    "$fipsph" resume "$out" --quiet || echo "hysing bubble: $name did not complete: $out/manifest.yaml says why"
+  else
+    "$fipsph" run "$here/$case_.yaml" --quiet --force --set resolution=$d --set interface.model=$model \
+      --set scheme.stabilisation=$stabilisation --out "$out" ||
+      echo "hysing bubble: $name did not complete: $out/manifest.yaml says why"
+  fi
+done
+/usr/bin/python3 "$here/plot_hysing.py" "$root/hysing_case1.png" "$root" 1
+/usr/bin/python3 "$here/plot_hysing.py" "$root/hysing_case2.png" "$root" 2
