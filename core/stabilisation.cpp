@@ -118,11 +118,27 @@ StabilisationResult Stabilisation::apply(const StabilisationParams& params, doub
   }
   if (type == StabilisationType::DsSplit) {
     // the rest of the separation, accumulated in pendingX_, pendingY_, moves positions only
+    kickU_.assign(du_.begin(), du_.end());
+    kickV_.assign(dv_.begin(), dv_.end());
     for (Index i = 0; i < n; ++i) {
       du_[i] = pendingX_[i] / dt;
       dv_[i] = pendingY_[i] / dt;
     }
     shift(dt, params.minDet, P, pairs, surface);
+    // what a particle was moved: the kick's dt du and the shift; its velocity change: the kick
+    // and the re-interpolation
+    double moved2 = 0.0;
+    for (Index i = 0; i < n; ++i) {
+      if (P.kind[i] != Kind::Fluid) continue;
+      const double mx = dt * kickU_[i] + pendingX_[i], my = dt * kickV_[i] + pendingY_[i];
+      if (i < counted && mx * mx + my * my > moved2) {
+        moved2 = mx * mx + my * my;
+        res.maxParticle = i;
+      }
+      du_[i] += kickU_[i];
+      dv_[i] += kickV_[i];
+    }
+    res.maxDisplacement = std::sqrt(moved2);
   }
   return res;
 }

@@ -71,6 +71,7 @@ class Stabilisation {
                   std::span<const double> xs, std::span<const double> ys, StabilisationResult& res);
   void shift(double dt, double minDet, Particles& P, const SupportList& pairs, std::span<const std::uint8_t> surface);
   std::vector<double> du_, dv_, pendingX_, pendingY_;
+  std::vector<double> kickU_, kickV_;  // ds_split: the approach-stopping velocity change [m/s]
   std::vector<std::int32_t> samePhase_;  // fluid neighbours of the own phase (isolated rule)
 };
 

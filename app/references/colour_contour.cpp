@@ -19,6 +19,7 @@ ContourMeasure ColourContour::measure(const Particles& P, Index count, std::uint
   double hi[2] = {std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
   for (Index i = 0; i < count; ++i) {
     if (P.kind[i] != Kind::Fluid || P.phase[i] != phase) continue;
+    if (!std::isfinite(P.x[i]) || !std::isfinite(P.y[i])) continue;  // a broken state: not traced
     lo[0] = std::min(lo[0], P.x[i]);
     lo[1] = std::min(lo[1], P.y[i]);
     hi[0] = std::max(hi[0], P.x[i]);
@@ -98,7 +99,7 @@ void ColourContour::smoothColour(const Particles& P, Index count, std::uint8_t p
   const auto ncx = static_cast<std::int64_t>(std::ceil((static_cast<double>(nx_ - 1) * g_ + 2.0 * rs) / rs)) + 1;
   const auto ncy = static_cast<std::int64_t>(std::ceil((static_cast<double>(ny_ - 1) * g_ + 2.0 * rs) / rs)) + 1;
   const auto cellOf = [&](Index i) -> std::int64_t {
-    if (P.kind[i] != Kind::Fluid) return -1;
+    if (P.kind[i] != Kind::Fluid || !std::isfinite(P.x[i]) || !std::isfinite(P.y[i])) return -1;
     const auto a = static_cast<std::int64_t>(std::floor((P.x[i] - cx0) / rs));
     const auto b = static_cast<std::int64_t>(std::floor((P.y[i] - cy0) / rs));
     return a < 0 || b < 0 || a >= ncx || b >= ncy ? -1 : b * ncx + a;

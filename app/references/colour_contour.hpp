@@ -22,7 +22,7 @@ struct ContourMeasure {
 
 class ColourContour {
  public:
-  // At most this many grid nodes: a phase spread over more than (2000 d)^2 is traced on a
+  // At most this many grid nodes: a phase spread over more than (4000 d)^2 is traced on a
   // coarser grid, so that the measure stays bounded in time and memory.
   static constexpr std::int64_t kMaxNodes = 16'000'000;
 

@@ -44,7 +44,7 @@ Extremum extremumOf(const std::vector<double>& t, const std::vector<double>& y, 
     const double mean = sum / static_cast<double>(hi - lo);
     if (std::isnan(best.y) || (largest ? mean > best.y : mean < best.y)) best = {t[k], mean};
   }
-  if (const auto fit = fitExtremum(t, y, best.t, kExtremumHalfWidth)) return *fit;
+  if (const auto fit = fitExtremum(t, y, best.t, kExtremumHalfWidth, largest ? 1 : -1)) return *fit;
   return best;
 }
 

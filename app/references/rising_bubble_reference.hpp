@@ -1,7 +1,7 @@
 // A bubble rising through a heavier fluid (docs/cases.md 3.9): the quantities Hysing et al.'s
 // benchmark defines (Int. J. Numer. Meth. Fluids 60 (2009) 1259-1288), for the fluid
 // reference.phase names, or else the lightest fluid:
-//   - the centroid, sum V_i x_i / sum V_i over the bubble's particles [m];
+//   - the centroid's height, sum V_i y_i / sum V_i over the bubble's particles [m];
 //   - the mean rise velocity, sum V_i v_i / sum V_i over them [m/s];
 //   - the circularity, the perimeter of the circle of the bubble's area over the bubble's
 //     perimeter, 2 sqrt(pi A) / P, with P and A those of the level-1/2 contour of the bubble's

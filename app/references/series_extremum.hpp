@@ -22,9 +22,10 @@ struct Extremum {
 };
 
 // Starts from the window centred at tc; nullopt when a window holds fewer than five samples,
-// the fit is flat, or its vertex leaves the window.
+// the fit is flat, or its vertex leaves the window; with kind = +1 (a maximum) or -1 (a
+// minimum), also when the parabola opens the other way (0: either).
 inline std::optional<Extremum> fitExtremum(std::span<const double> t, std::span<const double> y,
-                                           double tc, double halfWidth) {
+                                           double tc, double halfWidth, int kind = 0) {
   for (int iteration = 0; iteration < 20; ++iteration) {
     // normal equations of y = c0 + c1 s + c2 s^2, s = (t - tc) / halfWidth
     double m[5] = {0, 0, 0, 0, 0}, r[3] = {0, 0, 0};
@@ -49,7 +50,7 @@ inline std::optional<Extremum> fitExtremum(std::span<const double> t, std::span<
     const double c0 = det3(r[0], m[1], m[2], r[1], m[2], m[3], r[2], m[3], m[4]) / D;
     const double c1 = det3(m[0], r[0], m[2], m[1], r[1], m[3], m[2], r[2], m[4]) / D;
     const double c2 = det3(m[0], m[1], r[0], m[1], m[2], r[1], m[2], m[3], r[2]) / D;
-    if (c2 == 0.0) return std::nullopt;
+    if (c2 == 0.0 || (kind > 0 && c2 > 0.0) || (kind < 0 && c2 < 0.0)) return std::nullopt;
     const double s = -c1 / (2.0 * c2);
     if (!(std::abs(s) <= 1.0)) return std::nullopt;
     tc += s * halfWidth;

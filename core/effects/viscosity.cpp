@@ -49,6 +49,7 @@ void Viscosity::wallVelocity(double x, double y, double u, double v, double& uw,
     if (x < w.min.x - w.reach || x > w.max.x + w.reach || y < w.min.y - w.reach || y > w.max.y + w.reach)
       continue;  // not this tank's particle
     const bool outL = x < w.min.x, outR = x > w.max.x, outB = y < w.min.y, outT = y > w.max.y;
+    if (!(outL || outR || outB || outT)) continue;  // inside this tank: another wall's particle
     if ((outL && !w.left) || (outR && !w.right) || (outB && !w.bottom) || (outT && !w.top)) return;  // no-slip
     uw = outL || outR ? -u : u;  // the normal component reversed, the tangential one kept
     vw = outB || outT ? -v : v;

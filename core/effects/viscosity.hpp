@@ -4,8 +4,10 @@
 // and dummies are at rest (no-slip), except on a free-slip side (walls[i].free_slip): there the
 // wall particle mirrors the velocity of the fluid particle i it meets, its normal component
 // reversed and its tangential one kept, so that the pair damps only the normal velocity and the
-// wall exerts no shear stress (the mirror-ghost free-slip condition). A particle in a corner
-// where a no-slip side meets is no-slip. The harmonic mean of mu across an interface is the usual
+// wall exerts no shear stress (the mirror-ghost free-slip condition). A wall particle belongs to
+// the first tank with a free-slip side whose rows it lies in (outside its inner faces, within
+// its rows' depth); one in a corner next to a no-slip side of that tank is no-slip, and one in
+// no such tank's rows is no-slip. The harmonic mean of mu across an interface is the usual
 // multiphase choice (Hu & Adams 2006); whether phases couple at all is the scene's
 // effects.viscosity.phases (within: own phase only).
 #pragma once

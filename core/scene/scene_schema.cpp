@@ -738,6 +738,7 @@ const Block<ReferenceSpec>& referenceBlock() {
     Field<R> benchmark = choice("benchmark", &R::benchmark, benchmarkNames,
         "published target values the reference reports its errors against: hysing_1, Hysing et al. (2009) "
         "test case 1, for rising_bubble");
+    benchmark.defaultText = "`none`";
     benchmark.write = [](const R& r) {
       return r.benchmark == R::Benchmark::None ? std::string() : nameOf(benchmarkNames(), r.benchmark);
     };

@@ -5,7 +5,7 @@
 # circularity and mean rise velocity, against the paper's reference values.
 #
 # Resolution: d = 1/80 m here (R = 20 d, 12,800 particles); --set resolution=0.025 (R = 10 d)
-# or 0.008333333333333333 (R = 30 d). Treatment: --set interface.model=fip.
+# or 0.00625 (R = 40 d). Treatment: --set interface.model=fip.
 name: hysing_case1
 description: "Hysing rising bubble, test case 1: 1000/100, mu 10/1, sigma 24.5, d = R / 20"
 resolution: 0.0125                 # d [m]
@@ -26,6 +26,10 @@ effects:
   gravity: {g: [0.0, -0.98]}       # [m/s^2]
   viscosity: {}
   surface_tension: {sigma: 24.5}   # [N/m]
+scheme:
+  # split DS: the default DS's velocity kicks, cap d_DS / dt, grow as the capillary step shrinks
+  # and stall the bubble (docs/results-surface-tension.md); --set scheme.stabilisation=ds for it
+  stabilisation: ds_split
 interface:
   model: plain_multiphase
 solver:

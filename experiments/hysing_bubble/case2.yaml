@@ -4,11 +4,12 @@
 # t = 3 s. The bubble develops thin skirts that break off after about t = 2.4 s in the paper's
 # finest runs; the three groups agree up to the break-up and differ after it.
 #
-# Resolution: d = 1/80 m here (R = 20 d); --set resolution=0.025 (R = 10 d).
+# Resolution: d = 1/40 m here (R = 10 d, 3,200 particles, about 3 minutes); R = 20 d with
+# --set resolution=0.0125 --set solver.tolerance=1.0e-8 (below).
 # Treatment: --set interface.model=fip.
 name: hysing_case2
-description: "Hysing rising bubble, test case 2: 1000/1, mu 10/0.1, sigma 1.96, d = R / 20"
-resolution: 0.0125                 # d [m]
+description: "Hysing rising bubble, test case 2: 1000/1, mu 10/0.1, sigma 1.96, d = R / 10"
+resolution: 0.025                  # d [m]
 fluids:
   - name: liquid
     density: 1000.0                # rho_1 [kg/m^3]
@@ -26,11 +27,18 @@ effects:
   gravity: {g: [0.0, -0.98]}       # [m/s^2]
   viscosity: {}
   surface_tension: {sigma: 1.96}   # [N/m]
+scheme:
+  # split DS: the default DS's velocity kicks, cap d_DS / dt, grow as the capillary step shrinks
+  # and stall the bubble (docs/results-surface-tension.md); --set scheme.stabilisation=ds for it
+  stabilisation: ds_split
 interface:
   model: plain_multiphase
 solver:
   method: BICGSTAB
   preconditioner: muelu
+  # at R = 20 d the closed domain's first solve stalls at a true relative residual of 3e-9
+  # (BiCGStab's updated residual says 2e-10), and 1e-10 breaks the run in its first step, saying
+  # so: run it with --set solver.tolerance=1.0e-8
   tolerance: 1.0e-10
 time:
   end: 3.0                         # [s]

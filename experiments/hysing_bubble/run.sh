@@ -30,6 +30,8 @@ for name in $runs; do
   rest=${rest%_*}
   stab=${rest##*_}
   model=${rest%_*}
+  case $case_ in case1 | case2) ;; *) echo "run.sh: $name: the case must be case1 or case2" >&2; exit 2 ;; esac
+  case $model in plain_multiphase | fip) ;; *) echo "run.sh: $name: the model must be plain_multiphase or fip" >&2; exit 2 ;; esac
   case $stab in
     ds) stabilisation=ds ;;
     dspos) stabilisation=ds_positions ;;
@@ -37,16 +39,21 @@ for name in $runs; do
     *) echo "run.sh: $name: the stabilisation must be ds, dspos or split" >&2; exit 2 ;;
   esac
   out=$root/$name
+  manifest=$out/manifest.yaml
   # a finished run (completed, or broke: its manifest says when and why) is not run again
-  if [ -f "$out/manifest.yaml" ] && grep -q 'status: "completed"\|status: "broke"' "$out/manifest.yaml"; then continue; fi
+  if [ -f "$manifest" ] && grep -qE 'status: "(completed|broke)"' "$manifest"; then continue; fi
   echo "hysing bubble: $case_, $model, $stabilisation, d = $d m"
-  # a run that breaks is a result (the study goes on); its manifest says when and why
-  if [ -f "$out/checkpoint.bin" ] && grep -q 'status: "interrupted"' "$out/manifest.yaml"; then
-    "$fipsph" resume "$out" --quiet || echo "hysing bubble: $name did not complete: $out/manifest.yaml says why"
+  # a run that breaks is a result (the study goes on); one that stopped early (interrupted,
+  # killed, stopped at a step limit) continues from its checkpoint, a staging folder included
+  partial=$(ls -d "$out".partial-* 2>/dev/null | tail -n 1 || true)
+  if [ -f "$out/checkpoint.bin" ]; then
+    "$fipsph" resume "$out" --quiet || echo "hysing bubble: $name did not complete: $manifest says why"
+  elif [ -n "$partial" ] && [ -f "$partial/checkpoint.bin" ]; then
+    "$fipsph" resume "$partial" --quiet || echo "hysing bubble: $name did not complete: see $out or $partial"
   else
-    "$fipsph" run "$here/$case_.yaml" --quiet --force --set resolution=$d --set interface.model=$model \
-      --set scheme.stabilisation=$stabilisation --out "$out" ||
-      echo "hysing bubble: $name did not complete: $out/manifest.yaml says why"
+    "$fipsph" run "$here/$case_.yaml" --quiet --force --set "resolution=$d" --set "interface.model=$model" \
+      --set "scheme.stabilisation=$stabilisation" --out "$out" ||
+      echo "hysing bubble: $name did not complete: $manifest says why"
   fi
 done
 /usr/bin/python3 "$here/plot_hysing.py" "$root/hysing_case1.png" "$root" 1

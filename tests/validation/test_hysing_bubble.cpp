@@ -9,8 +9,10 @@
 // benchmark's bound; measured -1.5 %, +0.5 %, +0.1 %). Locked (docs/results-surface-tension.md):
 // the times of the extrema, which the default DS misses (1.29 s and 2.72 s against 0.92 s and
 // 1.90 s): DS stalls the bubble from t = 0.45 s, and the stall deepens as d shrinks; with DS on
-// positions only (scheme.stabilisation = ds_positions) the times are right within 2 % and the
-// values overshoot (+9 % rise velocity); FIP's errors; and the bubble contour's area change.
+// positions only (scheme.stabilisation = ds_positions) the times are near the reference's (-2.0 %
+// and -1.9 %) and the values overshoot (+9 % rise velocity); split DS (ds_split), which follows
+// the rise without the stall up to its maximum (the targets it meets within 2 % asserted); FIP's
+// errors; and the bubble contour's area change.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
@@ -55,11 +57,11 @@ TEST_CASE("hysing case 1 plain multiphase: the target values within 2 percent at
   CHECK(statisticOf(s, "energy_rise_max_over_available") < 1e-3);
 }
 
-TEST_CASE("hysing case 1 with DS on positions: the times of the extrema within 2 percent and the overshoot locked",
+TEST_CASE("hysing case 1 with DS on positions: the times of the extrema near the reference's and the overshoot locked",
           "[validation][surface_tension]") {
   const RunSummary& s = bubble("plain_multiphase", "ds_positions");
-  CHECK(std::abs(errorOf(s, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0) < 0.03);
-  CHECK(std::abs(errorOf(s, "circularity_min_time") / kCircularityMinTime - 1.0) < 0.03);
+  checkLocked(errorOf(s, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, -0.0203);
+  checkLocked(errorOf(s, "circularity_min_time") / kCircularityMinTime - 1.0, -0.0192);
   checkLocked(errorOf(s, "rise_velocity_max_error"), 0.0902);
   checkLocked(errorOf(s, "circularity_min_error"), -0.0300);
   checkLocked(errorOf(s, "centroid_y_final_error"), 0.0357);
@@ -76,4 +78,22 @@ TEST_CASE("hysing case 1 FIP: the errors and the stalled times as locked", "[val
   checkLocked(errorOf(s, "circularity_min_time") / kCircularityMinTime - 1.0, 0.306);
   checkLocked(errorOf(s, "bubble_area_change_max"), 0.0191);
   CHECK(statisticOf(s, "energy_rise_max_over_available") < 1e-3);
+}
+
+TEST_CASE("hysing case 1 with split DS: the targets met within 2 percent asserted and the rest locked",
+          "[validation][surface_tension]") {
+  const RunSummary& plain = bubble("plain_multiphase", "ds_split");
+  CHECK(std::abs(errorOf(plain, "circularity_min_error")) < 0.02);
+  CHECK(std::abs(errorOf(plain, "rise_velocity_max_error")) < 0.02);
+  checkLocked(errorOf(plain, "centroid_y_final_error"), 0.0250);
+  // the rise follows the reference to its maximum, then stays near it too long: a late maximum
+  checkLocked(errorOf(plain, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.388);
+  checkLocked(errorOf(plain, "circularity_min_time") / kCircularityMinTime - 1.0, 0.296);
+  CHECK(statisticOf(plain, "energy_rise_max_over_available") < 1e-3);
+  const RunSummary& fip = bubble("fip", "ds_split");
+  CHECK(std::abs(errorOf(fip, "circularity_min_error")) < 0.02);
+  CHECK(std::abs(errorOf(fip, "centroid_y_final_error")) < 0.02);
+  checkLocked(errorOf(fip, "rise_velocity_max_error"), -0.0555);
+  checkLocked(errorOf(fip, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, -0.113);
+  CHECK(statisticOf(fip, "energy_rise_max_over_available") < 1e-3);
 }

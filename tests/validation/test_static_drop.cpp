@@ -90,3 +90,19 @@ TEST_CASE("square drop relaxing to a circle: energy never rises and the relaxed 
   checkLocked(testing::errorOf(s, "surface_energy_change"), -0.1006);
   checkLocked(jumpError(s), -0.554);
 }
+
+// The same square drop with split DS (scheme.stabilisation = ds_split): DS's velocity kicks of
+// the interface band's close pairs (cap d_DS / dt, with dt the capillary bound) were what held
+// the relaxed drop in place of its pressure; without them the pressure carries the jump to
+// within 4 % of Laplace (-3.8 % at R = 10 d, -3.9 % at 20 d: docs/results-surface-tension.md).
+// Asserted: the energy; locked: the jump, and the surface energy's fall, which the estimator now
+// reads short (-6.3 % against the circle's -11.4 %: the estimator reads the band's disorder as
+// interface, as it drifts by -3.9 % on the static drop).
+TEST_CASE("square drop with split DS: the relaxed jump within 4 percent of Laplace as locked",
+          "[validation][surface_tension]") {
+  const RunSummary s = testing::runCase(testing::experimentFile("static_drop", "square.yaml"),
+                                        {"resolution=0.025", "scheme.stabilisation=ds_split"}, "square_drop_split_0.025");
+  CHECK(energyRise(s) <= 1e-3 * 0.114);
+  checkLocked(jumpError(s), -0.0381);
+  checkLocked(testing::errorOf(s, "surface_energy_change"), -0.0628);
+}

@@ -94,3 +94,48 @@ TEST_CASE("colour contour: no particle of the phase reads nothing", "[reference]
   CHECK(m.perimeter == 0.0);
   CHECK(m.area == 0.0);
 }
+
+TEST_CASE("colour contour: an annulus reads both its boundaries and the area between them", "[reference]") {
+  // phase 1 between r = 0.15 and 0.3 m about (0.5, 0.5), d = 0.0075 m (the inner radius 20 d):
+  // the contour is two loops, the inner one traversed the other way round, so the perimeter is
+  // 2 pi (0.3 + 0.15) and the signed area the ring's
+  const double d = 0.0075, inner = 0.15, outer = 0.3;
+  Particles P;
+  GlobalId id = 0;
+  const int n = static_cast<int>(std::lround(1.0 / d));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) * d, y = (j + 0.5) * d, r = std::hypot(x - 0.5, y - 0.5);
+      P.add(x, y, 0.0, 0.0, d * d, 1.0, r > inner && r < outer ? 1 : 0, Kind::Fluid, id++);
+    }
+  const Kernel kernel(KernelType::WendlandC2, kSmoothingOverD * d);
+  ColourContour contour;
+  const ContourMeasure m = contour.measure(P, P.size(), 1, kernel, d);
+  const double perimeter = 2.0 * std::numbers::pi * (inner + outer), area = std::numbers::pi * (outer * outer - inner * inner);
+  INFO("perimeter / exact " << m.perimeter / perimeter << ", area / exact " << m.area / area);
+  CHECK(std::abs(m.perimeter / perimeter - 1.0) < 0.005);
+  CHECK(std::abs(m.area / area - 1.0) < 0.01);
+}
+
+TEST_CASE("colour contour: two discs touching at a point read the area of both", "[reference]") {
+  // discs of R = 0.2 m about (0.3, 0.5) and (0.7, 0.5) m touch at (0.5, 0.5): the grid cells
+  // there are saddles, and the two loops' areas add up
+  const double d = 0.01, R = 0.2;
+  Particles P;
+  GlobalId id = 0;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i) {
+      const double x = (i + 0.5) * d, y = (j + 0.5) * d;
+      const bool in = std::hypot(x - 0.3, y - 0.5) < R || std::hypot(x - 0.7, y - 0.5) < R;
+      P.add(x, y, 0.0, 0.0, d * d, 1.0, in ? 1 : 0, Kind::Fluid, id++);
+    }
+  const Kernel kernel(KernelType::WendlandC2, kSmoothingOverD * d);
+  ColourContour contour;
+  const ContourMeasure m = contour.measure(P, P.size(), 1, kernel, d);
+  const double area = 2.0 * std::numbers::pi * R * R;
+  INFO("area / exact " << m.area / area << ", perimeter / 4 pi R " << m.perimeter / (4.0 * std::numbers::pi * R));
+  CHECK(std::abs(m.area / area - 1.0) < 0.01);
+  // the smoothing bridges the contact over about one support: a little less than two circles
+  CHECK(m.perimeter < 4.0 * std::numbers::pi * R);
+  CHECK(m.perimeter > 0.9 * 4.0 * std::numbers::pi * R);
+}

@@ -377,23 +377,25 @@ TEST_CASE("rising bubble reference: centroid and velocity and circularity of a m
       s.add(x, y, inside ? 1 : 0, inside ? 100.0 : 1000.0);
     }
   RisingBubbleReference ref(scene, s.view());  // the lightest fluid is the bubble
-  // the disc rises at v(t) = 0.2 - (t - 1)^2 [m/s] and moves up with it: the maximum 0.2 m/s
-  // at t = 1 s, whatever the lattice; the circularity is the disc's throughout
+  // the disc rises at v(t) = 0.2 - (t - 1)^2 [m/s], and between samples every particle is
+  // lifted by 0.01 m (the set moves as one: the disc keeps its lattice shape): the maximum
+  // 0.2 m/s at t = 1 s, whatever the lattice; the circularity and area are the disc's throughout
   std::vector<double> v;
-  double y0 = 0.0;
+  double lift = 0.0;  // [m]
   for (int step = 0; step <= 40; ++step) {
     const double t = 0.05 * step, speed = 0.2 - (t - 1.0) * (t - 1.0);
     for (Index i = 0; i < s.P.size(); ++i)
       if (s.P.phase[i] == 1) s.P.v[i] = speed;
     v.clear();
     ref.sample(s.view(t), v);
-    if (step == 0) y0 = v[0];
-    CHECK(v[0] == Approx(y0).epsilon(1e-12));
+    CHECK(v[0] == Approx(0.5 + lift).epsilon(1e-12));  // the lattice disc is symmetric about its centre
     CHECK(v[1] == Approx(speed).epsilon(1e-12));
     CHECK(std::abs(v[2] - 1.0) < 0.005);                                 // circularity
     CHECK(std::abs(v[3] / (std::numbers::pi * R * R) - 1.0) < 0.01);      // area
+    for (Index i = 0; i < s.P.size(); ++i) s.P.y[i] += 0.01;
+    lift += 0.01;
   }
-  CHECK(std::abs(y0 - 0.5) < 1e-12);  // the lattice disc is symmetric about its centre
+  const double yFinal = 0.5 + lift - 0.01;  // the last sample's centroid
   const auto error = [](const Reference& r, const std::string& name) {
     for (const auto& [key, value] : r.errors())
       if (key == name) return value;
@@ -403,19 +405,24 @@ TEST_CASE("rising bubble reference: centroid and velocity and circularity of a m
   CHECK(error(ref, "rise_velocity_max") == Approx(0.2).epsilon(1e-9));
   CHECK(error(ref, "rise_velocity_max_time") == Approx(1.0).epsilon(1e-9));
   CHECK(error(ref, "rise_velocity_max_error") == Approx(0.2 / 0.2417 - 1.0).epsilon(1e-9));
-  CHECK(error(ref, "centroid_y_final") == Approx(0.5).epsilon(1e-12));
-  CHECK(error(ref, "centroid_y_final_error") == Approx(0.5 / 1.0813 - 1.0).epsilon(1e-12));
-  CHECK(error(ref, "bubble_area_change_max") < 1e-12);
+  CHECK(error(ref, "centroid_y_final") == Approx(yFinal).epsilon(1e-12));
+  CHECK(error(ref, "centroid_y_final_error") == Approx(yFinal / 1.0813 - 1.0).epsilon(1e-12));
+  CHECK(error(ref, "bubble_area_change_max") < 1e-9);  // a translation: round-off only
   CHECK(std::abs(error(ref, "circularity_min") - 1.0) < 0.005);
-  // a checkpoint carries the series
+  // a checkpoint carries the series: the restored reference reports the same errors, and goes
+  // on sampling as the original does
   StateArchive archive;
   ref.saveState(archive, "ref.");
   RisingBubbleReference again(scene, s.view());
   again.restoreState(archive, "ref.");
-  CHECK(error(again, "rise_velocity_max") == error(ref, "rise_velocity_max"));
-  CHECK(error(again, "circularity_min") == error(ref, "circularity_min"));
+  CHECK(again.errors() == ref.errors());
+  std::vector<double> a, b;
+  ref.sample(s.view(2.05), a);
+  again.sample(s.view(2.05), b);
+  CHECK(a == b);
+  CHECK(again.errors() == ref.errors());
   // without a benchmark no relative errors
   scene.reference.benchmark = ReferenceSpec::Benchmark::None;
   RisingBubbleReference plain(scene, s.view());
-  CHECK(std::isnan(error(plain, "rise_velocity_max_error")));
+  for (const auto& [key, value] : plain.errors()) CHECK(key.find("_error") == std::string::npos);
 }

@@ -155,23 +155,43 @@ TEST_CASE("viscosity at a free-slip wall: no shear stress and the normal velocit
   Viscosity({mu}, {1.0}, b.lattice.cK, true).accumulate(b.context(), ax, ay);
   for (Index i = 0; i < b.P.size(); ++i)
     if (nearLeft(i)) CHECK(ay[i] < -0.1);
-  // a velocity into the free-slip wall is damped, as by its mirror image
+  // a velocity into the wall is damped, by its mirror image twice as much as by a wall at rest:
+  // the pair sees u_i - u_w = 2 u_i instead of u_i
   for (Index i = 0; i < b.P.size(); ++i) {
     b.P.v[i] = 0.0;
     b.P.u[i] = b.P.kind[i] == Kind::Fluid ? -1.0 : 0.0;
   }
-  std::fill(ax.begin(), ax.end(), 0.0);
-  Viscosity({mu}, {1.0}, b.lattice.cK, true, {leftSlips}).accumulate(b.context(), ax, ay);
+  std::vector<double> slipAx(b.P.size(), 0.0), stillAx(b.P.size(), 0.0);
+  Viscosity({mu}, {1.0}, b.lattice.cK, true, {leftSlips}).accumulate(b.context(), slipAx, ay);
+  Viscosity({mu}, {1.0}, b.lattice.cK, true).accumulate(b.context(), stillAx, ay);
   for (Index i = 0; i < b.P.size(); ++i)
-    if (nearLeft(i)) CHECK(ax[i] > 0.1);
-  // the corner, where the no-slip bottom meets the free-slip left: no-slip
-  std::fill(ax.begin(), ax.end(), 0.0);
-  std::fill(ay.begin(), ay.end(), 0.0);
-  for (Index i = 0; i < b.P.size(); ++i) {
-    b.P.u[i] = 0.0;
-    b.P.v[i] = b.P.kind[i] == Kind::Fluid ? 1.0 : 0.0;
-  }
-  Viscosity({mu}, {1.0}, b.lattice.cK, true, {leftSlips}).accumulate(b.context(), ax, ay);
-  for (Index i = 0; i < b.P.size(); ++i)
-    if (b.P.kind[i] == Kind::Fluid && b.P.x[i] < d && b.P.y[i] < d) CHECK(ay[i] < -0.1);
+    if (nearLeft(i)) {
+      CHECK(stillAx[i] > 0.1);
+      CHECK(slipAx[i] == Approx(2.0 * stillAx[i]).epsilon(1e-12));
+    }
+  // the corner rows, where the no-slip bottom meets the free-slip left: a dummy there shows a
+  // fluid particle sliding along the left wall no velocity (no-slip), one in the left wall's
+  // rows above the corner its own velocity (free slip). Only those particles' pairs are kept.
+  Particles corner;
+  corner.add(0.5 * d, 0.5 * d, 0.0, 1.0, d * d, 1.0, 0, Kind::Fluid, 0);        // the slider
+  corner.add(-0.5 * d, -0.5 * d, 0.0, 0.0, d * d, 1.0, 0, Kind::Wall, 1);      // in the corner
+  corner.add(-0.5 * d, 1.5 * d, 0.0, 0.0, d * d, 1.0, 0, Kind::Wall, 2);       // left wall, above
+  testing::LatticePairs cornerPairs(1, 1, d);
+  cornerPairs.P = corner;
+  cornerPairs.rebuild();
+  const EffectContext cornerContext{cornerPairs.P, &cornerPairs.pairs, cornerPairs.kernel, b.lattice};
+  std::vector<double> cx(3, 0.0), cy(3, 0.0);
+  Viscosity({mu}, {1.0}, b.lattice.cK, true, {leftSlips}).accumulate(cornerContext, cx, cy);
+  // only the corner dummy drags: the same as a no-slip run with the left-wall dummy removed
+  Particles cornerOnly = corner;
+  cornerOnly.kind[2] = Kind::Fluid;
+  cornerOnly.v[2] = 1.0;  // a fluid partner moving with the slider adds nothing
+  testing::LatticePairs onlyPairs(1, 1, d);
+  onlyPairs.P = cornerOnly;
+  onlyPairs.rebuild();
+  const EffectContext onlyContext{onlyPairs.P, &onlyPairs.pairs, onlyPairs.kernel, b.lattice};
+  std::vector<double> ox(3, 0.0), oy(3, 0.0);
+  Viscosity({mu}, {1.0}, b.lattice.cK, true).accumulate(onlyContext, ox, oy);
+  CHECK(cy[0] < 0.0);
+  CHECK(cy[0] == Approx(oy[0]).epsilon(1e-12));
 }
