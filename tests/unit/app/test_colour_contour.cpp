@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "app/references/colour_contour.hpp"
@@ -50,6 +51,15 @@ double circularity(const ContourMeasure& m) { return 2.0 * std::sqrt(std::number
 // (h = 1.2 d) it reads 0.997-0.998, for the circle and the ellipse alike.
 constexpr double kSmoothingOverD = 2.4;
 
+namespace {
+// The contour of `phase` among all of P's particles, the colour smoothed over kSmoothingOverD d.
+ContourMeasure traced(const Particles& P, double d, std::uint8_t phase = 1) {
+  const Kernel kernel(KernelType::WendlandC2, kSmoothingOverD * d);
+  ColourContour contour;
+  return contour.measure(P, P.size(), phase, kernel, d);
+}
+}  // namespace
+
 TEST_CASE("colour contour: a lattice circle reads circularity 1 within 0.5 percent and its area within 1 percent", "[reference]") {
   for (const double radiusOverD : {10.0, 20.0, 40.0}) {
     const double R = 0.25, d = R / radiusOverD;
@@ -57,9 +67,7 @@ TEST_CASE("colour contour: a lattice circle reads circularity 1 within 0.5 perce
     for (const double offset : {0.0, 0.5, 0.3137}) {
       const double c = 0.5 + offset * d;
       const Particles P = ellipseOnLattice(d, c, c, R, R);
-      const Kernel kernel(KernelType::WendlandC2, kSmoothingOverD * d);
-      ColourContour contour;
-      const ContourMeasure m = contour.measure(P, P.size(), 1, kernel, d);
+      const ContourMeasure m = traced(P, d);
       INFO("R / d = " << radiusOverD << ", centre offset " << offset << " d: circularity " << circularity(m)
                       << ", area / (pi R^2) " << m.area / (std::numbers::pi * R * R));
       CHECK(std::abs(circularity(m) - 1.0) < 0.005);
@@ -76,9 +84,7 @@ TEST_CASE("colour contour: a lattice ellipse of axis ratio 2 reads its exact cir
     for (const double offset : {0.0, 0.5, 0.3137}) {
       const double c = 0.5 + offset * d;
       const Particles P = ellipseOnLattice(d, c, c, a, b);
-      const Kernel kernel(KernelType::WendlandC2, kSmoothingOverD * d);
-      ColourContour contour;
-      const ContourMeasure m = contour.measure(P, P.size(), 1, kernel, d);
+      const ContourMeasure m = traced(P, d);
       INFO("b / d = " << minorOverD << ", centre offset " << offset << " d: circularity " << circularity(m)
                       << " against exact " << exact);
       CHECK(std::abs(circularity(m) / exact - 1.0) < 0.005);
@@ -88,9 +94,7 @@ TEST_CASE("colour contour: a lattice ellipse of axis ratio 2 reads its exact cir
 
 TEST_CASE("colour contour: no particle of the phase reads nothing", "[reference]") {
   const Particles P = ellipseOnLattice(0.05, 0.5, 0.5, 0.2, 0.2);
-  const Kernel kernel(KernelType::WendlandC2, kSmoothingOverD * 0.05);
-  ColourContour contour;
-  const ContourMeasure m = contour.measure(P, P.size(), 7, kernel, 0.05);
+  const ContourMeasure m = traced(P, 0.05, 7);
   CHECK(m.perimeter == 0.0);
   CHECK(m.area == 0.0);
 }
@@ -108,9 +112,7 @@ TEST_CASE("colour contour: an annulus reads both its boundaries and the area bet
       const double x = (i + 0.5) * d, y = (j + 0.5) * d, r = std::hypot(x - 0.5, y - 0.5);
       P.add(x, y, 0.0, 0.0, d * d, 1.0, r > inner && r < outer ? 1 : 0, Kind::Fluid, id++);
     }
-  const Kernel kernel(KernelType::WendlandC2, kSmoothingOverD * d);
-  ColourContour contour;
-  const ContourMeasure m = contour.measure(P, P.size(), 1, kernel, d);
+  const ContourMeasure m = traced(P, d);
   const double perimeter = 2.0 * std::numbers::pi * (inner + outer), area = std::numbers::pi * (outer * outer - inner * inner);
   INFO("perimeter / exact " << m.perimeter / perimeter << ", area / exact " << m.area / area);
   CHECK(std::abs(m.perimeter / perimeter - 1.0) < 0.005);
@@ -129,9 +131,7 @@ TEST_CASE("colour contour: two discs touching at a point read the area of both",
       const bool in = std::hypot(x - 0.3, y - 0.5) < R || std::hypot(x - 0.7, y - 0.5) < R;
       P.add(x, y, 0.0, 0.0, d * d, 1.0, in ? 1 : 0, Kind::Fluid, id++);
     }
-  const Kernel kernel(KernelType::WendlandC2, kSmoothingOverD * d);
-  ColourContour contour;
-  const ContourMeasure m = contour.measure(P, P.size(), 1, kernel, d);
+  const ContourMeasure m = traced(P, d);
   const double area = 2.0 * std::numbers::pi * R * R;
   INFO("area / exact " << m.area / area << ", perimeter / 4 pi R " << m.perimeter / (4.0 * std::numbers::pi * R));
   CHECK(std::abs(m.area / area - 1.0) < 0.01);
