@@ -46,7 +46,7 @@ void ContinuumModel::assemblePressureSystem(const StepContext& ctx, PressureSyst
       const CorrectionMatrices& L = model.L_;
       // the conservative force's exact adjoint (conservative_pairs.hpp)
       if (ctx.scheme.gradient == GradientType::CorrectedSymmetric) return conservativeSource(ctx, L, i, allPairs);
-      if (model.crossPhaseSource_ != CrossPhaseSource::Adjoint)
+      if (model.options_.source != CrossPhaseSource::Adjoint)
         return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], allPairs);
       // w_ij = rho_j beta_ij across an interface (strategies/cross_phase_source.hpp)
       const auto adjoint = [&](std::int64_t k) {

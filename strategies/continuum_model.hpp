@@ -16,8 +16,17 @@
 
 namespace fipsph {
 
+// The options of the continuum treatments; the member initialisers are the defaults (the
+// conventional scheme). Plain multiphase reads them from interface.options; single phase has
+// one fluid and keeps them.
+struct ContinuumOptions {
+  InterfaceCoefficient interfaceCoefficient = InterfaceCoefficient::Harmonic;
+  CrossPhaseSource source = CrossPhaseSource::NumberDensity;
+};
+
 class ContinuumModel : public InterfaceModel {
  public:
+  explicit ContinuumModel(ContinuumOptions options = {}) : options_(options) {}
   void prepare(const StepContext& ctx) override;
   void assemblePressureSystem(const StepContext& ctx, PressureSystem& system) override;
   // (grad p)_i = rho_i sum_j V_j (1/rho)_ij (p_j - p_i) L_i grad W_ij: within one fluid the
@@ -32,15 +41,15 @@ class ContinuumModel : public InterfaceModel {
 
  protected:
   // Inverse density of the link i-j: the harmonic mean across phases (walls and dummies
-  // adopt the row particle's fluid), or with `interfaceAware` the series mean at the estimated
+  // adopt the row particle's fluid), or with interface_aware the series mean at the estimated
   // interface position (pair_coefficients.hpp).
   [[nodiscard]] double linkInverseDensity(const StepContext& ctx, Index i, Index j) const {
-    return interfaceAware_ ? seriesInverseDensity(ctx.particles, ctx.phi, i, j)
-                           : inverseDensity(ctx.particles, i, j);
+    return options_.interfaceCoefficient == InterfaceCoefficient::InterfaceAware
+               ? seriesInverseDensity(ctx.particles, ctx.phi, i, j)
+               : inverseDensity(ctx.particles, i, j);
   }
 
-  bool interfaceAware_ = false;
-  CrossPhaseSource crossPhaseSource_ = CrossPhaseSource::NumberDensity;
+  ContinuumOptions options_;
   CorrectionMatrices L_;
   PressureSystemAssembler assembler_;
   std::int64_t interfaceParticles_ = 0;

@@ -18,15 +18,13 @@ namespace fipsph {
 
 enum class CrossPhaseSource { NumberDensity, Adjoint };
 
-// The declaration of the `source` option, shared by the multiphase treatments.
-inline ModelOption crossPhaseSourceOption() {
-  return {"source", {"number_density", "adjoint"}, "number_density",
-          "number_density: every pair weight 1 (the published HS); adjoint: cross-phase pairs "
-          "weighted rho_j beta_ij, the adjoint of the gradient (docs/method.md section 6)"};
-}
-inline CrossPhaseSource crossPhaseSourceFrom(const ModelOptions& options) {
-  return options.choice("source", "number_density") == "adjoint" ? CrossPhaseSource::Adjoint
-                                                                : CrossPhaseSource::NumberDensity;
+// The `source` option, shared by the multiphase treatments.
+template <class O>
+OptionField<O> crossPhaseSourceOption(CrossPhaseSource O::*member) {
+  return choiceOption("source", member,
+                      {{CrossPhaseSource::NumberDensity, "number_density"}, {CrossPhaseSource::Adjoint, "adjoint"}},
+                      "number_density: every pair weight 1 (the published HS); adjoint: cross-phase pairs "
+                      "weighted rho_j beta_ij, the adjoint of the gradient (docs/method.md section 6)");
 }
 
 // The adjoint weight of pair (i, j), beta its link's inverse density [m^3/kg]: rho_j beta

@@ -14,37 +14,47 @@
 
 namespace fipsph {
 
-const std::vector<ModelOption>& FipModel::declaredOptions() {
-  static const std::vector<ModelOption> options{
-      {"row", {"continuation", "flux_balance", "flux_continuity", "split_source", "stiff_interface"}, "continuation",
-       "the FIP row (docs/method.md section 11): continuation, the FIP holds the other phase's "
-       "pressure continued to its particle (derived: exact at rest at every density ratio, single "
-       "phase at equal densities); flux_balance, the FIP holds the interface pressure and each "
-       "pair's half-fluxes balance (derived, exact at rest); flux_continuity, the FIP "
-       "paper's chain read literally (b_iF = 0); split_source, the FIP carries the cross-phase "
-       "volume error; stiff_interface, an interface node through stiff links (derived)"},
-      {"correction", {"same_phase", "all"}, "all for flux_balance and stiff_interface, same_phase otherwise",
-       "the neighbours of the gradient correction matrix"},
-      {"interface_coefficient", {"harmonic", "interface_aware"}, "harmonic",
-       "the FIP-FIP link of flux_continuity and split_source: harmonic mean, or the series mean at "
-       "the estimated interface"},
-      {"stiffness", {}, "1000.0", "stiff_interface's FIP-FIP link relative to the light phase's own links"},
-      crossPhaseSourceOption(),
-      {"heavy_side", {"fip", "pair"}, "fip",
-       "row continuation: how the heavier particle of a cross-phase pair sees the lighter one; fip, "
-       "through the lighter particle's FIP (the mean of its pairs' continuations); pair, through "
-       "its own pair's continuation (docs/method.md section 11)"},
-      {"isolated", {"fip", "direct", "direct_lighter"}, "fip",
-       "row continuation: a cross-phase pair with an isolated particle (fewer than "
-       "scheme.stabilisation_isolated fluid neighbours of its own phase); fip, through the FIPs "
-       "like every other pair; direct, coupled directly as interface-aware plain multiphase "
-       "couples it; direct_lighter, directly only where the isolated particle is the pair's "
-       "lighter one (docs/method.md section 11)"},
-      {"moment_term", {"on", "off"}, "on",
-       "the FIP term of the consistent Laplacian correction of flux_balance rows "
-       "(docs/method.md section 11); off only for ablations"},
+const std::vector<OptionField<FipModel::Options>>& FipModel::optionFields() {
+  using O = Options;
+  static const std::vector<OptionField<O>> fields{
+      choiceOption("row", &O::row,
+                   {{Row::Continuation, "continuation"},
+                    {Row::FluxBalance, "flux_balance"},
+                    {Row::FluxContinuity, "flux_continuity"},
+                    {Row::SplitSource, "split_source"},
+                    {Row::StiffInterface, "stiff_interface"}},
+                   "the FIP row (docs/method.md section 11): continuation, the FIP holds the other phase's "
+                   "pressure continued to its particle (derived: exact at rest at every density ratio, single "
+                   "phase at equal densities); flux_balance, the FIP holds the interface pressure and each "
+                   "pair's half-fluxes balance (derived, exact at rest); flux_continuity, the FIP "
+                   "paper's chain read literally (b_iF = 0); split_source, the FIP carries the cross-phase "
+                   "volume error; stiff_interface, an interface node through stiff links (derived)"),
+      choiceOption("correction", &O::correction,
+                   {{Correction::SamePhase, "same_phase"}, {Correction::All, "all"}},
+                   "the neighbours of the gradient correction matrix",
+                   "same_phase for flux_continuity and split_source, all otherwise"),
+      interfaceCoefficientOption(&O::interfaceCoefficient,
+                                 "the FIP-FIP link of flux_continuity and split_source: harmonic mean, or the "
+                                 "series mean at the estimated interface"),
+      positiveOption("stiffness", &O::stiffness,
+                     "stiff_interface's FIP-FIP link relative to the light phase's own links"),
+      crossPhaseSourceOption(&O::source),
+      choiceOption("heavy_side", &O::heavySide, {{HeavySide::Fip, "fip"}, {HeavySide::Pair, "pair"}},
+                   "row continuation: how the heavier particle of a cross-phase pair sees the lighter one; fip, "
+                   "through the lighter particle's FIP (the mean of its pairs' continuations); pair, through "
+                   "its own pair's continuation (docs/method.md section 11)"),
+      choiceOption("isolated", &O::isolated,
+                   {{Isolated::Fip, "fip"}, {Isolated::Direct, "direct"}, {Isolated::DirectLighter, "direct_lighter"}},
+                   "row continuation: a cross-phase pair with an isolated particle (fewer than "
+                   "scheme.stabilisation_isolated fluid neighbours of its own phase); fip, through the FIPs "
+                   "like every other pair; direct, coupled directly as interface-aware plain multiphase "
+                   "couples it; direct_lighter, directly only where the isolated particle is the pair's "
+                   "lighter one (docs/method.md section 11)"),
+      switchOption("moment_term", &O::momentTerm,
+                   "the FIP term of the consistent Laplacian correction of flux_balance rows "
+                   "(docs/method.md section 11); off only for ablations"),
   };
-  return options;
+  return fields;
 }
 
 double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
@@ -61,32 +71,15 @@ double FipModel::interfaceFraction(const StepContext& ctx, Index i, Index j) {
   return std::isfinite(t) ? std::clamp(t, tMin, 1.0 - tMin) : 0.5;
 }
 
-FipModel::FipModel(const ParamList& given) {
-  const ModelOptions options(name(), declaredOptions(), given);
-  crossPhaseSource_ = crossPhaseSourceFrom(options);
-  const std::string row = options.choice("row");
-  row_ = row == "flux_continuity" ? Row::FluxContinuity
-         : row == "split_source"  ? Row::SplitSource
-         : row == "stiff_interface" ? Row::StiffInterface
-         : row == "continuation"  ? Row::Continuation
-                                   : Row::FluxBalance;
-  interfaceAware_ = options.choice("interface_coefficient") == "interface_aware";
-  // an interface node's gradient continues i's own-phase field through the FIP, so it needs
-  // the moment of the whole support
-  correction_ = options.choice("correction", interfaceNode() || continuation() ? "all" : "same_phase") == "all"
-                    ? Correction::All
-                    : Correction::SamePhase;
-  // the FIP term of the consistent correction (fipMomentCorrection), off only for ablations
-  momentTerm_ = options.choice("moment_term") == "on";
-  heavyPair_ = options.choice("heavy_side") == "pair";
-  const std::string isolated = options.choice("isolated");
-  if (isolated != "fip" && !continuation())
+FipModel::FipModel(const ParamList& given)
+    : options_(readOptions(kName, optionFields(), given)),
+      correction_(options_.correction.value_or(correctionOf(options_.row))) {
+  if (options_.isolated != Isolated::Fip && !continuation()) {
     throw std::invalid_argument(fmt::format(
         "interface.options.isolated = {}: applies to row continuation only (row = {}); leave it "
         "out or use row: continuation",
-        isolated, row));
-  if (isolated != "fip") isolated_ = isolated == "direct" ? Isolated::Direct : Isolated::DirectLighter;
-  stiffness_ = options.positive("stiffness");
+        optionText(optionFields(), "isolated", options_), optionText(optionFields(), "row", options_)));
+  }
 }
 
 void FipModel::checkScene(const Scene& scene) const {
@@ -116,7 +109,7 @@ void FipModel::prepare(const StepContext& ctx) {
   else
     L_.compute(P, pairs, ctx.scheme.correctionMinDet, [](Index, std::int64_t) { return true; }, ctx.ownedCount());
 
-  if (isolated_ != Isolated::Fip) {
+  if (options_.isolated != Isolated::Fip) {
     // fewer than scheme.stabilisation_isolated fluid neighbours of its own phase
     countSamePhaseNeighbours(P, pairs, samePhase_);
     isolatedParticle_.assign(static_cast<std::size_t>(n), 0);
@@ -298,18 +291,18 @@ void FipModel::assemblePressureSystem(const StepContext& ctx, PressureSystem& sy
       const CorrectionMatrices& L = model.L_;
       const auto all = [](Index, std::int64_t) { return true; };
       if (P.kind[i] != Kind::Fluid) return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], all);
-      if (model.row_ == Row::SplitSource) {  // the same-phase part; the FIP row carries the rest
+      if (model.options_.row == Row::SplitSource) {  // the same-phase part; the FIP row carries the rest
         const auto same = [&](Index a, std::int64_t k) { return sees(a, k); };
         return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], same);
       }
-      if (model.crossPhaseSource_ == CrossPhaseSource::Adjoint)
+      if (model.options_.source == CrossPhaseSource::Adjoint)
         return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], all,
                               [&](std::int64_t k) { return model.adjointWeight(ctx, i, ctx.pairs.j[k]); });
       return pressureSource(ctx, i, L.xx[i], L.xy[i], L.yy[i], all);
     }
     [[nodiscard]] std::int32_t extraRows() const { return model.slots_; }
-    [[nodiscard]] bool keepsSymmetry() const { return model.row_ != Row::FluxBalance && !model.continuation(); }
-    [[nodiscard]] bool oneSidedCouplings() const { return model.row_ == Row::FluxBalance && model.fips_ > 0; }
+    [[nodiscard]] bool keepsSymmetry() const { return model.options_.row != Row::FluxBalance && !model.continuation(); }
+    [[nodiscard]] bool oneSidedCouplings() const { return model.options_.row == Row::FluxBalance && model.fips_ > 0; }
     [[nodiscard]] bool renumbered() const { return model.renumbered_; }
     void writeExtraRows(PressureRowWriter& w) const { model.writeFipRows(ctx, w); }
   } recipe{*this, ctx};
@@ -330,7 +323,7 @@ void FipModel::writeFipRows(const StepContext& ctx, PressureRowWriter& w) const 
       w.finishDirichletRow(scale, i >= 0 ? P.x[i] : 0.0, i >= 0 ? P.y[i] : 0.0);
       continue;
     }
-    if (row_ == Row::FluxBalance) {
+    if (options_.row == Row::FluxBalance) {
       writeFluxBalanceRow(ctx, i, w);
       continue;
     }
@@ -342,13 +335,13 @@ void FipModel::writeFipRows(const StepContext& ctx, PressureRowWriter& w) const 
       const Index j = pairs.j[k];
       if (samePhase(P, i, j)) continue;
       const double kik = kernelCoefficient(ctx, k);
-      const double beta = row_ == Row::StiffInterface ? stiffness_ / std::min(P.rho[i], P.rho[j])
-                          : interfaceAware_ ? seriesInverseDensity(P, ctx.phi, i, j)
+      const double beta = options_.row == Row::StiffInterface ? options_.stiffness / std::min(P.rho[i], P.rho[j])
+                          : interfaceAware() ? seriesInverseDensity(P, ctx.phi, i, j)
                                             : 2.0 / (P.rho[i] + P.rho[j]);
       w.link(fipRow_[j], kik * beta);
     }
     // split_source: the cross-phase pair part of the source (the particle part is on the real row)
-    if (row_ == Row::SplitSource) w.addSource(pairSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], cross), P.V[i]);
+    if (options_.row == Row::SplitSource) w.addSource(pairSource(ctx, i, L_.xx[i], L_.xy[i], L_.yy[i], cross), P.V[i]);
     w.finishRow(fipGuess(ctx, i), P.x[i], P.y[i]);
   }
 }
@@ -361,8 +354,8 @@ double FipModel::fipMomentCorrection(const StepContext& ctx, Index i, double mx,
   // (1/rho_i) (L_i m_i) . g_i on (p_iF - p_i). Left out, the row is exact for a linear pressure
   // only where m_i = 0 (a regular lattice), and every displaced particle next to the interface
   // feels an O(displacement) spurious force (docs/method.md section 11).
-  if (!momentTerm_ || ctx.scheme.laplacianCorrection != LaplacianCorrection::Consistent ||
-      row_ != Row::FluxBalance)
+  if (!options_.momentTerm || ctx.scheme.laplacianCorrection != LaplacianCorrection::Consistent ||
+      options_.row != Row::FluxBalance)
     return 0.0;
   // Only for a particle on its own side of the interface: where the other phase holds more
   // than half of i's kernel sum (a particle caught among the other phase's particles, by the
@@ -391,7 +384,7 @@ double FipModel::adjointWeight(const StepContext& ctx, Index i, Index j) const {
   const Particles& P = ctx.particles;
   if (P.kind[j] != Kind::Fluid || P.phase[j] == P.phase[i]) return 1.0;  // no link density needed
   const double beta = interfaceNode()  ? seriesInverseDensity(P.rho[i], P.rho[j], interfaceFraction(ctx, i, j))
-                      : interfaceAware_ ? seriesInverseDensity(P, ctx.phi, i, j)
+                      : interfaceAware() ? seriesInverseDensity(P, ctx.phi, i, j)
                                         : inverseDensity(P, i, j);
   return adjointPairWeight(P, i, j, beta);
 }

@@ -56,6 +56,7 @@
 // (assignSlots), so warm starts and kept preconditioners stay valid.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/gradient_correction.hpp"
@@ -63,6 +64,7 @@
 #include "solvers/param_tree.hpp"
 #include "strategies/cross_phase_source.hpp"
 #include "strategies/model_options.hpp"
+#include "strategies/pair_coefficients.hpp"
 #include "strategies/pressure_system_assembly.hpp"
 
 namespace fipsph {
@@ -71,14 +73,29 @@ class FipModel final : public InterfaceModel {
  public:
   enum class Row { FluxContinuity, SplitSource, StiffInterface, FluxBalance, Continuation };
   enum class Correction { SamePhase, All };
-
-  // The options it reads from interface.options (docs/scene-reference.md is generated from it).
-  static const std::vector<ModelOption>& declaredOptions();
+  enum class HeavySide { Fip, Pair };
+  enum class Isolated { Fip, Direct, DirectLighter };
+  // interface.options; the member initialisers are the defaults (optionFields says what each
+  // one means)
+  struct Options {
+    Row row = Row::Continuation;
+    std::optional<Correction> correction;  // unset: the row's (correctionOf)
+    InterfaceCoefficient interfaceCoefficient = InterfaceCoefficient::Harmonic;
+    double stiffness = 1000.0;  // [-] relative to the light phase's own links
+    CrossPhaseSource source = CrossPhaseSource::NumberDensity;
+    HeavySide heavySide = HeavySide::Fip;
+    Isolated isolated = Isolated::Fip;
+    bool momentTerm = true;
+  };
+  // The options it reads from interface.options, bound to Options (docs/scene-reference.md is
+  // generated from them).
+  static const std::vector<OptionField<Options>>& optionFields();
   // Reads interface.options; throws std::invalid_argument naming the option, the value and
   // what is allowed.
   explicit FipModel(const ParamList& options);
 
-  [[nodiscard]] std::string_view name() const override { return "fip"; }
+  static constexpr std::string_view kName = "fip";
+  [[nodiscard]] std::string_view name() const override { return kName; }
   void checkScene(const Scene& scene) const override;
   void prepare(const StepContext& ctx) override;
   void assemblePressureSystem(const StepContext& ctx, PressureSystem& system) override;
@@ -94,11 +111,11 @@ class FipModel final : public InterfaceModel {
   [[nodiscard]] ModelReport report() const override;
   // option isolated reads the own-phase neighbour counts of the neighbours of a FIP's
   // neighbours: one support radius more
-  [[nodiscard]] int haloSupports() const override { return isolated_ == Isolated::Fip ? 2 : 3; }
+  [[nodiscard]] int haloSupports() const override { return options_.isolated == Isolated::Fip ? 2 : 3; }
   void saveState(StateArchive& archive, const std::string& prefix) const override;
   void restoreState(const StateArchive& archive, const std::string& prefix) override;
 
-  [[nodiscard]] Row row() const { return row_; }
+  [[nodiscard]] Row row() const { return options_.row; }
   // FIP row of particle i in the last system (-1: no FIP).
   [[nodiscard]] const std::vector<std::int32_t>& fipRows() const { return fipRow_; }
 
@@ -115,7 +132,7 @@ class FipModel final : public InterfaceModel {
   // (docs/method.md section 11).
   [[nodiscard]] bool direct(const Particles& P, Index i, Index j) const {
     if (samePhase(P, i, j)) return true;
-    switch (isolated_) {
+    switch (options_.isolated) {
       case Isolated::Fip: return false;
       case Isolated::Direct: return isolatedParticle_[i] || isolatedParticle_[j];
       case Isolated::DirectLighter:
@@ -125,10 +142,14 @@ class FipModel final : public InterfaceModel {
   }
 
   // Rows stiff_interface and flux_balance: i_F holds the interface pressure between i and K_i.
-  [[nodiscard]] bool interfaceNode() const { return row_ == Row::StiffInterface || row_ == Row::FluxBalance; }
+  [[nodiscard]] bool interfaceNode() const { return options_.row == Row::StiffInterface || options_.row == Row::FluxBalance; }
   // Row continuation: a particle sees its other-phase neighbours through their FIPs, each the
   // pressure of the particle's own phase continued to the neighbour's position
-  [[nodiscard]] bool continuation() const { return row_ == Row::Continuation; }
+  [[nodiscard]] bool continuation() const { return options_.row == Row::Continuation; }
+  // option interface_coefficient: the series mean at the estimated interface
+  [[nodiscard]] bool interfaceAware() const {
+    return options_.interfaceCoefficient == InterfaceCoefficient::InterfaceAware;
+  }
   // option heavy_side = pair: the heavier particle i of a cross-phase pair sees j through the
   // pair's own continuation q = p_i + g (p_j - p_i), g = rho_i beta_ij >= 1, instead of j's FIP.
   // j's FIP averages the continuations of all of j's other-phase neighbours, so with g > 1 it
@@ -136,7 +157,7 @@ class FipModel final : public InterfaceModel {
   // has positive off-diagonal entries (no M-matrix). The lighter particle's continuation into
   // the heavier phase has g <= 1, a convex mean, and keeps the FIP.
   [[nodiscard]] bool pairContinuation(const Particles& P, Index i, Index j) const {
-    return heavyPair_ && P.rho[i] > P.rho[j];
+    return options_.heavySide == HeavySide::Pair && P.rho[i] > P.rho[j];
   }
   // g = rho_i beta_ij: the gain of i's field continued across the pair's interface to j
   [[nodiscard]] static double pairGain(const StepContext& ctx, Index i, Index j) {
@@ -168,13 +189,16 @@ class FipModel final : public InterfaceModel {
   // theta_ij: the part of the segment i -> j on i's side of the interface (flux_balance, stiff_interface)
   [[nodiscard]] static double interfaceFraction(const StepContext& ctx, Index i, Index j);
 
-  Row row_ = Row::Continuation;
-  double stiffness_ = 0.0;  // row stiff_interface: B_ik = stiffness k_ik / min(rho_i, rho_k) (its default: declaredOptions)
-  Correction correction_ = Correction::SamePhase;
-  bool momentTerm_ = true;  // option moment_term (fipMomentCorrection)
-  bool heavyPair_ = false;  // option heavy_side = pair (pairContinuation)
-  enum class Isolated { Fip, Direct, DirectLighter };
-  Isolated isolated_ = Isolated::Fip;        // option isolated (direct)
+  // The gradient correction's neighbours when the option leaves it to the row: the whole
+  // support for an interface node (its gradient continues i's own-phase field through the
+  // FIP) and for continuation, the same phase for the other rows.
+  [[nodiscard]] static Correction correctionOf(Row row) {
+    return row == Row::StiffInterface || row == Row::FluxBalance || row == Row::Continuation ? Correction::All
+                                                                                            : Correction::SamePhase;
+  }
+
+  Options options_;
+  Correction correction_ = Correction::SamePhase;  // options_.correction or the row's
   std::vector<std::uint8_t> isolatedParticle_;  // per particle, this step (option isolated)
   std::vector<std::int32_t> samePhase_;         // its same-phase fluid neighbours (option isolated)
   CorrectionMatrices L_;
@@ -198,8 +222,6 @@ class FipModel final : public InterfaceModel {
   std::vector<double> contValue_;  // q_k of the last solution
   std::int32_t slots_ = 0, lastParticleRows_ = -1;
   bool renumbered_ = false;
-  bool interfaceAware_ = false;
-  CrossPhaseSource crossPhaseSource_ = CrossPhaseSource::NumberDensity;
   std::int64_t fips_ = 0;
 };
 

@@ -13,8 +13,21 @@
 
 #include "core/laplacian.hpp"
 #include "core/step_context.hpp"
+#include "strategies/model_options.hpp"
 
 namespace fipsph {
+
+// Which inverse density a link across an interface takes (option interface_coefficient):
+// the harmonic mean (inverseDensity) or the series mean at the estimated interface
+// (seriesInverseDensity).
+enum class InterfaceCoefficient { Harmonic, InterfaceAware };
+
+template <class O>
+OptionField<O> interfaceCoefficientOption(InterfaceCoefficient O::*member, std::string doc) {
+  return choiceOption("interface_coefficient", member,
+                      {{InterfaceCoefficient::Harmonic, "harmonic"}, {InterfaceCoefficient::InterfaceAware, "interface_aware"}},
+                      std::move(doc));
+}
 
 inline double inverseDensity(const Particles& P, Index i, Index j) {
   const bool fluidI = P.kind[i] == Kind::Fluid, fluidJ = P.kind[j] == Kind::Fluid;

@@ -13,21 +13,19 @@ void requireSeveralPhases(const Scene& scene, std::string_view model) {
         model, scene.fluids.size(), scene.fluids.empty() ? "" : scene.fluids.front().name));
 }
 
-const std::vector<ModelOption>& PlainMultiphaseModel::declaredOptions() {
-  static const std::vector<ModelOption> options{
-      {"interface_coefficient", {"harmonic", "interface_aware"}, "harmonic",
-       "the link across an interface: harmonic mean 2/(rho_i + rho_j) (conventional), or the "
-       "series mean at the estimated interface (docs/method.md section 8)"},
-      crossPhaseSourceOption(),
+const std::vector<OptionField<ContinuumOptions>>& PlainMultiphaseModel::optionFields() {
+  using O = ContinuumOptions;
+  static const std::vector<OptionField<O>> fields{
+      interfaceCoefficientOption(&O::interfaceCoefficient,
+                                 "the link across an interface: harmonic mean 2/(rho_i + rho_j) (conventional), or the "
+                                 "series mean at the estimated interface (docs/method.md section 8)"),
+      crossPhaseSourceOption(&O::source),
   };
-  return options;
+  return fields;
 }
 
-PlainMultiphaseModel::PlainMultiphaseModel(const ParamList& given) {
-  const ModelOptions options(name(), declaredOptions(), given);
-  crossPhaseSource_ = crossPhaseSourceFrom(options);
-  interfaceAware_ = options.choice("interface_coefficient") == "interface_aware";
-}
+PlainMultiphaseModel::PlainMultiphaseModel(const ParamList& given)
+    : ContinuumModel(readOptions(kName, optionFields(), given)) {}
 
 void PlainMultiphaseModel::checkScene(const Scene& scene) const {
   requireSeveralPhases(scene, name());

@@ -13,13 +13,14 @@ namespace fipsph {
 
 class PlainMultiphaseModel final : public ContinuumModel {
  public:
-  // interface.options.interface_coefficient: harmonic (default, the conventional scheme) or
-  // interface_aware (the link across an interface is the series mean at the estimated
-  // interface position; docs/method.md)
+  // Reads interface.options (optionFields); throws std::invalid_argument naming the option,
+  // the value and what is allowed.
   explicit PlainMultiphaseModel(const ParamList& options);
-  // The options it reads from interface.options (docs/scene-reference.md is generated from it).
-  static const std::vector<ModelOption>& declaredOptions();
-  [[nodiscard]] std::string_view name() const override { return "plain_multiphase"; }
+  // The options it reads from interface.options, bound to ContinuumOptions
+  // (docs/scene-reference.md is generated from them).
+  static const std::vector<OptionField<ContinuumOptions>>& optionFields();
+  static constexpr std::string_view kName = "plain_multiphase";
+  [[nodiscard]] std::string_view name() const override { return kName; }
   void checkScene(const Scene& scene) const override;
 };
 

@@ -13,13 +13,8 @@
 
 namespace fipsph {
 
-const std::vector<ModelOption>& noModelOptions() {
-  static const std::vector<ModelOption> none;
-  return none;
-}
-
 void refuseModelOptions(const std::string& model, const ParamList& options) {
-  (void)ModelOptions(model, noModelOptions(), options);  // takes none: refuse any
+  options_detail::refuseUnknownKeys(model, {}, options);  // takes none: refuse any
 }
 
 namespace {
@@ -100,12 +95,12 @@ std::string interfaceModelsMarkdown() {
 std::string modelOptionsMarkdown() {
   std::string md = "| model | option | default | allowed | meaning |\n|---|---|---|---|---|\n";
   for (const TreatmentEntry& t : treatments())
-    for (const ModelOption& o : t.options()) {
+    for (const OptionDoc& o : t.options()) {
       std::vector<std::string> allowed;
       for (const std::string& c : o.choices) allowed.push_back("`" + c + "`");
-      const bool word = !o.choices.empty() && o.defaultValue.find(' ') == std::string::npos;
+      const bool word = !o.choices.empty() && o.defaultText.find(' ') == std::string::npos;
       md += fmt::format("| `{}` | `{}` | {} | {} | {} |\n", t.name, o.key,
-                        word || o.choices.empty() ? "`" + o.defaultValue + "`" : o.defaultValue,
+                        word || o.choices.empty() ? "`" + o.defaultText + "`" : o.defaultText,
                         o.choices.empty() ? std::string("a finite number > 0") : fmt::format("{}", fmt::join(allowed, ", ")),
                         o.doc);
     }

@@ -16,21 +16,20 @@ namespace fipsph {
 struct TreatmentEntry {
   std::string name;
   std::string summary;                                      // one line, for --help and the docs
-  const std::vector<ModelOption>& (*options)();             // its interface.options
+  std::vector<OptionDoc> (*options)();                      // its interface.options, for the docs
   std::unique_ptr<InterfaceModel> (*make)(const ParamList& options);
   // What effects.viscosity.phases: auto means under this treatment: within for FIP (its phases
   // meet through the pressure only, docs/method.md section 11), across for the others.
   ViscositySpec::Phases viscosityPhases;
 };
 
-// A treatment's options: T::declaredOptions() when T declares any, else none.
-const std::vector<ModelOption>& noModelOptions();
+// A treatment's options: the docs of T::optionFields() when T declares any, else none.
 template <class T>
-const std::vector<ModelOption>& optionsOf() {
-  if constexpr (requires { T::declaredOptions(); })
-    return T::declaredOptions();
+std::vector<OptionDoc> optionsOf() {
+  if constexpr (requires { T::optionFields(); })
+    return optionDocs(T::optionFields());
   else
-    return noModelOptions();
+    return {};
 }
 // A treatment's constructor for the table: T(interface.options) when T takes them, else T()
 // after refusing any option (it declares none).

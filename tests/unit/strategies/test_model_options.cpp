@@ -11,6 +11,7 @@
 #include "strategies/single_phase_model.hpp"
 #include "strategies/run_parts.hpp"
 #include "tests/support/generated_docs.hpp"
+#include "tests/unit/strategies/example_treatment.hpp"
 
 using namespace fipsph;
 
@@ -47,7 +48,7 @@ TEST_CASE("docs/scene-reference.md carries the generated model and model-option 
   const std::string written = testing::readWhole(page);
   for (const TreatmentEntry& t : treatments()) {
     CHECK(written.find("| `" + t.name + "` | " + t.summary + " |") != std::string::npos);
-    for (const ModelOption& o : t.options()) CHECK(written.find("| `" + t.name + "` | `" + o.key + "` |") != std::string::npos);
+    for (const OptionDoc& o : t.options()) CHECK(written.find("| `" + t.name + "` | `" + o.key + "` |") != std::string::npos);
   }
 }
 
@@ -109,4 +110,48 @@ TEST_CASE("registerTreatment refuses a name that is taken or not a name and a mi
   CHECK_THROWS_WITH(registerTreatment(none), Catch::Contains("has no options list or constructor"));
   CHECK(treatments().size() == before);
   CHECK(interfaceModelNames().size() == before);
+}
+
+TEST_CASE("an example treatment declares typed options bound to its struct in one file", "[model_options]") {
+  using example::ExampleOptions;
+  using example::ExampleTreatment;
+  // the table entry a researcher adds: one line
+  const TreatmentEntry entry{"example", "an example", optionsOf<ExampleTreatment>, makeTreatment<ExampleTreatment>,
+                             ViscositySpec::Phases::Across};
+  // the docs rows: the defaults come from the struct's initialisers
+  const std::vector<OptionDoc> docs = entry.options();
+  REQUIRE(docs.size() == 3);
+  CHECK(docs[0].key == "interface_coefficient");
+  CHECK(docs[0].defaultText == "interface_aware");
+  CHECK(docs[1].defaultText == "0.5");
+  CHECK(docs[1].choices.empty());
+  CHECK(docs[2].defaultText == "off");
+  // no options: the defaults
+  const auto made = entry.make(ParamList{});
+  const auto& plain = dynamic_cast<const ExampleTreatment&>(*made);
+  CHECK(plain.options().link == InterfaceCoefficient::InterfaceAware);
+  CHECK(plain.options().relaxation == 0.5);
+  CHECK_FALSE(plain.options().verbose);
+  // given options bind to the members
+  const Scene s = loadSceneFromText(kScene, "t.yaml",
+                                    {"interface.options={interface_coefficient: harmonic, relaxation: 2, verbose: on}"});
+  const auto given = entry.make(s.interface.options);
+  const auto& set = dynamic_cast<const ExampleTreatment&>(*given);
+  CHECK(set.options().link == InterfaceCoefficient::Harmonic);
+  CHECK(set.options().relaxation == 2.0);
+  CHECK(set.options().verbose);
+  // refusals name the option, the value and what is allowed
+  const auto refused = [&](const std::string& options) {
+    try {
+      (void)entry.make(loadSceneFromText(kScene, "t.yaml", {"interface.options=" + options}).interface.options);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  CHECK_THAT(refused("{relaxation: 0}"), Catch::Contains("interface.options.relaxation = 0: must be a finite number > 0"));
+  CHECK_THAT(refused("{verbose: yes please}"),
+             Catch::Contains("interface.options.verbose = 'yes please': must be one of on, off (interface.model = example)"));
+  CHECK_THAT(refused("{relax: 1}"), Catch::Contains("unknown option of interface.model = example; allowed: "
+                                                    "interface_coefficient, relaxation, verbose"));
 }
