@@ -21,7 +21,7 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
                          std::unique_ptr<PressureSolver> solver,
                          std::unique_ptr<ParticleDomain> domain)
     : scene_(scene),
-      domain_(std::move(domain)),
+      share_(std::move(domain)),
       kernel_(scene.scheme.kernel, scene.scheme.hOverD * scene.d),
       lattice_(calibrateOnLattice(kernel_, scene.scheme.laplacian, scene.d)),
       P_(std::move(particles)),
@@ -59,21 +59,13 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
     gaugePoint = {0.5 * (xlo + xhi), yhi};
   }
   // (everything above saw the whole scene; from here on a rank sees its share and halo)
-  if (domain_ && domain_->ranks() == 1) domain_.reset();  // one rank: the one-core loops
-  if (domain_) {
-    auto rows = std::make_unique<GlobalRows>(*domain_);
-    globalRows_ = rows.get();
-    layout_ = std::move(rows);
-  } else {
-    layout_ = std::make_unique<LocalPpeLayout>();
-  }
-  gauge_.emplace(scene_.gauge, gaugePoint, domain_.get());
-  if (domain_ && scene.effects.surfaceTension)
+  gauge_.emplace(scene_.gauge, gaugePoint, share_.domain());
+  if (share_.distributed() && scene.effects.surfaceTension)
     throw std::invalid_argument(
         "effects.surface_tension runs on one rank only (its force chains four neighbour sums, the halo "
         "holds what two need, docs/method.md section 18); run without mpirun");
   if (scene.scheme.ppe == PpeType::Exact) {
-    if (domain_)
+    if (share_.distributed())
       throw std::invalid_argument(
           "scheme.ppe = exact runs on one rank only (its rows reach two supports, the halo holds "
           "what one-support rows need); run without mpirun or use scheme.ppe: compact");
@@ -84,18 +76,13 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
           model_->name()));
     exact_ = std::make_unique<ExactProjection>();
   }
-  if (domain_) {
-    // The halo holds the neighbours of the neighbours of every owned particle until the
-    // next redistribution, which comes once a particle moved half the skin (haloOutgrown):
-    // a row reads its neighbours' roles, the gradient their correction matrices, so two
-    // support radii (or what the treatment asks for), plus what two particles move meanwhile
-    // (half a skin and a step each: less than a skin and a spacing).
-    haloMargin_ = model_->haloSupports() * search_.listRadius() + scene.d;
-    owned_ = domain_->distribute(P_, haloMargin_);
-    shareChanged();
-  } else {
-    resizeWork();
-  }
+  // Several ranks: the halo holds the neighbours of the neighbours of every owned particle
+  // until the next redistribution, which comes once a particle moved half the skin: a row
+  // reads its neighbours' roles, the gradient their correction matrices, so two support radii
+  // (or what the treatment asks for), plus what two particles move meanwhile (half a skin and
+  // a step each: less than a skin and a spacing).
+  share_.distribute(P_, model_->haloSupports() * search_.listRadius() + scene.d);
+  resizeWork();
   search_.rebuild(P_);
   chooseNextDt();
 }
@@ -105,27 +92,17 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
 // new share (migration) and halo once a particle moved half the skin since the last one (the
 // list itself may have been rebuilt within a step since).
 bool IsphStepper::neighboursAtStart() {
-  if (!domain_) {
+  const RankShare::ListUpdate u = share_.listAtStart(P_, search_, timer_);
+  if (u.shareChanged) resizeWork();
+  if (u.ownersChanged) reordered_ = true;
+  if (u.rebuilt && share_.mayReorder() && scene_.scheme.reorderEvery > 0 &&
+      ++rebuildsSinceReorder_ >= scene_.scheme.reorderEvery) {
     auto t = timer_.scope(Stage::NeighbourSearch);
-    const bool rebuilt = search_.update(P_);
-    if (rebuilt && scene_.scheme.reorderEvery > 0 && ++rebuildsSinceReorder_ >= scene_.scheme.reorderEvery) {
-      rebuildsSinceReorder_ = 0;
-      reorderParticles();
-      reordered_ = true;
-    }
-    return rebuilt;
+    rebuildsSinceReorder_ = 0;
+    reorderParticles();
+    reordered_ = true;
   }
-  bool rebuilt = false;
-  {
-    auto t = timer_.scope(Stage::Exchange);
-    rebuilt = domain_->any(haloOutgrown());
-    if (rebuilt) redistribute();
-  }
-  if (rebuilt) {
-    auto t = timer_.scope(Stage::NeighbourSearch);
-    search_.rebuild(P_);
-  }
-  return rebuilt;
+  return u.rebuilt;
 }
 
 void IsphStepper::resizeWork() {
@@ -146,18 +123,11 @@ void IsphStepper::resizeWork() {
   }
 }
 
-bool IsphStepper::updateNeighbours() {
-  if (!domain_) return search_.update(P_);
-  // within a step the halo stays (its margin covers the motion): only the list is rebuilt
-  if (!domain_->any(search_.needsRebuild(P_))) return false;
-  search_.rebuild(P_);
-  return true;
-}
+bool IsphStepper::updateNeighbours() { return share_.updateList(P_, search_); }
 
 void IsphStepper::refreshKinematics() {
-  if (!domain_) return;
   auto t = timer_.scope(Stage::Exchange);
-  domain_->refresh({P_.x, P_.y, P_.u, P_.v});
+  share_.refresh({P_.x, P_.y, P_.u, P_.v});
 }
 
 StateView::StateView(const IsphStepper& s)
@@ -176,7 +146,7 @@ StateView::StateView(const IsphStepper& s)
 StepContext IsphStepper::context() const {
   StepContext ctx{P_,  pairs_, kernel_, lattice_, scene_.scheme, force_, dt_, n_, role_, row_,
                   particleRows_, phi_, {}, {}};
-  if (domain_) ctx.owned = owned_;
+  if (share_.distributed()) ctx.owned = ownedCount();
   if (scene_.scheme.ecs) {
     ctx.nStart = nStart_;
     ctx.dndtStart = dndtStart_;
@@ -198,7 +168,7 @@ void IsphStepper::chooseNextDt() {
   double umax2 = 0.0;
   for (Index i = 0; i < ownedCount(); ++i)
     if (P_.kind[i] == Kind::Fluid) umax2 = std::max(umax2, P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i]);
-  const double umax = std::sqrt(maxOverRanks(umax2));
+  const double umax = std::sqrt(share_.max(umax2));
   double dt = dtCap_;
   if (umax > 0.0) dt = std::min(dt, scene_.time.courant * scene_.d / umax);
   // A pressure acceleration that grows faster than the velocity it produces (a runaway pair)
@@ -267,13 +237,12 @@ void IsphStepper::updateGeometry() {
 }
 
 void IsphStepper::refreshGeometryHalo() {
-  if (!domain_) return;
   auto t = timer_.scope(Stage::Exchange);
   // the halo copies take their owners' flags, roles, interface distances and (walls) the
   // phase and density of what wets them: every row then sees its neighbours as their owners do
   auto roles = std::span<std::uint8_t>(reinterpret_cast<std::uint8_t*>(role_.data()), role_.size());
-  if (distance_) domain_->refresh({phi_, P_.rho}, {surface_, roles, P_.phase});
-  else domain_->refresh({P_.rho}, {surface_, roles, P_.phase});
+  if (distance_) share_.refresh({phi_, P_.rho}, {surface_, roles, P_.phase});
+  else share_.refresh({P_.rho}, {surface_, roles, P_.phase});
 }
 
 void IsphStepper::findWetting() {
@@ -365,7 +334,7 @@ StepReport IsphStepper::step() {
                         static_cast<double>(modelReport_.interfaceParticles),
                         static_cast<double>(modelReport_.correctionFallbacks),
                         modelReport_.renumberedExtraUnknowns ? 1.0 : 0.0};
-    sumOverRanks(std::span<double>(counts));
+    share_.sum(std::span<double>(counts));
     modelReport_.extraUnknowns = static_cast<std::int64_t>(counts[0]);
     modelReport_.interfaceParticles = static_cast<std::int64_t>(counts[1]);
     modelReport_.correctionFallbacks = static_cast<std::int64_t>(counts[2]);
@@ -403,7 +372,7 @@ double IsphStepper::largestDisplacement() const {
     const double dx = P_.x[i] - saved_.x[i], dy = P_.y[i] - saved_.y[i];
     m2 = std::max(m2, dx * dx + dy * dy);
   }
-  return std::sqrt(maxOverRanks(m2));
+  return std::sqrt(share_.max(m2));
 }
 
 StepReport IsphStepper::advance(double dt) {
@@ -425,7 +394,7 @@ StepReport IsphStepper::advance(double dt) {
   refreshGeometryHalo();
   rep.surfaceParticles = 0;
   for (Index i = 0; i < ownedCount(); ++i) rep.surfaceParticles += surface_[i];
-  rep.surfaceParticles = sumOverRanks(rep.surfaceParticles);
+  rep.surfaceParticles = share_.sum(rep.surfaceParticles);
   const StepContext ctx = [&] {
     StepContext c = context();
     c.dt = dt;
@@ -436,7 +405,7 @@ StepReport IsphStepper::advance(double dt) {
   bookPredictorAndCorrector(dt, rep.energy);
   bookPressureSource(dt, rep.energy);
   stabilise(dt, rep);
-  sumOverRanks(rep.energy.flat());
+  share_.sum(rep.energy.flat());
 
   double umax2 = 0.0;
   bool finite = true;
@@ -446,8 +415,8 @@ StepReport IsphStepper::advance(double dt) {
     finite = finite && std::isfinite(s) && std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]);
     umax2 = std::max(umax2, s);
   }
-  finite = !anyOverRanks(!finite);
-  umax2 = maxOverRanks(umax2);
+  finite = !share_.any(!finite);
+  umax2 = share_.max(umax2);
   rep.finite = finite;
   rep.maxSpeed = std::sqrt(umax2);
   return rep;
@@ -528,7 +497,7 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
       rep.gaugeRow = gauge_->pin(P_, ownedCount(), role_, row_, system_);
   }
   const PpeLayoutView layout = layoutView();
-  layout_->toSolver(layout, system_, timer_);
+  share_.layout().toSolver(layout, system_, timer_);
   solution_.resize(system_.numRows);
   if (scene_.solver.warmStart)
     std::copy(system_.guess.begin(), system_.guess.end(), solution_.begin());
@@ -544,13 +513,13 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
   timer_.add(Stage::Solve, rep.solve.solveSeconds);
   {
     auto t = timer_.scope(Stage::Exchange);
-    layout_->toAssembly(layout, solution_);
+    share_.layout().toAssembly(layout, solution_);
   }
   // the exact projection's source G^T V (...) is compatible by construction (G 1 = 0 with the
   // difference gradients): its pinned row's own equation follows from the others, so no second solve
   if (gauge_->closed() && rep.solve.converged && !exact_)
     rep.uniformSource = gauge_->compatibleSolve(ownedCount(), role_, row_, rep.gaugeRow, system_, *solver_, solution_, timer_,
-                                                rep.solve, [&](std::vector<double>& x) { layout_->toAssembly(layout, x); });
+                                                rep.solve, [&](std::vector<double>& x) { share_.layout().toAssembly(layout, x); });
   if (gauge_->closed() && rep.solve.converged) gauge_->shift(P_, ownedCount(), row_, solution_);
 }
 
@@ -578,7 +547,7 @@ void IsphStepper::corrector(const StepContext& ctx, double dt, StepReport& rep) 
     if (i < owned)
       amax2 = std::max(amax2, (gradX_[i] * gradX_[i] + gradY_[i] * gradY_[i]) / (P_.rho[i] * P_.rho[i]));
   }
-  rep.maxPressureAcceleration = std::sqrt(maxOverRanks(amax2));
+  rep.maxPressureAcceleration = std::sqrt(share_.max(amax2));
   maxPressureAcceleration_ = rep.maxPressureAcceleration;
 }
 
@@ -603,7 +572,7 @@ void IsphStepper::bookPredictorAndCorrector(double dt, EnergyLedger& ledger) con
 // a row as the treatment assembled it, PressureSystem::source, less the uniform source of a
 // closed domain), booked to the phase of the row's particle.
 void IsphStepper::bookPressureSource(double dt, EnergyLedger& ledger) const {
-  const std::vector<double>& source = layout_->assembledSource(system_);
+  const std::vector<double>& source = share_.layout().assembledSource(system_);
   if (source.empty() || solution_.empty()) return;
   const std::vector<std::int32_t>* extra = model_->particleUnknowns();
   const double lambda = gauge_->closed() ? gauge_->lastUniformSource() : 0.0;
@@ -657,11 +626,11 @@ void IsphStepper::stabilise(double dt, StepReport& rep) {
     rep.stabilisation = stabilisation_.apply(sp, dt, P_, pairs_, xs_, ys_, surface_);
     if (active) bookCorrection(LedgerStage::Stabilisation, rep.energy);
   }
-  rep.stabilisation.activations = sumOverRanks(rep.stabilisation.activations);
-  rep.stabilisation.minPairDistance = minOverRanks(rep.stabilisation.minPairDistance);
+  rep.stabilisation.activations = share_.sum(rep.stabilisation.activations);
+  rep.stabilisation.minPairDistance = share_.min(rep.stabilisation.minPairDistance);
   rep.stabilisationMax = describeMover(rep.stabilisation.maxDisplacement, rep.stabilisation.maxParticle);
   // (several ranks: the largest over the ranks)
-  if (domain_) rep.stabilisation.maxDisplacement = rep.stabilisationMax.displacementOverD * scene_.d;
+  if (share_.distributed()) rep.stabilisation.maxDisplacement = rep.stabilisationMax.displacementOverD * scene_.d;
   if (scene_.scheme.shifting) {
     if (active) refreshKinematics();
     const ShiftingParams shp{scene_.scheme.shiftingCoefficient, kernel_.h(), scene_.d,
@@ -678,11 +647,10 @@ void IsphStepper::stabilise(double dt, StepReport& rep) {
 
 StepReport::Mover IsphStepper::describeMover(double displacement, Index i) const {
   StepReport::Mover m = describeOwnMover(displacement, i);
-  if (!domain_) return m;
   // the largest over the ranks (ties: the lowest rank's)
   const double mine[5] = {m.displacementOverD, static_cast<double>(m.gid), static_cast<double>(m.phase),
                           static_cast<double>(m.samePhaseNeighbours), static_cast<double>(m.otherPhaseNeighbours)};
-  const std::span<const double> all = domain_->allGather(mine);
+  const std::span<const double> all = share_.allGather(mine);
   std::size_t best = 0;
   for (std::size_t q = 1; q < all.size() / 5; ++q)
     if (all[5 * q] > all[5 * best]) best = q;

@@ -21,6 +21,7 @@
 
 #include "core/body_force.hpp"
 #include "core/closed_domain_gauge.hpp"
+#include "core/rank_share.hpp"
 #include "core/effects/effect.hpp"
 #include "core/energy_ledger.hpp"
 #include "core/exact_projection.hpp"
@@ -109,9 +110,9 @@ class IsphStepper {
   StageTimer& timer() { return timer_; }
   [[nodiscard]] const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   // Several ranks: particles() holds this rank's [0, ownedCount()) and halo copies after them.
-  [[nodiscard]] Index ownedCount() const { return domain_ ? owned_ : P_.size(); }
-  [[nodiscard]] const ParticleDomain* domain() const { return domain_.get(); }
-  [[nodiscard]] bool distributed() const { return domain_ != nullptr; }
+  [[nodiscard]] Index ownedCount() const { return share_.owned(P_); }
+  [[nodiscard]] const ParticleDomain* domain() const { return share_.domain(); }
+  [[nodiscard]] bool distributed() const { return share_.distributed(); }
 
   // Per-particle fields of the last step (at x*): number density, free-surface flag, PPE role.
   [[nodiscard]] const std::vector<double>& numberDensity() const { return n_; }
@@ -171,34 +172,18 @@ class IsphStepper {
   void saveState();
   void restoreState();
   [[nodiscard]] double largestDisplacement() const;
-  // several ranks (domain_): the particles' share, the halo and the PPE's global numbering
-  void redistribute();
-  void shareChanged();
   void resizeWork();
-  bool updateNeighbours();  // the Verlet list, decided together on several ranks
+  bool updateNeighbours();  // the Verlet list within a step
   bool neighboursAtStart();  // step 1: the list at x^n (and the share and halo on several ranks)
-  [[nodiscard]] bool haloOutgrown() const;  // moved half a skin since the last redistribution
   [[nodiscard]] PpeLayoutView layoutView() const;
   void refreshKinematics();  // x, y, u, v of the halo copies
   void refreshGeometryHalo();  // flags, roles, phi, wall phase of the halo copies
-  // reductions over the ranks (on one rank the value itself): every stage reports totals
-  [[nodiscard]] double maxOverRanks(double v) const { return domain_ ? domain_->max(v) : v; }
-  [[nodiscard]] double minOverRanks(double v) const { return domain_ ? -domain_->max(-v) : v; }
-  [[nodiscard]] std::int64_t sumOverRanks(std::int64_t v) const { return domain_ ? domain_->sum(v) : v; }
-  [[nodiscard]] bool anyOverRanks(bool v) const { return domain_ ? domain_->any(v) : v; }
-  void sumOverRanks(std::span<double> v) const {
-    if (domain_) domain_->sum(v);
-  }
   static constexpr int kMaxRejections = 6;
 
   const Scene& scene_;
-  std::unique_ptr<ParticleDomain> domain_;  // null: one rank
-  Index owned_ = 0;          // several ranks: particles [0, owned_) are this rank's
-  double haloMargin_ = 0.0;  // [m]
-  std::vector<double> haloX0_, haloY0_;  // positions at the last redistribution [m]
-  // the PPE's rows: as assembled on one rank, numbered globally on several (globalRows_)
-  std::unique_ptr<PpeLayout> layout_;
-  GlobalRows* globalRows_ = nullptr;
+  // this rank's share of the particles, its halo and the PPE's row numbering; every stage
+  // reports totals over the ranks through it
+  RankShare share_;
   Kernel kernel_;
   LatticeConstants lattice_;
   BodyForce force_;

@@ -73,9 +73,11 @@ void IsphStepper::saveState(StateArchive& a) const {
   // several ranks: every rank's owned particles and the positions of their last list build,
   // on rank 0 in global-id order (empty on the other ranks, whose archive is not written)
   GatheredParticles gathered;
-  if (domain_) gatherOwnedByGid(*domain_, P_, owned_, {search_.buildX(), search_.buildY()}, gathered);
-  const Particles& P = domain_ ? gathered.particles : P_;
-  a.put("stepper.ranks", static_cast<std::int64_t>(domain_ ? domain_->ranks() : 1));
+  const bool distributed = share_.distributed();
+  if (distributed)
+    gatherOwnedByGid(*share_.domain(), P_, ownedCount(), {search_.buildX(), search_.buildY()}, gathered);
+  const Particles& P = distributed ? gathered.particles : P_;
+  a.put("stepper.ranks", static_cast<std::int64_t>(share_.ranks()));
   a.put("stepper.x", std::span<const double>(P.x));
   a.put("stepper.y", std::span<const double>(P.y));
   a.put("stepper.u", std::span<const double>(P.u));
@@ -92,17 +94,17 @@ void IsphStepper::saveState(StateArchive& a) const {
   a.put("stepper.last_dt", lastDt_);
   a.put("stepper.max_pressure_acceleration", maxPressureAcceleration_);
   a.put("stepper.rebuilds_since_reorder", rebuildsSinceReorder_);
-  a.put("stepper.search_x", domain_ ? std::span<const double>(gathered.fields[0]) : std::span<const double>(search_.buildX()));
-  a.put("stepper.search_y", domain_ ? std::span<const double>(gathered.fields[1]) : std::span<const double>(search_.buildY()));
+  a.put("stepper.search_x", distributed ? std::span<const double>(gathered.fields[0]) : std::span<const double>(search_.buildX()));
+  a.put("stepper.search_y", distributed ? std::span<const double>(gathered.fields[1]) : std::span<const double>(search_.buildY()));
   a.put("stepper.system_layout", static_cast<std::int64_t>(system_.layout));
   a.put("stepper.uniform_response", std::span<const double>(gauge_->uniformResponse()));
   std::vector<double> stages;
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages.push_back(timer_.seconds(static_cast<Stage>(s)));
-  if (domain_) domain_->max(std::span<double>(stages));  // the slowest rank's, as the run reports
+  share_.max(std::span<double>(stages));  // the slowest rank's, as the run reports
   a.put("stepper.stage_seconds", std::span<const double>(stages));
   // the treatment's and the solver's state are one rank's own (several ranks: built anew)
-  if (!domain_) model_->saveState(a, "model.");
-  if (!domain_) putSolver(a, "solver.", solver_->saveState());
+  if (!distributed) model_->saveState(a, "model.");
+  if (!distributed) putSolver(a, "solver.", solver_->saveState());
 }
 
 // A checkpoint of one rank restored on one rank continues bit for bit. Any other pairing (one
@@ -112,8 +114,8 @@ void IsphStepper::saveState(StateArchive& a) const {
 void IsphStepper::restoreState(const StateArchive& a) {
   const std::int64_t savedRanks = a.has("stepper.ranks") ? a.integer("stepper.ranks") : 1;
   // several ranks: every rank reads the whole checkpoint, then keeps its share
-  const std::size_t n = static_cast<std::size_t>(domain_ ? domain_->sum(static_cast<std::int64_t>(owned_)) : P_.size());
-  if (domain_) P_.resize(n);
+  const std::size_t n = static_cast<std::size_t>(share_.sum(static_cast<std::int64_t>(ownedCount())));
+  if (share_.distributed()) P_.resize(n);
   const auto same = [&](const char* name, std::size_t size) {
     if (size != n)
       throw StateError(fmt::format("checkpoint entry 'stepper.{}' has {} particles, the scene gives {}", name, size, n));
@@ -146,11 +148,11 @@ void IsphStepper::restoreState(const StateArchive& a) {
   a.get("stepper.search_y", by);
   same("search_x", bx.size());
   same("search_y", by.size());
-  if (domain_) {
+  if (share_.distributed()) {
     // a share of the checkpoint's particles by the kept partition, a new halo, global rows,
     // and a list built where the particles are (the build positions stay with one rank)
-    owned_ = domain_->distribute(P_, haloMargin_);
-    shareChanged();
+    share_.distribute(P_, share_.haloMargin());
+    resizeWork();
     search_.rebuild(P_);
   } else {
     P_.x.swap(bx);
@@ -161,7 +163,7 @@ void IsphStepper::restoreState(const StateArchive& a) {
   }
   system_.layout = static_cast<std::uint64_t>(a.integer("stepper.system_layout"));
   // a new preconditioner unless the solver's kept one comes back with it (one rank from one rank)
-  const bool solverKept = !domain_ && savedRanks == 1;
+  const bool solverKept = !share_.distributed() && savedRanks == 1;
   reordered_ = !solverKept;  // (the next system then gets a new layout number)
   a.get("stepper.uniform_response", gauge_->uniformResponse());
   std::vector<double> stages;

@@ -50,8 +50,7 @@
 //   grad p_i = L_i [ sum_L V_l (p_l - p_i) grad W_il + (p_iF - p_i) g_i ]
 // with g_i weighted by 1/theta for flux_balance and stiff_interface, and L_i from the
 // same-phase neighbours (`correction: same_phase`, the default of flux_continuity and
-// split_source) or from all of them (`correction: all`, the default of flux_balance and
-// stiff_interface). `source: adjoint` weights cross-phase pairs of the PPE source by
+// split_source) or from all of them (`correction: all`, the default of the other rows). `source: adjoint` weights cross-phase pairs of the PPE source by
 // rho_j beta_ij (cross_phase_source.hpp). FIP unknowns keep stable slots across steps
 // (assignSlots), so warm starts and kept preconditioners stay valid.
 #pragma once

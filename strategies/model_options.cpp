@@ -46,8 +46,7 @@ std::string readWord(std::string_view model, const ParamEntry& e, const std::vec
                                           where(e), e.key, shown(e.value), fmt::join(choices, ", "), model));
 }
 
-double readPositive(std::string_view model, const ParamEntry& e, const std::string& doc) {
-  (void)model;
+double readPositive(const ParamEntry& e, const std::string& doc) {
   const auto* d = std::get_if<double>(&e.value.value);
   const auto* l = std::get_if<long long>(&e.value.value);
   const double v = d ? *d : l ? static_cast<double>(*l) : std::nan("");
@@ -55,6 +54,12 @@ double readPositive(std::string_view model, const ParamEntry& e, const std::stri
     throw std::invalid_argument(fmt::format("{}interface.options.{} = {}: must be a finite number > 0 ({})", where(e),
                                             e.key, shown(e.value), doc));
   return v;
+}
+
+std::string numberText(double v) {
+  std::string s = fmt::format("{}", v);
+  if (std::isfinite(v) && s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
 }
 
 void unknownWord(const std::string& key, const std::string& word) {

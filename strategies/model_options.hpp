@@ -15,7 +15,7 @@
 //     };
 //     return f;
 //   }
-//   MyModel(const ParamList& given) : options_(readOptions(name(), fields(), given)) {}
+//   MyModel(const ParamList& given) : options_(readOptions(kName, fields(), given)) {}
 #pragma once
 
 #include <functional>
@@ -55,7 +55,9 @@ void refuseUnknownKeys(std::string_view model, const std::vector<std::string>& k
 std::string readWord(std::string_view model, const ParamEntry& e, const std::vector<std::string>& choices,
                      const std::vector<std::pair<std::string, std::string>>& renamed);
 // The given number; throws unless finite and > 0.
-double readPositive(std::string_view model, const ParamEntry& e, const std::string& doc);
+double readPositive(const ParamEntry& e, const std::string& doc);
+// The shortest text that reads back to v, with a '.' or an exponent (1000.0, 0.5, 1e-07).
+std::string numberText(double v);
 [[noreturn]] void unknownWord(const std::string& key, const std::string& word);
 }  // namespace options_detail
 
@@ -99,12 +101,7 @@ OptionField<O> positiveOption(std::string key, double O::*member, std::string do
   f.docs.key = std::move(key);
   f.docs.doc = std::move(doc);
   f.setNumber = [member](double v, O& o) { o.*member = v; };
-  f.write = [member](const O& o) {
-    std::string s = std::to_string(o.*member);
-    // the shortest text that reads back, with a '.' (1000.0, not 1000.000000)
-    while (s.size() > 1 && s.back() == '0' && s[s.size() - 2] != '.') s.pop_back();
-    return s;
-  };
+  f.write = [member](const O& o) { return options_detail::numberText(o.*member); };
   return f;
 }
 
@@ -121,8 +118,10 @@ O readOptions(std::string_view model, const std::vector<OptionField<O>>& fields,
     if (!e) continue;
     if (f.setWord)
       f.setWord(options_detail::readWord(model, *e, f.docs.choices, f.renamed), o);
+    else if (f.setNumber)
+      f.setNumber(options_detail::readPositive(*e, f.docs.doc), o);
     else
-      f.setNumber(options_detail::readPositive(model, *e, f.docs.doc), o);
+      throw std::logic_error("interface.options." + f.docs.key + " of " + std::string(model) + " has no setter");
   }
   return o;
 }

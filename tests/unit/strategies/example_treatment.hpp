@@ -27,11 +27,13 @@ class ExampleTreatment final : public ContinuumModel {
     };
     return fields;
   }
-  explicit ExampleTreatment(const ParamList& given)
-      : ExampleTreatment(readOptions("example", optionFields(), given)) {}
-  [[nodiscard]] std::string_view name() const override { return "example"; }
+  static constexpr std::string_view kName = "example";
+  explicit ExampleTreatment(const ParamList& given) : ExampleTreatment(readOptions(kName, optionFields(), given)) {}
+  [[nodiscard]] std::string_view name() const override { return kName; }
   void checkScene(const Scene&) const override {}
   [[nodiscard]] const ExampleOptions& options() const { return exampleOptions_; }
+  // what the continuum the example builds on was given
+  [[nodiscard]] const ContinuumOptions& continuumOptions() const { return options_; }
 
  private:
   explicit ExampleTreatment(const ExampleOptions& o) : ContinuumModel(continuumOf(o)), exampleOptions_(o) {}

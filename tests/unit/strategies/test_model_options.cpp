@@ -132,6 +132,7 @@ TEST_CASE("an example treatment declares typed options bound to its struct in on
   CHECK(plain.options().link == InterfaceCoefficient::InterfaceAware);
   CHECK(plain.options().relaxation == 0.5);
   CHECK_FALSE(plain.options().verbose);
+  CHECK(plain.continuumOptions().interfaceCoefficient == InterfaceCoefficient::InterfaceAware);
   // given options bind to the members
   const Scene s = loadSceneFromText(kScene, "t.yaml",
                                     {"interface.options={interface_coefficient: harmonic, relaxation: 2, verbose: on}"});
@@ -140,6 +141,7 @@ TEST_CASE("an example treatment declares typed options bound to its struct in on
   CHECK(set.options().link == InterfaceCoefficient::Harmonic);
   CHECK(set.options().relaxation == 2.0);
   CHECK(set.options().verbose);
+  CHECK(set.continuumOptions().interfaceCoefficient == InterfaceCoefficient::Harmonic);
   // refusals name the option, the value and what is allowed
   const auto refused = [&](const std::string& options) {
     try {
@@ -154,4 +156,13 @@ TEST_CASE("an example treatment declares typed options bound to its struct in on
              Catch::Contains("interface.options.verbose = 'yes please': must be one of on, off (interface.model = example)"));
   CHECK_THAT(refused("{relax: 1}"), Catch::Contains("unknown option of interface.model = example; allowed: "
                                                     "interface_coefficient, relaxation, verbose"));
+}
+
+TEST_CASE("numbers in the option docs are written as the shortest text that reads back", "[model_options]") {
+  using options_detail::numberText;
+  CHECK(numberText(1000.0) == "1000.0");
+  CHECK(numberText(0.5) == "0.5");
+  CHECK(numberText(1e-7) == "1e-07");
+  CHECK(numberText(2.5e10) == "25000000000.0");
+  CHECK(std::stod(numberText(1.0 / 3.0)) == 1.0 / 3.0);
 }
