@@ -5,6 +5,16 @@
 
 namespace fipsph {
 
+namespace {
+bool otherPhaseNeighbour(const Particles& P, const SupportList& pairs, Index i) {
+  for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+    const Index j = pairs.j[k];
+    if (P.kind[j] == Kind::Fluid && P.phase[j] != P.phase[i]) return true;
+  }
+  return false;
+}
+}  // namespace
+
 std::int64_t detectFreeSurface(const Particles& P, const SupportList& pairs,
                                std::span<const double> n, const FreeSurfaceParams& prm,
                                std::span<std::uint8_t> surface) {
@@ -16,7 +26,7 @@ std::int64_t detectFreeSurface(const Particles& P, const SupportList& pairs,
     surface[i] = 0;
     if (P.kind[i] != Kind::Fluid) continue;
     bool onSurface = n[i] < nVeryLow;
-    if (!onSurface && lambdaLimit > 0.0) {
+    if (!onSurface && lambdaLimit > 0.0 && !(prm.lambdaSinglePhaseOnly && otherPhaseNeighbour(P, pairs, i))) {
       double mxx = 0.0, mxy = 0.0, myy = 0.0;
       for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
         const double c = -P.V[pairs.j[k]] * pairs.f[k];

@@ -29,6 +29,7 @@ struct FreeSurfaceParams {
   double betaLow = 0.75; // [-]
   double lambdaMin = 0.55;      // [-] of the lattice value lambdaLattice
   double lambdaLattice = 1.0;   // smallest eigenvalue of M on the full lattice (= raw gradient factor)
+  bool lambdaSinglePhaseOnly = false;  // the eigenvalue test only where the support holds one fluid phase
 };
 
 // Sets surface[i] = 1 for free-surface fluid particles, 0 otherwise (walls and dummies: 0).

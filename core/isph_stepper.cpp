@@ -197,7 +197,8 @@ void IsphStepper::updateGeometry() {
   fipsph::numberDensity(P_, pairs_, kernel_, n_);
   FreeSurfaceParams fs{lattice_.n0, scene_.d, scene_.scheme.freeSurfaceBeta,
                        scene_.scheme.freeSurfaceOffset, scene_.scheme.freeSurfaceBetaLow,
-                       scene_.scheme.freeSurfaceLambda, lattice_.rawGradient};
+                       scene_.scheme.freeSurfaceLambda, lattice_.rawGradient,
+                       scene_.scheme.freeSurfaceLambdaSupports == SchemeSpec::LambdaSupports::SinglePhase};
   detectFreeSurface(P_, pairs_, n_, fs, surface_);
   findWetting();
   if (distance_) {

@@ -145,6 +145,9 @@ struct SchemeSpec {
   // them (half_spacing, where the fluid they represent ends).
   enum class ZeroLevel { Centre, HalfSpacing } freeSurfaceZeroLevel = ZeroLevel::Centre;
   double freeSurfaceLambda = 0.55;       // ... or lambda_min(M) < this times the lattice value (0 = off) [-]
+  // which particles the eigenvalue test applies to: every one, or those whose support holds
+  // one fluid phase only
+  enum class LambdaSupports { All, SinglePhase } freeSurfaceLambdaSupports = LambdaSupports::All;
   WallPressureType wallPressure = WallPressureType::Hydrostatic;
   LaplacianCorrection laplacianCorrection = LaplacianCorrection::Consistent;
   int reorderEvery = 50;                 // reorder particles by cell every k neighbour rebuilds (0 = never)

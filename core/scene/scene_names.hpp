@@ -43,6 +43,12 @@ inline const NameTable<WallPressureType>& wallPressureNames() {
                                                 {"copy", WallPressureType::Copy}};
   return t;
 }
+inline const NameTable<SchemeSpec::LambdaSupports>& lambdaSupportsNames() {
+  static const NameTable<SchemeSpec::LambdaSupports> t = {
+      {"all", SchemeSpec::LambdaSupports::All}, {"single_phase", SchemeSpec::LambdaSupports::SinglePhase}};
+  return t;
+}
+
 inline const NameTable<SchemeSpec::ZeroLevel>& zeroLevelNames() {
   static const NameTable<SchemeSpec::ZeroLevel> t = {
       {"centre", SchemeSpec::ZeroLevel::Centre}, {"half_spacing", SchemeSpec::ZeroLevel::HalfSpacing}};

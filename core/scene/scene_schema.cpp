@@ -580,6 +580,10 @@ const Block<SchemeSpec>& schemeBlock() {
         number("free_surface.lambda", &S::freeSurfaceLambda, interval(0.0, false, 1.0, true, "lattice lambda_min"),
                "... or where the smallest eigenvalue of the kernel moment matrix is below lambda times its "
                "lattice value; 0 turns this test off"),
+        choice("free_surface.lambda_supports", &S::freeSurfaceLambdaSupports, lambdaSupportsNames,
+               "the particles the eigenvalue test applies to: all, or single_phase, those whose support "
+               "holds no fluid of another phase (a compressed cluster among another phase is anisotropic "
+               "without being cut; docs/method.md section 4)"),
         choice("wall_pressure", &S::wallPressure, wallPressureNames,
                "dummy-particle pressure: hydrostatic, the row particle's plus rho f . dx; copy, the row "
                "particle's (docs/method.md section 8)"),

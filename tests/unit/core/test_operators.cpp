@@ -126,3 +126,59 @@ TEST_CASE("number density on the lattice is n0 inside and lower at the edges", "
     if (edge < 2.0 * s.d) REQUIRE(n[i] < c.n0 - 1e-3);                  // truncated support
   }
 }
+
+namespace {
+// The free-surface flags of a particle set (docs/method.md section 4, today's thresholds).
+std::vector<std::uint8_t> surfaceFlags(const Particles& P, const SupportList& pairs, const Kernel& kernel, double d,
+                                       bool lambdaSinglePhaseOnly, double lambda = 0.55) {
+  const LatticeConstants lat = calibrateOnLattice(kernel, LaplacianType::Morris, d);
+  std::vector<double> n(static_cast<std::size_t>(P.size()));
+  numberDensity(P, pairs, kernel, n);
+  FreeSurfaceParams prm{lat.n0, d, 0.97, 0.15, 0.75, lambda, lat.rawGradient, lambdaSinglePhaseOnly};
+  std::vector<std::uint8_t> surface(static_cast<std::size_t>(P.size()));
+  detectFreeSurface(P, pairs, n, prm, surface);
+  return surface;
+}
+}  // namespace
+
+TEST_CASE("free surface on a lattice block: the edge layer is flagged and the interior is not", "[operators][free_surface]") {
+  Setup s(0.0);
+  const auto surface = surfaceFlags(s.P, s.pairs, s.kernel, s.d, false);
+  for (Index i = 0; i < s.P.size(); ++i) {
+    const bool edge = std::min({s.P.x[i], s.P.y[i], 24 * s.d - s.P.x[i], 24 * s.d - s.P.y[i]}) < s.d;
+    INFO("particle at " << s.P.x[i] / s.d << ", " << s.P.y[i] / s.d << " d");
+    if (edge) CHECK(surface[static_cast<std::size_t>(i)] == 1);
+    if (s.interior(i)) CHECK(surface[static_cast<std::size_t>(i)] == 0);
+  }
+}
+
+// A particle with the lower half of its support empty but for two particles pressed against
+// it (at (+-d/2, -0.15 d)): n/n0 = 1.34 and the centroid offset 0.11 d, so neither
+// number-density test flags it, while the moment matrix's smallest eigenvalue is 0.53 of the
+// lattice value, below 0.55: the eigenvalue test does. This is how a compressed cluster of
+// caged light particles looks (docs/results-hard-cases.md, caged air). With
+// lambda_supports: single_phase the test is left out once the two are of another phase.
+TEST_CASE("the eigenvalue test with single_phase supports leaves out a particle that sees another phase", "[operators][free_surface]") {
+  const double d = 0.01;
+  const Kernel kernel{KernelType::WendlandC2, 1.2 * d};
+  const auto flagsOfFirst = [&](int pressedPhase, bool singlePhaseOnly, double lambda = 0.55) {
+    Particles P;
+    GlobalId id = 0;
+    P.add(0.0, 0.0, 0.0, 0.0, 1000.0 * d * d, 1000.0, 0, Kind::Fluid, id++);
+    for (int j = 0; j <= 3; ++j)
+      for (int i = -3; i <= 3; ++i)
+        if (i != 0 || j != 0) P.add(i * d, j * d, 0.0, 0.0, 1000.0 * d * d, 1000.0, 0, Kind::Fluid, id++);
+    for (const double x : {-0.5 * d, 0.5 * d})
+      P.add(x, -0.15 * d, 0.0, 0.0, 1000.0 * d * d, 1000.0, static_cast<std::uint8_t>(pressedPhase), Kind::Fluid, id++);
+    NeighbourSearch search{kernel.supportRadius(), kernel.supportRadius() * 1.2};
+    search.rebuild(P);
+    SupportList pairs;
+    pairs.build(P, search, kernel);
+    return surfaceFlags(P, pairs, kernel, d, singlePhaseOnly, lambda)[0];
+  };
+  CHECK(flagsOfFirst(0, false, 0.0) == 0);  // the number-density tests alone do not flag it
+  CHECK(flagsOfFirst(0, false) == 1);
+  CHECK(flagsOfFirst(0, true) == 1);   // one phase: the test applies
+  CHECK(flagsOfFirst(1, false) == 1);
+  CHECK(flagsOfFirst(1, true) == 0);   // another phase in the support: left out
+}

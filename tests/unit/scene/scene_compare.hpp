@@ -124,7 +124,7 @@ inline std::string diffSchemeAndInterface(const Scene& a, const Scene& b) {
                   same(sa.freeSurfaceBeta, sb.freeSurfaceBeta) &&
                   same(sa.freeSurfaceOffset, sb.freeSurfaceOffset) &&
                   same(sa.freeSurfaceBetaLow, sb.freeSurfaceBetaLow) &&
-                  sa.wallPressure == sb.wallPressure && sa.laplacianCorrection == sb.laplacianCorrection && sa.source == sb.source && sa.densityInvariance == sb.densityInvariance && sa.freeSurfaceZeroLevel == sb.freeSurfaceZeroLevel && sa.shifting == sb.shifting && sa.shiftingCoefficient == sb.shiftingCoefficient && sa.shiftingMax == sb.shiftingMax && sa.freeSurfaceLambda == sb.freeSurfaceLambda &&
+                  sa.wallPressure == sb.wallPressure && sa.laplacianCorrection == sb.laplacianCorrection && sa.source == sb.source && sa.densityInvariance == sb.densityInvariance && sa.freeSurfaceZeroLevel == sb.freeSurfaceZeroLevel && sa.shifting == sb.shifting && sa.shiftingCoefficient == sb.shiftingCoefficient && sa.shiftingMax == sb.shiftingMax && sa.freeSurfaceLambda == sb.freeSurfaceLambda && sa.freeSurfaceLambdaSupports == sb.freeSurfaceLambdaSupports &&
                   sa.reorderEvery == sb.reorderEvery,
               "scheme");
   FIPSPH_SAME(a.interface.model == b.interface.model, "interface.model");
