@@ -93,7 +93,10 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
 // list itself may have been rebuilt within a step since).
 bool IsphStepper::neighboursAtStart() {
   const RankShare::ListUpdate u = share_.listAtStart(P_, search_, timer_);
-  if (u.shareChanged) resizeWork();
+  if (u.shareChanged) {
+    auto t = timer_.scope(Stage::Exchange);
+    resizeWork();
+  }
   if (u.ownersChanged) reordered_ = true;
   if (u.rebuilt && share_.mayReorder() && scene_.scheme.reorderEvery > 0 &&
       ++rebuildsSinceReorder_ >= scene_.scheme.reorderEvery) {
@@ -125,10 +128,7 @@ void IsphStepper::resizeWork() {
 
 bool IsphStepper::updateNeighbours() { return share_.updateList(P_, search_); }
 
-void IsphStepper::refreshKinematics() {
-  auto t = timer_.scope(Stage::Exchange);
-  share_.refresh({P_.x, P_.y, P_.u, P_.v});
-}
+void IsphStepper::refreshKinematics() { share_.refresh(timer_, {P_.x, P_.y, P_.u, P_.v}); }
 
 StateView::StateView(const IsphStepper& s)
     : particles(s.particles()),
@@ -238,12 +238,11 @@ void IsphStepper::updateGeometry() {
 }
 
 void IsphStepper::refreshGeometryHalo() {
-  auto t = timer_.scope(Stage::Exchange);
   // the halo copies take their owners' flags, roles, interface distances and (walls) the
   // phase and density of what wets them: every row then sees its neighbours as their owners do
   auto roles = std::span<std::uint8_t>(reinterpret_cast<std::uint8_t*>(role_.data()), role_.size());
-  if (distance_) share_.refresh({phi_, P_.rho}, {surface_, roles, P_.phase});
-  else share_.refresh({P_.rho}, {surface_, roles, P_.phase});
+  if (distance_) share_.refresh(timer_, {phi_, P_.rho}, {surface_, roles, P_.phase});
+  else share_.refresh(timer_, {P_.rho}, {surface_, roles, P_.phase});
 }
 
 void IsphStepper::findWetting() {

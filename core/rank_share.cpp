@@ -1,5 +1,7 @@
 #include "core/rank_share.hpp"
 
+#include <utility>
+
 namespace fipsph {
 
 RankShare::RankShare(std::unique_ptr<ParticleDomain> domain) : domain_(std::move(domain)) {
@@ -65,16 +67,18 @@ RankShare::ListUpdate RankShare::listAtStart(Particles& P, NeighbourSearch& sear
   return u;
 }
 
-bool RankShare::updateList(const Particles& P, NeighbourSearch& search) const {
+bool RankShare::updateList(const Particles& P, NeighbourSearch& search) {
   if (!domain_) return search.update(P);
   if (!domain_->any(search.needsRebuild(P))) return false;
   search.rebuild(P);
   return true;
 }
 
-void RankShare::refresh(std::initializer_list<std::span<double>> fields,
+void RankShare::refresh(StageTimer& timer, std::initializer_list<std::span<double>> fields,
                         std::initializer_list<std::span<std::uint8_t>> bytes) {
-  if (domain_) domain_->refresh(fields, bytes);
+  if (!domain_) return;
+  auto t = timer.scope(Stage::Exchange);
+  domain_->refresh(fields, bytes);
 }
 
 }  // namespace fipsph

@@ -27,7 +27,6 @@ class RankShare {
 
   [[nodiscard]] bool distributed() const { return domain_ != nullptr; }
   [[nodiscard]] const ParticleDomain* domain() const { return domain_.get(); }
-  [[nodiscard]] ParticleDomain* domain() { return domain_.get(); }
   [[nodiscard]] int ranks() const { return domain_ ? domain_->ranks() : 1; }
   // particles [0, owned) are this rank's, halo copies follow
   [[nodiscard]] Index owned(const Particles& P) const { return domain_ ? owned_ : P.size(); }
@@ -56,11 +55,11 @@ class RankShare {
   ListUpdate listAtStart(Particles& P, NeighbourSearch& search, StageTimer& timer);
   // Within a step: the list rebuilt when it is due (on any rank); the halo stays, its margin
   // covers the step's motion. Collective.
-  bool updateList(const Particles& P, NeighbourSearch& search) const;
+  bool updateList(const Particles& P, NeighbourSearch& search);
 
-  // The halo copies of these per-particle arrays take their owners' values (one rank:
-  // nothing to do). Collective.
-  void refresh(std::initializer_list<std::span<double>> fields,
+  // The halo copies of these per-particle arrays take their owners' values, timed as the
+  // halo exchange (one rank: nothing to do, nothing timed). Collective.
+  void refresh(StageTimer& timer, std::initializer_list<std::span<double>> fields,
                std::initializer_list<std::span<std::uint8_t>> bytes = {});
 
   // Reductions over the ranks (one rank: the value itself). Collective.
