@@ -60,7 +60,7 @@ scheme:
   ecs: true
   stabilisation: ads
   stabilisation_distance: 0.85
-  free_surface: {beta: 0.95, offset: 0.25, beta_low: 0.8}
+  free_surface: {beta: 0.95, offset: 0.25, beta_low: 0.8, lambda: 0.4, lambda_supports: single_phase}
   wall_pressure: copy
   laplacian_correction: surface_diagonal
   reorder_every: 0
@@ -141,6 +141,8 @@ TEST_CASE("scene: toYaml round-trips a scene that uses every field", "[scene]") 
   CHECK(s.walls[0].layers == 4);
   CHECK(s.scheme.laplacianCorrection == LaplacianCorrection::SurfaceDiagonal);
   CHECK(s.scheme.gradient == GradientType::CorrectedSymmetric);
+  CHECK(s.scheme.freeSurfaceLambda == 0.4);
+  CHECK(s.scheme.freeSurfaceLambdaSupports == SchemeSpec::LambdaSupports::SinglePhase);
   CHECK((s.walls[0].left && !s.walls[0].right && s.walls[0].bottom && s.walls[0].top));
   CHECK((s.walls[0].slipLeft && !s.walls[0].slipRight && !s.walls[0].slipBottom && s.walls[0].slipTop));
   CHECK(s.reference.benchmark == ReferenceSpec::Benchmark::Hysing1);
