@@ -58,3 +58,4 @@ for name in $runs; do
 done
 /usr/bin/python3 "$here/plot_hysing.py" "$root/hysing_case1.png" "$root" 1
 /usr/bin/python3 "$here/plot_hysing.py" "$root/hysing_case2.png" "$root" 2
+/usr/bin/python3 "$here/plot_accuracy_cost.py" "$root/hysing_accuracy_cost.png" "$root"
