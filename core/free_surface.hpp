@@ -10,7 +10,9 @@
 // kernel moment matrix M_i = -sum_j V_j f_ij dx (x) dx has its smallest eigenvalue below
 // lambdaMin times the full-lattice value is on the surface: where the particles are stretched
 // anisotropically (the oscillating drop) n stays near n0 at the tips, but M loses half its
-// support in the direction of the missing neighbours (docs/method.md section 4).
+// support in the direction of the missing neighbours (docs/method.md section 4). With
+// lambdaSinglePhaseOnly the third test is left out for a particle with a fluid neighbour of
+// another phase: a compressed cluster caged in another phase is anisotropic without being cut.
 #pragma once
 
 #include <cstdint>

@@ -2,7 +2,9 @@
 // References: the corrected gradient is exact for linear fields by construction (Khayyer,
 // Gotoh & Shao 2008), so the bound is round-off; the calibrated Laplacian of x^2 is 2 and of a
 // linear field 0 on the lattice (docs/method.md section 7); the calibrated HS source equals -n0 div u
-// for a linear velocity field on the lattice (docs/method.md section 6).
+// for a linear velocity field on the lattice (docs/method.md section 6); the free-surface
+// flags of a lattice block and of a constructed support follow from the thresholds and the
+// lattice values of docs/method.md section 4.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
