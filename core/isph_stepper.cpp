@@ -36,6 +36,11 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
   effects_ = buildEffects(scene, kernel_, radius);
   force_ = bodyForceOf(effects_);
   for (const auto& e : effects_) effectsNeedPairs_ = effectsNeedPairs_ || e->needsPairs();
+  for (std::size_t e = 0; e < effects_.size(); ++e)
+    if (effects_[e]->pressureJump()) {
+      jumpEffect_ = static_cast<std::ptrdiff_t>(e);
+      jump_ = std::make_unique<LaplaceJump>();
+    }
 
   dtCap_ = scene.time.dtMax;
   for (const auto& e : effects_)
@@ -123,6 +128,10 @@ void IsphStepper::resizeWork() {
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     effectAx_[e].assign(n, 0.0);
     effectAy_[e].assign(n, 0.0);
+  }
+  if (jump_) {
+    jumpAx_.assign(n, 0.0);
+    jumpAy_.assign(n, 0.0);
   }
 }
 
@@ -293,9 +302,12 @@ std::vector<IsphStepper::AccelerationPart> IsphStepper::accelerationSplit() cons
   };
   add("acceleration_pressure", [&](Index i) { return -gradX_[i] / P_.rho[i]; },
       [&](Index i) { return -gradY_[i] / P_.rho[i]; });
-  for (std::size_t e = 0; e < effects_.size(); ++e)
-    add("acceleration_" + std::string(effects_[e]->name()), [&](Index i) { return effectAx_[e][i]; },
-        [&](Index i) { return effectAy_[e][i]; });
+  for (std::size_t e = 0; e < effects_.size(); ++e) {
+    const bool jump = jump_ && static_cast<std::ptrdiff_t>(e) == jumpEffect_;
+    add("acceleration_" + std::string(effects_[e]->name()),
+        [&](Index i) { return jump ? jumpAx_[i] : effectAx_[e][i]; },
+        [&](Index i) { return jump ? jumpAy_[i] : effectAy_[e][i]; });
+  }
   const double dt = lastDt_ > 0.0 ? lastDt_ : 1.0;
   if (scene_.scheme.stabilisation != StabilisationType::None)
     add("acceleration_stabilisation", [&](Index i) { return stabilisation_.velocityChangeX(i) / dt; },
@@ -491,6 +503,7 @@ void IsphStepper::pressureSolve(const StepContext& ctx, StepReport& rep) {
                                            model_->name()));
       exact_->assemble(ctx, gradientTerms_, system_);
     }
+    if (jump_) jump_->addToRows(P_, row_, model_->particleUnknowns(), *effects_[jumpEffect_]->pressureJump(), system_);
     // the exact projection with the symmetric gradient has no constant in its null space (a
     // uniform pressure pushes where supports are truncated): nothing to pin, nothing to shift
     if (!exact_ || scene_.scheme.gradient != GradientType::CorrectedSymmetric)
@@ -528,6 +541,10 @@ void IsphStepper::corrector(const StepContext& ctx, double dt, StepReport& rep) 
   auto t = timer_.scope(Stage::Corrector);
   const Index n = P_.size();
   for (Index i = 0; i < n; ++i) P_.p[i] = row_[i] >= 0 ? solution_[row_[i]] : 0.0;
+  // the jump first: a treatment's gradient may keep what it read for the next step
+  if (jump_)
+    jump_->acceleration(*model_, ctx, system_, model_->particleUnknowns(), *effects_[jumpEffect_]->pressureJump(),
+                        jumpAx_, jumpAy_);
   model_->pressureGradient(ctx, solution_, gradX_, gradY_);
   double amax2 = 0.0;
   const Index owned = ownedCount();
@@ -542,10 +559,18 @@ void IsphStepper::corrector(const StepContext& ctx, double dt, StepReport& rep) 
     const double c = dt / P_.rho[i];
     P_.u[i] = us_[i] - c * gradX_[i];
     P_.v[i] = vs_[i] - c * gradY_[i];
+    if (jump_) {
+      // the Laplace jump: the part of -grad p / rho that the interface holds
+      P_.u[i] += dt * jumpAx_[i];
+      P_.v[i] += dt * jumpAy_[i];
+    }
     P_.x[i] += dt * (P_.u[i] - us_[i]);
     P_.y[i] += dt * (P_.v[i] - vs_[i]);
-    if (i < owned)
-      amax2 = std::max(amax2, (gradX_[i] * gradX_[i] + gradY_[i] * gradY_[i]) / (P_.rho[i] * P_.rho[i]));
+    if (i < owned) {
+      const double gx = gradX_[i] - (jump_ ? P_.rho[i] * jumpAx_[i] : 0.0);
+      const double gy = gradY_[i] - (jump_ ? P_.rho[i] * jumpAy_[i] : 0.0);
+      amax2 = std::max(amax2, (gx * gx + gy * gy) / (P_.rho[i] * P_.rho[i]));
+    }
   }
   rep.maxPressureAcceleration = std::sqrt(share_.max(amax2));
   maxPressureAcceleration_ = rep.maxPressureAcceleration;
@@ -564,7 +589,14 @@ void IsphStepper::bookPredictorAndCorrector(double dt, EnergyLedger& ledger) con
       ledger.add(effects_[e]->ledgerStage(), phase, m * dt * (effectAx_[e][i] * ubx + effectAy_[e][i] * uby));
     const double dx = dt * P_.u[i], dy = dt * P_.v[i];
     ledger.add(LedgerStage::BodyForce, phase, m * force_.potentialDifference(P_.x[i] - dx, P_.y[i] - dy, dx, dy));
-    ledger.add(LedgerStage::Pressure, phase, m * ((P_.u[i] - us_[i]) * ubx + (P_.v[i] - vs_[i]) * uby));
+    double dux = P_.u[i] - us_[i], duy = P_.v[i] - vs_[i];
+    if (jump_) {
+      // the jump's part of the corrector is the surface tension's work
+      ledger.add(effects_[jumpEffect_]->ledgerStage(), phase, m * dt * (jumpAx_[i] * ubx + jumpAy_[i] * uby));
+      dux -= dt * jumpAx_[i];
+      duy -= dt * jumpAy_[i];
+    }
+    ledger.add(LedgerStage::Pressure, phase, m * (dux * ubx + duy * uby));
   }
 }
 

@@ -27,6 +27,7 @@
 #include "core/interface_distance.hpp"
 #include "core/interface_model.hpp"
 #include "core/kernel.hpp"
+#include "core/laplace_jump.hpp"
 #include "core/lattice_calibration.hpp"
 #include "core/neighbour_search.hpp"
 #include "core/particle_domain.hpp"
@@ -216,6 +217,11 @@ class IsphStepper {
   std::vector<double> ax_, ay_, us_, vs_, xs_, ys_, gradX_, gradY_, wallShiftX_, wallShiftY_;
   std::vector<double> solution_;
   std::vector<std::vector<double>> effectAx_, effectAy_;  // per effect, for the split
+  // an effect that acts as a pressure jump (surface tension, jump form): its index, the jump,
+  // and its acceleration this step (sized only when a scene has one)
+  std::ptrdiff_t jumpEffect_ = -1;
+  std::unique_ptr<LaplaceJump> jump_;
+  std::vector<double> jumpAx_, jumpAy_;
   // the ledger: the continuity source of each row (several ranks: in the assembled layout),
   // and x, y, u, v before a correction (only when a scene has one)
   std::vector<double> ledgerX_, ledgerY_, ledgerU_, ledgerV_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -16,6 +17,14 @@
 #include "core/support_list.hpp"
 
 namespace fipsph {
+
+// A pressure jump across the interface between the two fluids that the pressure system itself
+// carries (surface tension in its jump form, core/laplace_jump.hpp): p_first - p_second =
+// sigma kappa across every link between the phases.
+struct PressureJump {
+  double sigma;                  // [N/m]
+  std::span<const double> kappa; // the curvature at each particle, walls included [1/m]
+};
 
 struct EffectContext {
   const Particles& particles;  // at the start of the step
@@ -40,6 +49,9 @@ class Effect {
   // Where the energy ledger books this effect's work (core/energy_ledger.hpp): a body force's
   // work is weighed against the potential energy its motion gains.
   [[nodiscard]] virtual LedgerStage ledgerStage() const { return LedgerStage::OtherEffects; }
+  // An effect that acts as a pressure jump rather than an acceleration (accumulate() then adds
+  // nothing): its strength this step, after accumulate(). Default: none.
+  [[nodiscard]] virtual std::optional<PressureJump> pressureJump() const { return std::nullopt; }
   // The largest stable step this effect allows [s] (docs/method.md section 1, step 8).
   [[nodiscard]] virtual double timeStepLimit(double d, double courant) const {
     (void)d;

@@ -43,8 +43,11 @@ std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kern
     // the scene parser refuses it with another number of fluids
     if (scene.fluids.size() != 2)
       throw std::logic_error("effects.surface_tension reached the run with a scene that does not have two fluids");
+    const auto form = e.surfaceTension->form == SurfaceTensionSpec::Form::Jump ? SurfaceTension::Form::Jump
+                                                                               : SurfaceTension::Form::Force;
     effects.push_back(std::make_unique<SurfaceTension>(e.surfaceTension->sigma, scene.fluids[0].density,
-                                                       scene.fluids[1].density, kernel.h()));
+                                                       scene.fluids[1].density, kernel.h(), form,
+                                                       e.surfaceTension->curvaturePasses));
   }
   return effects;
 }

@@ -1,16 +1,19 @@
 #include "core/effects/surface_tension.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 namespace fipsph {
 
-SurfaceTension::SurfaceTension(double sigma, double rhoFirst, double rhoSecond, double h)
+SurfaceTension::SurfaceTension(double sigma, double rhoFirst, double rhoSecond, double h, Form form, int passes)
     : sigma_(sigma),
       accelerationScale_(2.0 * sigma / (rhoFirst + rhoSecond)),
       rhoMean_(0.5 * (rhoFirst + rhoSecond)),
-      h_(h) {}
+      h_(h),
+      form_(form),
+      passes_(passes) {}
 
 void SurfaceTension::accumulate(const EffectContext& ctx, std::span<double> ax, std::span<double> ay) const {
   const Index n = ctx.particles.size();
@@ -21,11 +24,18 @@ void SurfaceTension::accumulate(const EffectContext& ctx, std::span<double> ax, 
   ny_.assign(n, 0.0);
   reliable_.assign(n, 0);
   kappa_.assign(n, 0.0);
+  kappaBand_.assign(n, 0.0);
   hasKappa_.assign(n, 0);
   smoothColour(ctx);
   colourGradient(ctx);
   curvature(ctx);
-  addForce(ctx, ax, ay);
+  bandCurvature(ctx);
+  if (form_ == Form::Force) {
+    addForce(ctx, ax, ay);
+  } else {
+    kappaJump_.assign(n, 0.0);
+    extendCurvature(ctx);
+  }
 }
 
 // The colour, smoothed (Shepard) over the fluid neighbours: its gradient turns more smoothly
@@ -116,25 +126,60 @@ void SurfaceTension::curvature(const EffectContext& ctx) const {
   }
 }
 
-// The force, with the curvature averaged over the band (weights |G_j| W_ij): one particle's
+// The curvature averaged over the band (weights |G_j| W_ij), `passes` times: one particle's
 // curvature carries the normals' lattice noise, which a force would turn into currents.
-void SurfaceTension::addForce(const EffectContext& ctx, std::span<double> ax, std::span<double> ay) const {
+void SurfaceTension::bandCurvature(const EffectContext& ctx) const {
   const SupportList& pairs = *ctx.pairs;
+  for (int pass = 0; pass < passes_; ++pass) {
+    if (pass > 0) std::copy(kappaBand_.begin(), kappaBand_.end(), kappa_.begin());
+    for (Index i = 0; i < ctx.particles.size(); ++i) {
+      if (!hasKappa_[i]) continue;
+      const double selfWeight = std::hypot(gx_[i], gy_[i]) * ctx.kernel.w(0.0);
+      double sum = selfWeight * kappa_[i], weight = selfWeight;
+      for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
+        const Index j = pairs.j[k];
+        if (!hasKappa_[j]) continue;
+        const double w = std::hypot(gx_[j], gy_[j]) * pairs.w[k];
+        sum += w * kappa_[j];
+        weight += w;
+      }
+      kappaBand_[i] = sum / weight;
+    }
+  }
+}
+
+void SurfaceTension::addForce(const EffectContext& ctx, std::span<double> ax, std::span<double> ay) const {
   for (Index i = 0; i < ctx.particles.size(); ++i) {
     if (!hasKappa_[i]) continue;
-    const double selfWeight = std::hypot(gx_[i], gy_[i]) * ctx.kernel.w(0.0);
-    double sum = selfWeight * kappa_[i], weight = selfWeight;
+    ax[i] += accelerationScale_ * kappaBand_[i] * gx_[i];
+    ay[i] += accelerationScale_ * kappaBand_[i] * gy_[i];
+  }
+}
+
+// The jump form reads kappa at both ends of every link between the phases: a particle at the
+// edge of the band (or a wall) without a curvature of its own takes the Shepard average of its
+// neighbours' (0 where none has one: an isolated particle feels no jump).
+void SurfaceTension::extendCurvature(const EffectContext& ctx) const {
+  const SupportList& pairs = *ctx.pairs;
+  for (Index i = 0; i < ctx.particles.size(); ++i) {
+    if (hasKappa_[i]) {
+      kappaJump_[i] = kappaBand_[i];
+      continue;
+    }
+    double sum = 0.0, weight = 0.0;
     for (std::int64_t k = pairs.begin(i); k < pairs.end(i); ++k) {
       const Index j = pairs.j[k];
       if (!hasKappa_[j]) continue;
-      const double w = std::hypot(gx_[j], gy_[j]) * pairs.w[k];
-      sum += w * kappa_[j];
-      weight += w;
+      sum += pairs.w[k] * kappaBand_[j];
+      weight += pairs.w[k];
     }
-    const double kappa = sum / weight;
-    ax[i] += accelerationScale_ * kappa * gx_[i];
-    ay[i] += accelerationScale_ * kappa * gy_[i];
+    if (weight > 0.0) kappaJump_[i] = sum / weight;
   }
+}
+
+std::optional<PressureJump> SurfaceTension::pressureJump() const {
+  if (form_ != Form::Jump) return std::nullopt;
+  return PressureJump{sigma_, kappaJump_};
 }
 
 double SurfaceTension::timeStepLimit(double d, double courant) const {

@@ -94,10 +94,15 @@ struct ViscositySpec {
   Phases phases = Phases::Auto;
 };
 
-// surface tension between the scene's two fluids, a continuum surface force (docs/method.md
-// section 18)
+// surface tension between the scene's two fluids (docs/method.md section 18)
 struct SurfaceTensionSpec {
   double sigma = 0.0;  // surface tension coefficient [N/m]
+  // force: a continuum surface force in the momentum equation; jump: the Laplace jump
+  // sigma kappa across every cross-phase link of the PPE and of the pressure gradient
+  enum class Form { Force, Jump };
+  Form form = Form::Force;
+  // how many times the curvature is averaged over the band (weights |grad c| W)
+  int curvaturePasses = 1;
 };
 
 // The effects a scene names; an absent effect is never built, computed or allocated.

@@ -60,6 +60,11 @@ inline const NameTable<ViscositySpec::Phases>& viscosityPhasesNames() {
                                                       {"across", ViscositySpec::Phases::Across}};
   return t;
 }
+inline const NameTable<SurfaceTensionSpec::Form>& surfaceTensionFormNames() {
+  static const NameTable<SurfaceTensionSpec::Form> t = {{"force", SurfaceTensionSpec::Form::Force},
+                                                         {"jump", SurfaceTensionSpec::Form::Jump}};
+  return t;
+}
 inline const NameTable<ReferenceSpec::Benchmark>& benchmarkNames() {
   static const NameTable<ReferenceSpec::Benchmark> t = {{"none", ReferenceSpec::Benchmark::None},
                                                         {"hysing_1", ReferenceSpec::Benchmark::Hysing1}};

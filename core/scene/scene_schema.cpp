@@ -515,8 +515,15 @@ const Block<CentralForceSpec>& centralForceBlock() {
 const Block<SurfaceTensionSpec>& surfaceTensionBlock() {
   static const Block<SurfaceTensionSpec> b{
       "effects.surface_tension",
-      "continuum surface force between the two fluids (docs/method.md section 18); needs exactly two fluids",
-      {required(number("sigma", &SurfaceTensionSpec::sigma, positive("N/m"), "the surface tension coefficient"))},
+      "surface tension between the two fluids (docs/method.md section 18); needs exactly two fluids",
+      {required(number("sigma", &SurfaceTensionSpec::sigma, positive("N/m"), "the surface tension coefficient")),
+       choice("form", &SurfaceTensionSpec::form, surfaceTensionFormNames,
+              "force: a continuum surface force in the momentum equation; jump: the Laplace jump sigma kappa "
+              "across every link between the phases, in the PPE and in the pressure gradient (balanced: a "
+              "drop of uniform curvature is at rest exactly)"),
+       integer("curvature_passes", &SurfaceTensionSpec::curvaturePasses, between(1, 64),
+               "how many times the curvature is averaged over the interface band (weights |grad c| W); each "
+               "pass widens the average by about a support radius")},
       nullptr};
   return b;
 }

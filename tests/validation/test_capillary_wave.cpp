@@ -7,7 +7,10 @@
 // treatment: the continuum surface force's spurious currents (max |u| mu / sigma 0.02-0.05 on
 // the static drop, not shrinking with d) are as fast as the wave itself at this Laplace number,
 // and the force's work over the run is many times the surface energy the wave can release
-// (docs/results-surface-tension.md, "Capillary wave"). Locked at the measured values.
+// (docs/results-surface-tension.md, "Capillary wave"). Locked at the measured values. With the
+// Laplace jump and the curvature averaged 16 times, the work is about the wave's surface energy,
+// but the wave does not cross zero: it oscillates about a0 / 2, held by the curvature's lattice
+// noise (+-1 1/m against the wave's 0.39 1/m), also locked.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -22,6 +25,11 @@ namespace {
 const RunSummary& wave(const std::string& model) {
   return testing::runCaseOnce(testing::experimentScene("capillary_wave"), {"interface.model=" + model},
                               "capillary_wave_" + model);
+}
+const RunSummary& jumpWave() {
+  return testing::runCaseOnce(testing::experimentScene("capillary_wave"),
+                              {"effects.surface_tension.form=jump", "effects.surface_tension.curvature_passes=16"},
+                              "capillary_wave_fip_jump_16");
 }
 // The surface energy the wave holds at rest against a flat interface, sigma a0^2 k^2 L / 4 [J/m]
 // (L = 1 m, k = pi / L, sigma = 100 N/m), over which the surface force's work over the run
@@ -65,4 +73,13 @@ TEST_CASE("capillary wave plain multiphase 1000:1: completes with one zero cross
   checkLocked(workOverSurfaceEnergy(s), 28.5);
   // a(t) rises to 1.8 a0 before it first crosses zero, near t = 4.8 s: one crossing in two periods
   CHECK(testing::errorOf(s, "wave_crossings") <= 1.0);
+}
+
+TEST_CASE("capillary wave FIP with the Laplace jump and 16 curvature passes: the work near the surface energy and no crossing as locked",
+          "[validation][capillary]") {
+  const RunSummary& s = jumpWave();
+  INFO(formatSummary(s));
+  REQUIRE(s.completed);
+  checkLocked(workOverSurfaceEnergy(s), 0.969);
+  CHECK(testing::errorOf(s, "wave_crossings") == 0.0);
 }

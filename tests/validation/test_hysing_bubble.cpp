@@ -12,7 +12,10 @@
 // positions only (scheme.stabilisation = ds_positions) the times are near the reference's (-2.0 %
 // and -1.9 %) and the values overshoot (+9 % rise velocity); split DS (ds_split), which follows
 // the rise without the stall up to its maximum (the targets it meets within 2 % asserted); FIP's
-// errors; and the bubble contour's area change.
+// errors; and the bubble contour's area change. With the Laplace jump (effects.surface_tension
+// form: jump) and split DS plain multiphase meets all three targets within 2 % (asserted;
+// measured -1.0 %, +0.8 %, +0.2 %), FIP two of them (-0.1 %, +0.6 %; its maximum rise
+// velocity -3.3 %, locked).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -26,10 +29,11 @@ using fipsph::testing::errorOf;
 using fipsph::testing::statisticOf;
 
 namespace {
-const RunSummary& bubble(const std::string& model, const std::string& stabilisation) {
+const RunSummary& bubble(const std::string& model, const std::string& stabilisation, const std::string& form = "force") {
   return testing::runCaseOnce(testing::experimentFile("hysing_bubble", "case1.yaml"),
-                              {"interface.model=" + model, "scheme.stabilisation=" + stabilisation, "resolution=0.025"},
-                              "hysing_case1_" + model + "_" + stabilisation);
+                              {"interface.model=" + model, "scheme.stabilisation=" + stabilisation, "resolution=0.025",
+                               "effects.surface_tension.form=" + form},
+                              "hysing_case1_" + model + "_" + stabilisation + (form == "force" ? "" : "_" + form));
 }
 constexpr double kCircularityMinTime = 1.90;   // [s]
 constexpr double kRiseVelocityMaxTime = 0.921;  // [s]
@@ -87,5 +91,23 @@ TEST_CASE("hysing case 1 with split DS: the targets met within 2 percent asserte
   CHECK(std::abs(errorOf(fip, "centroid_y_final_error")) < 0.02);
   checkLocked(errorOf(fip, "rise_velocity_max_error"), -0.0555);
   checkLocked(errorOf(fip, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, -0.113);
+  CHECK(statisticOf(fip, "energy_rise_max_over_available") < 1e-3);
+}
+
+TEST_CASE("hysing case 1 with the Laplace jump and split DS: the targets within 2 percent asserted and the rest locked",
+          "[validation][surface_tension]") {
+  const RunSummary& plain = bubble("plain_multiphase", "ds_split", "jump");
+  CHECK(std::abs(errorOf(plain, "circularity_min_error")) < 0.02);
+  CHECK(std::abs(errorOf(plain, "rise_velocity_max_error")) < 0.02);
+  CHECK(std::abs(errorOf(plain, "centroid_y_final_error")) < 0.02);
+  // the least circularity still comes late (2.38 s against 1.90 s)
+  checkLocked(errorOf(plain, "circularity_min_time") / kCircularityMinTime - 1.0, 0.252);
+  checkLocked(errorOf(plain, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.102);
+  CHECK(statisticOf(plain, "energy_rise_max_over_available") < 1e-3);
+  const RunSummary& fip = bubble("fip", "ds_split", "jump");
+  CHECK(std::abs(errorOf(fip, "circularity_min_error")) < 0.02);
+  CHECK(std::abs(errorOf(fip, "centroid_y_final_error")) < 0.02);
+  checkLocked(errorOf(fip, "rise_velocity_max_error"), -0.0333);
+  checkLocked(errorOf(fip, "circularity_min_time") / kCircularityMinTime - 1.0, 0.155);
   CHECK(statisticOf(fip, "energy_rise_max_over_available") < 1e-3);
 }

@@ -11,6 +11,10 @@
 // drifts down through the run); and the spurious currents, which do not shrink with d
 // (max |u| mu / sigma 0.022, 0.033, 0.048 at R = 10, 20, 40 d with plain multiphase at 1:1000:
 // the normals' lattice noise, a fixed angle, is differentiated over h).
+// The Laplace jump (form: jump, core/laplace_jump.hpp) holds a uniform curvature exactly; its
+// jump is within 2 % of Laplace at R = 20 d and 40 d with both treatments (asserted; measured
+// plain +1.0 % and +0.5 %, FIP +0.45 % and +0.42 % at 1:1000), and its currents, set by the
+// curvature's own noise, are locked (0.038 and 0.039 at R = 20 d: no smaller than the force's).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -24,11 +28,12 @@ using fipsph::testing::checkLocked;
 namespace {
 // One run of the static drop: treatment, outer density [kg/m^3] (same kinematic viscosity as
 // the drop's), spacing d [m] (R = 0.25 m).
-const RunSummary& drop(const std::string& model, int outer, const std::string& d) {
+const RunSummary& drop(const std::string& model, int outer, const std::string& d, const std::string& form = "force") {
   return testing::runCaseOnce(testing::experimentScene("static_drop"),
                               {"interface.model=" + model, "resolution=" + d, "fluids.1.density=" + std::to_string(outer),
-                               "fluids.1.viscosity=" + std::to_string(outer * 1e-3)},
-                              "static_drop_" + model + "_" + std::to_string(outer) + "_" + d);
+                               "fluids.1.viscosity=" + std::to_string(outer * 1e-3), "effects.surface_tension.form=" + form},
+                              "static_drop_" + model + "_" + std::to_string(outer) + "_" + d +
+                                  (form == "force" ? "" : "_" + form));
 }
 double jumpError(const RunSummary& s) { return testing::errorOf(s, "laplace_jump_error"); }
 double capillary(const RunSummary& s) { return testing::errorOf(s, "capillary_number_max"); }
@@ -65,6 +70,22 @@ TEST_CASE("static drop: the jump error and spurious currents of both treatments 
     // closed and viscous: kinetic plus surface energy never above its start (measured: never)
     CHECK(energyRise(s) <= 1e-4);
   }
+}
+
+TEST_CASE("static drop with the Laplace jump: within 2 percent of Laplace at R = 20 d and 40 d with both treatments",
+          "[validation][surface_tension]") {
+  for (const char* model : {"plain_multiphase", "fip"}) {
+    const double e20 = jumpError(drop(model, 1, "0.0125", "jump"));
+    const double e40 = jumpError(drop(model, 1, "0.00625", "jump"));
+    INFO(model << " jump error at R = 20, 40 d: " << e20 << " " << e40);
+    CHECK(std::abs(e20) < 0.02);
+    CHECK(std::abs(e40) < 0.02);
+  }
+  const RunSummary& tenth = drop("fip", 100, "0.0125", "jump");
+  CHECK(std::abs(jumpError(tenth)) < 0.02);
+  checkLocked(capillary(drop("plain_multiphase", 1, "0.0125", "jump")), 0.0377);
+  checkLocked(capillary(drop("fip", 1, "0.0125", "jump")), 0.0390);
+  CHECK(energyRise(tenth) <= 1e-4);
 }
 
 // The square drop (docs/cases.md 3.8, experiments/static_drop/square.yaml) at R = 10 d, to 2 s.
