@@ -69,6 +69,11 @@ IsphStepper::IsphStepper(const Scene& scene, Particles particles,
     throw std::invalid_argument(
         "effects.surface_tension runs on one rank only (its force chains four neighbour sums, the halo "
         "holds what two need, docs/method.md section 18); run without mpirun");
+  if (jump_ && scene.scheme.ppe == PpeType::Exact)
+    throw std::invalid_argument(
+        "effects.surface_tension.form = jump with scheme.ppe = exact: the exact projection's rows would have to "
+        "carry the jump as G^T V a_jump, which they do not (docs/method.md section 18); use form: force or "
+        "scheme.ppe: compact");
   if (scene.scheme.ppe == PpeType::Exact) {
     if (share_.distributed())
       throw std::invalid_argument(

@@ -221,7 +221,7 @@ class IsphStepper {
   // and its acceleration this step (sized only when a scene has one)
   std::ptrdiff_t jumpEffect_ = -1;
   std::unique_ptr<LaplaceJump> jump_;
-  std::vector<double> jumpAx_, jumpAy_;
+  std::vector<double> jumpAx_, jumpAy_;  // [m/s^2]
   // the ledger: the continuity source of each row (several ranks: in the assembled layout),
   // and x, y, u, v before a correction (only when a scene has one)
   std::vector<double> ledgerX_, ledgerY_, ledgerU_, ledgerV_;

@@ -1,7 +1,5 @@
 #include "core/laplace_jump.hpp"
 
-#include <stdexcept>
-
 namespace fipsph {
 
 namespace {
@@ -25,8 +23,6 @@ void LaplaceJump::unknowns(const Particles& P, std::span<const std::int32_t> row
 
 void LaplaceJump::addToRows(const Particles& P, std::span<const std::int32_t> row,
                             const std::vector<std::int32_t>* extra, const PressureJump& jump, PressureSystem& system) {
-  if (system.distributed())
-    throw std::logic_error("the Laplace jump runs on one rank only (effects.surface_tension)");
   unknowns(P, row, extra, system.numRows, jump);
   for (std::int32_t r = 0; r < system.numRows; ++r) {
     double b = 0.0;

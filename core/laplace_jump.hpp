@@ -7,10 +7,12 @@
 // in the PPE and in the pressure gradient alike:
 //   row r:      sum_c A_rc p_c = b_r + sum_{c != r} A_rc J_rc
 //   gradient:   (grad p)_i - sum_c K_ic J_ic      (K: the treatment's gradient)
-// A pressure p = sigma kappa chi + const then solves every row that holds a constant and has a
-// zero gradient: a drop of uniform curvature stays exactly at rest whatever the treatment's
-// Laplacian and gradient are (the balanced-force property, which a force in the momentum
-// equation has only when the PPE's operator is the divergence of its gradient). The
+// With a uniform curvature and no other source, p = sigma kappa chi + const then solves every
+// row that holds a constant and has no net gradient wherever the gradient holds a constant: a
+// drop of uniform curvature stays exactly at rest for any such Laplacian and gradient (the
+// balanced-force property, which a force in the momentum equation has only when the PPE's
+// operator is the divergence of its gradient, scheme.ppe: exact; the jump form is refused there,
+// since its rows would then have to carry G^T V a_jump instead). The
 // gradient's K is the treatment's own, applied to fields (InterfaceModel::pressureGradient is
 // linear in the solution up to a constant part): no treatment knows of the jump.
 #pragma once
@@ -30,7 +32,8 @@ class LaplaceJump {
  public:
   // The rows' right-hand sides b_r += sum_{c != r} A_rc J_rc. row: each particle's row;
   // extra: the column of each particle's extra unknown (a FIP pressure, on the particle's own
-  // side of the interface), or nullptr. One rank (no halo columns).
+  // side of the interface), or nullptr. One rank (no halo columns; the stepper refuses surface
+  // tension on several).
   void addToRows(const Particles& P, std::span<const std::int32_t> row, const std::vector<std::int32_t>* extra,
                  const PressureJump& jump, PressureSystem& system);
 
@@ -45,7 +48,7 @@ class LaplaceJump {
   // chi and kappa of every unknown, by the particle it belongs to
   void unknowns(const Particles& P, std::span<const std::int32_t> row, const std::vector<std::int32_t>* extra,
                 std::int32_t numRows, const PressureJump& jump);
-  std::vector<double> chi_, kappa_;                 // per unknown
+  std::vector<double> chi_, kappa_;                 // per unknown: colour [-], curvature [1/m]
   std::vector<double> field_;                       // a field the gradient is applied to
   std::vector<double> g0x_, g0y_, gx_, gy_;          // gradients of the zero field and of one field
 };

@@ -520,7 +520,7 @@ const Block<SurfaceTensionSpec>& surfaceTensionBlock() {
        choice("form", &SurfaceTensionSpec::form, surfaceTensionFormNames,
               "force: a continuum surface force in the momentum equation; jump: the Laplace jump sigma kappa "
               "across every link between the phases, in the PPE and in the pressure gradient (balanced: a "
-              "drop of uniform curvature is at rest exactly)"),
+              "drop of uniform curvature is held at rest exactly; not with scheme.ppe: exact)"),
        integer("curvature_passes", &SurfaceTensionSpec::curvaturePasses, between(1, 64),
                "how many times the curvature is averaged over the interface band (weights |grad c| W); each "
                "pass widens the average by about a support radius")},

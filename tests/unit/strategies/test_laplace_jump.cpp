@@ -6,7 +6,9 @@
 // what a uniform pressure does, -(G(p_J) - G(0)) / rho + a_jump = -p_J,i (G(1) - G(0)) / rho
 // (zero for the difference gradients; the symmetric one pushes where a support is cut), to
 // round-off, for every treatment and gradient form, on particle sets disordered by up to
-// 0.15 d, with and without walls. Not claimed where the rows themselves do not hold a uniform
+// 0.15 d, with and without walls. And (3) with a curvature that varies, the acceleration is the
+// sum over the links, (1 / rho_i) sum_c K_ic sigma (kappa_i + kappa_c) / 2 (chi_c - chi_i), with
+// K's columns read off the treatment's gradient one unit pressure at a time. Not claimed where the rows themselves do not hold a uniform
 // pressure (plain multiphase with the symmetric gradient: A 1 != 0 where a support is cut), so
 // that variant is not listed.
 #include <Eigen/Dense>
@@ -123,11 +125,99 @@ TEST_CASE("Laplace jump: a uniform curvature is held by the pressure with no net
           const double p = pJ[ctx.row[i]];
           const double nx = ax[i] - (gx[i] - g0x[i] - p * (g1x[i] - g0x[i])) / P.rho[i];
           const double ny = ay[i] - (gy[i] - g0y[i] - p * (g1y[i] - g0y[i])) / P.rho[i];
-          net = std::max(net, std::hypot(nx, ny));
+          // against the jump's acceleration over one spacing in the particle's fluid [m/s^2]
+          const double scale = sigma * kappa / (P.rho[i] * s.d);
+          net = std::max(net, std::isfinite(nx + ny) ? std::hypot(nx, ny) / scale : 1e300);
         }
-        // against the jump's acceleration over one spacing in the lighter fluid [m/s^2]
-        CHECK(net < 1e-9 * sigma * kappa / (rhoLight * s.d));
+        CHECK(net < 1e-9);
       }
     }
   }
+}
+
+TEST_CASE("Laplace jump: with a varying curvature the acceleration is the sum over the links", "[surface_tension]") {
+  const double sigma = 2.0;  // [N/m]
+  for (const Variant& v : kVariants) {
+    for (const bool walls : {false, true}) {
+      Scene s = walls ? testing::twoPhaseColumn(0.05, 0.5, 0.6, 100.0, v.model) : testing::blobInSquare(100.0, v.model);
+      s = withVariant(s, v);
+      INFO(v.model << " " << (v.option ? v.option : "") << " gradient " << static_cast<int>(v.gradient)
+                   << (walls ? " column" : " blob"));
+      IsphStepper st = testing::makeStepper(s, [&](Particles& P) {
+        std::mt19937 gen(7);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (Index i = 0; i < P.size(); ++i)
+          if (P.kind[i] == Kind::Fluid) {
+            P.x[i] += 0.15 * s.d * u(gen);
+            P.y[i] += 0.15 * s.d * u(gen);
+          }
+      });
+      st.refreshGeometry();
+      const StepContext ctx = st.context();
+      const Particles& P = ctx.particles;
+      const Index n = P.size();
+      std::unique_ptr<InterfaceModel> model = makeInterfaceModel(s);
+      model->prepare(ctx);
+      PressureSystem sys;
+      model->assemblePressureSystem(ctx, sys);
+      std::vector<double> kappa(static_cast<std::size_t>(n));
+      for (Index i = 0; i < n; ++i) kappa[i] = 3.0 + 10.0 * P.x[i] - 4.0 * P.y[i];  // [1/m]
+      const PressureJump jump{sigma, kappa};
+      LaplaceJump laplace;
+      std::vector<double> ax(n), ay(n);
+      laplace.acceleration(*model, ctx, sys, model->particleUnknowns(), jump, ax, ay);
+
+      // the particle of each unknown
+      std::vector<Index> owner(static_cast<std::size_t>(sys.numRows), -1);
+      for (Index i = 0; i < n; ++i) {
+        if (ctx.row[i] >= 0) owner[ctx.row[i]] = i;
+        if (const auto* extra = model->particleUnknowns(); extra && i < static_cast<Index>(extra->size()) && (*extra)[i] >= 0)
+          owner[(*extra)[i]] = i;
+      }
+      const auto chi = [&](Index i) { return P.phase[i] == 0 ? 1.0 : 0.0; };
+      std::vector<double> field(static_cast<std::size_t>(sys.numRows), 0.0), g0x(n), g0y(n), gx(n), gy(n);
+      model->pressureGradient(ctx, field, g0x, g0y);
+      std::vector<double> bx(n, 0.0), by(n, 0.0);
+      for (std::int32_t c = 0; c < sys.numRows; ++c) {
+        if (owner[c] < 0) continue;
+        field.assign(field.size(), 0.0);
+        field[c] = 1.0;
+        model->pressureGradient(ctx, field, gx, gy);
+        const Index oc = owner[c];
+        for (Index i = 0; i < n; ++i) {
+          if (P.kind[i] != Kind::Fluid) continue;
+          const double J = sigma * 0.5 * (kappa[i] + kappa[oc]) * (chi(oc) - chi(i));
+          bx[i] += (gx[i] - g0x[i]) * J / P.rho[i];
+          by[i] += (gy[i] - g0y[i]) * J / P.rho[i];
+        }
+      }
+      double diff = 0.0, scale = 0.0;
+      for (Index i = 0; i < n; ++i) {
+        if (P.kind[i] != Kind::Fluid) continue;
+        const double d = std::hypot(ax[i] - bx[i], ay[i] - by[i]);
+        diff = std::max(diff, std::isfinite(d) ? d : 1e300);
+        scale = std::max(scale, std::hypot(bx[i], by[i]));
+      }
+      if (v.option && std::string(v.option) == "row=flux_balance" && !walls) {
+        CHECK(scale == 0.0);  // the jump lives in the FIP rows: the gradient reads no other-phase column
+      } else {
+        CHECK(scale > 0.0);
+      }
+      CHECK(diff <= 1e-10 * scale);
+    }
+  }
+}
+
+TEST_CASE("Laplace jump: refused with the exact projection naming both fields", "[surface_tension]") {
+  Scene s = testing::blobInSquare(100.0, "plain_multiphase");
+  s.scheme.ppe = PpeType::Exact;
+  SurfaceTensionSpec st;
+  st.sigma = 1.0;
+  st.form = SurfaceTensionSpec::Form::Jump;
+  s.effects.surfaceTension = st;
+  CHECK_THROWS_WITH(testing::makeStepper(s),
+                    Catch::Contains("effects.surface_tension.form = jump") && Catch::Contains("scheme.ppe = exact"));
+  st.form = SurfaceTensionSpec::Form::Force;
+  s.effects.surfaceTension = st;
+  CHECK_NOTHROW(testing::makeStepper(s));
 }
