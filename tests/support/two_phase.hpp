@@ -58,4 +58,22 @@ inline ParamList params(const std::string& key, const std::string& value) {
   return p;
 }
 
+// A treatment, one of its options (key=value, or nullptr) and the gradient form: the variants
+// the operator tests run through.
+struct TreatmentVariant {
+  const char* model;
+  const char* option;
+  GradientType gradient;
+};
+
+inline Scene withVariant(Scene s, const TreatmentVariant& v) {
+  s.interface.model = v.model;
+  s.scheme.gradient = v.gradient;
+  if (v.option) {
+    const std::string kv = v.option;
+    s.interface.options = params(kv.substr(0, kv.find('=')), kv.substr(kv.find('=') + 1));
+  }
+  return s;
+}
+
 }  // namespace fipsph::testing

@@ -37,25 +37,7 @@ Scene column(double rhoLight, const std::string& model) {
   return s;
 }
 
-IsphStepper disordered(const Scene& s, unsigned seed) {
-  IsphStepper st = testing::makeStepper(s, [&](Particles& P) {
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (Index i = 0; i < P.size(); ++i)
-      if (P.kind[i] == Kind::Fluid) {
-        P.x[i] += 0.15 * s.d * u(gen);
-        P.y[i] += 0.15 * s.d * u(gen);
-      }
-  });
-  st.refreshGeometry();
-  return st;
-}
-
-struct Variant {
-  const char* model;
-  const char* option;  // interface.options key=value, or nullptr
-  GradientType gradient;
-};
+using Variant = testing::TreatmentVariant;
 const Variant kVariants[] = {
     {"single_phase", nullptr, GradientType::CorrectedDifference},
     {"plain_multiphase", nullptr, GradientType::CorrectedDifference},
@@ -68,24 +50,15 @@ const Variant kVariants[] = {
     {"fip", nullptr, GradientType::CorrectedSymmetric},
 };
 
-Scene withVariant(Scene s, const Variant& v) {
-  s.interface.model = v.model;
-  s.scheme.gradient = v.gradient;
-  if (v.option) {
-    const std::string kv = v.option;
-    s.interface.options = testing::params(kv.substr(0, kv.find('=')), kv.substr(kv.find('=') + 1));
-  }
-  return s;
-}
 }  // namespace
 
 TEST_CASE("exact projection: the gradient terms are the gradient the corrector applies", "[projection]") {
   for (const Variant& v : kVariants) {
     for (const bool walls : {false, true}) {
-      const Scene s = withVariant(walls ? column(1.0, v.model) : blob(1.0, v.model), v);
+      const Scene s = testing::withVariant(walls ? column(1.0, v.model) : blob(1.0, v.model), v);
       INFO(v.model << " " << (v.option ? v.option : "") << " gradient " << static_cast<int>(v.gradient)
                    << (walls ? " column" : " blob"));
-      const IsphStepper st = disordered(s, 3);
+      const IsphStepper st = testing::disorderedStepper(s, 3);
       const StepContext ctx = st.context();
       std::unique_ptr<InterfaceModel> model = makeInterfaceModel(s);
       model->prepare(ctx);
@@ -123,8 +96,8 @@ TEST_CASE("exact projection: the source is the gradient's adjoint and no u* gain
       if (std::string(v.model) == "single_phase" && rhoIn == 1.0) continue;  // one fluid: the same case
       INFO(v.model << " " << (v.option ? v.option : "") << " gradient " << static_cast<int>(v.gradient)
                    << " inner density " << rhoIn);
-      const Scene s = withVariant(blob(rhoIn, v.model), v);
-      const IsphStepper st = disordered(s, 5);
+      const Scene s = testing::withVariant(blob(rhoIn, v.model), v);
+      const IsphStepper st = testing::disorderedStepper(s, 5);
       const testing::ProjectionEnergy e = testing::analyseProjection(testing::probeProjection(s, st));
       CHECK(e.adjointDefect < 1e-12);
       CHECK(e.worstGain < 1.0 + 1e-9);

@@ -14,7 +14,6 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 
 #include "core/laplace_jump.hpp"
 #include "strategies/registry.hpp"
@@ -26,11 +25,7 @@ using namespace fipsph;
 
 namespace {
 
-struct Variant {
-  const char* model;
-  const char* option;  // interface.options key=value, or nullptr
-  GradientType gradient;
-};
+using Variant = testing::TreatmentVariant;
 const Variant kVariants[] = {
     {"plain_multiphase", nullptr, GradientType::CorrectedDifference},
     {"plain_multiphase", "interface_coefficient=interface_aware", GradientType::CorrectedDifference},
@@ -40,15 +35,11 @@ const Variant kVariants[] = {
     {"fip", nullptr, GradientType::CorrectedSymmetric},
 };
 
-Scene withVariant(Scene s, const Variant& v) {
-  s.interface.model = v.model;
-  s.scheme.gradient = v.gradient;
+// the variant with the direct solver and no DS: one exact solve of the rows as assembled
+Scene directVariant(Scene s, const Variant& v) {
+  s = testing::withVariant(s, v);
   s.solver.method = "direct";
   s.scheme.stabilisation = StabilisationType::None;
-  if (v.option) {
-    const std::string kv = v.option;
-    s.interface.options = testing::params(kv.substr(0, kv.find('=')), kv.substr(kv.find('=') + 1));
-  }
   return s;
 }
 
@@ -67,19 +58,10 @@ TEST_CASE("Laplace jump: a uniform curvature is held by the pressure with no net
       for (const bool walls : {false, true}) {
         Scene s = walls ? testing::twoPhaseColumn(0.05, 0.5, 0.6, rhoLight, v.model)
                         : testing::blobInSquare(rhoLight, v.model);
-        s = withVariant(s, v);
+        s = directVariant(s, v);
         INFO(v.model << " " << (v.option ? v.option : "") << " gradient " << static_cast<int>(v.gradient) << " light "
                      << rhoLight << (walls ? " column" : " blob"));
-        IsphStepper st = testing::makeStepper(s, [&](Particles& P) {
-          std::mt19937 gen(5);
-          std::uniform_real_distribution<double> u(-1.0, 1.0);
-          for (Index i = 0; i < P.size(); ++i)
-            if (P.kind[i] == Kind::Fluid) {
-              P.x[i] += 0.15 * s.d * u(gen);
-              P.y[i] += 0.15 * s.d * u(gen);
-            }
-        });
-        st.refreshGeometry();
+        const IsphStepper st = testing::disorderedStepper(s, 5);
         const StepContext ctx = st.context();
         const Particles& P = ctx.particles;
         std::unique_ptr<InterfaceModel> model = makeInterfaceModel(s);
@@ -140,19 +122,10 @@ TEST_CASE("Laplace jump: with a varying curvature the acceleration is the sum ov
   for (const Variant& v : kVariants) {
     for (const bool walls : {false, true}) {
       Scene s = walls ? testing::twoPhaseColumn(0.05, 0.5, 0.6, 100.0, v.model) : testing::blobInSquare(100.0, v.model);
-      s = withVariant(s, v);
+      s = directVariant(s, v);
       INFO(v.model << " " << (v.option ? v.option : "") << " gradient " << static_cast<int>(v.gradient)
                    << (walls ? " column" : " blob"));
-      IsphStepper st = testing::makeStepper(s, [&](Particles& P) {
-        std::mt19937 gen(7);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        for (Index i = 0; i < P.size(); ++i)
-          if (P.kind[i] == Kind::Fluid) {
-            P.x[i] += 0.15 * s.d * u(gen);
-            P.y[i] += 0.15 * s.d * u(gen);
-          }
-      });
-      st.refreshGeometry();
+      const IsphStepper st = testing::disorderedStepper(s, 7);
       const StepContext ctx = st.context();
       const Particles& P = ctx.particles;
       const Index n = P.size();
