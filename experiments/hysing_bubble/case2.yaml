@@ -25,7 +25,10 @@ walls:
     free_slip: [left, right]
 effects:
   gravity: {g: [0.0, -0.98]}       # [m/s^2]
-  viscosity: {}
+  # across: the viscous stress acts between the phases as well (the benchmark's equations have one
+  # velocity field with a continuous stress); FIP's own default, within, leaves the interface free
+  # of shear and the bubble rises too slowly (docs/results-surface-tension.md)
+  viscosity: {phases: across}
   surface_tension: {sigma: 1.96}   # [N/m]
 scheme:
   # split DS: the default DS's velocity kicks, cap d_DS / dt, grow as the capillary step shrinks

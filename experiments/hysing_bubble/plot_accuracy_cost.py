@@ -24,7 +24,8 @@ from fipsph_output import read_manifest, save_figure  # noqa: E402
 
 RADIUS = 0.25  # [m]
 LABEL = {"plain_multiphase": "plain multiphase", "fip": "FIP", "ds": "DS", "dspos": "DS on positions",
-         "split": "split DS"}
+         "split": "split DS",
+         "jump": "split DS + Laplace jump"}
 ERRORS = ("circularity_min_error", "rise_velocity_max_error", "centroid_y_final_error")
 
 

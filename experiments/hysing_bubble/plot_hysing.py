@@ -25,7 +25,8 @@ from fipsph_output import frame_at, read_diagnostics, read_manifest, save_figure
 
 RADIUS = 0.25  # [m]
 LABEL = {"plain_multiphase": "plain multiphase", "fip": "FIP", "ds": "DS", "dspos": "DS on positions",
-         "split": "split DS"}
+         "split": "split DS",
+         "jump": "split DS + Laplace jump"}
 COLOR = {("plain_multiphase", "ds"): "C0", ("plain_multiphase", "dspos"): "C2", ("plain_multiphase", "split"): "C4",
          ("fip", "ds"): "C3", ("fip", "dspos"): "C1", ("fip", "split"): "C6"}
 # Hysing et al. (2009), test case 1: the target reference values and their times

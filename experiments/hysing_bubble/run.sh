@@ -3,8 +3,11 @@
 # at R = 10 and 20 d (plain multiphase also at 40 d) and test case 2 at R = 10 d, each with three
 # stabilisations: the default dynamic stabilisation (ds), its displacement applied to positions
 # only (dspos: scheme.stabilisation = ds_positions), and split DS (split: ds_split, the velocity
-# change stops a pair's approach only), into ROOT (default runs/hysing_bubble), then the
-# figures. A run's folder is caseC_MODEL_STAB_D. Resumable: a run whose folder says completed
+# change stops a pair's approach only); FIP's runs of these three with its default viscosity,
+# within its own phase (effects.viscosity.phases = within). Then (jump) split DS with the
+# Laplace jump (effects.surface_tension.form = jump) and the case files' viscosity across the
+# interface, both treatments at R = 10, 20 and 40 d. Into ROOT (default runs/hysing_bubble),
+# then the figures. A run's folder is caseC_MODEL_STAB_D. Resumable: a run whose folder says completed
 # (or broke) is not run again, an interrupted one continues from its last checkpoint. Case 1 at
 # R = 40 d is about an hour a run on one core; the rest about 45 minutes on 2 cores.
 #   experiments/hysing_bubble/run.sh [ROOT]
@@ -21,6 +24,9 @@ for stab in ds dspos split; do
   done
 done
 all="$all case1_plain_multiphase_ds_0.00625 case1_plain_multiphase_split_0.00625"
+for model in plain_multiphase fip; do
+  all="$all case1_${model}_jump_0.025 case1_${model}_jump_0.0125 case1_${model}_jump_0.00625"
+done
 runs=${FIPSPH_HYSING_RUNS:-$all}
 mkdir -p "$root"
 for name in $runs; do
@@ -32,12 +38,17 @@ for name in $runs; do
   model=${rest%_*}
   case $case_ in case1 | case2) ;; *) echo "run.sh: $name: the case must be case1 or case2" >&2; exit 2 ;; esac
   case $model in plain_multiphase | fip) ;; *) echo "run.sh: $name: the model must be plain_multiphase or fip" >&2; exit 2 ;; esac
+  form=force
+  viscosity=""
   case $stab in
     ds) stabilisation=ds ;;
     dspos) stabilisation=ds_positions ;;
     split) stabilisation=ds_split ;;
-    *) echo "run.sh: $name: the stabilisation must be ds, dspos or split" >&2; exit 2 ;;
+    jump) stabilisation=ds_split; form=jump ;;
+    *) echo "run.sh: $name: the stabilisation must be ds, dspos, split or jump" >&2; exit 2 ;;
   esac
+  # the first study's FIP runs: FIP's default viscosity, within its own phase
+  if [ "$model" = fip ] && [ "$form" = force ]; then viscosity="effects.viscosity.phases=within"; fi
   out=$root/$name
   manifest=$out/manifest.yaml
   # a finished run (completed, or broke: its manifest says when and why) is not run again
@@ -52,7 +63,8 @@ for name in $runs; do
     "$fipsph" resume "$partial" --quiet || echo "hysing bubble: $name did not complete: see $out or $partial"
   else
     "$fipsph" run "$here/$case_.yaml" --quiet --force --set "resolution=$d" --set "interface.model=$model" \
-      --set "scheme.stabilisation=$stabilisation" --out "$out" ||
+      --set "scheme.stabilisation=$stabilisation" --set "effects.surface_tension.form=$form" \
+      ${viscosity:+--set "$viscosity"} --out "$out" ||
       echo "hysing bubble: $name did not complete: $manifest says why"
   fi
 done

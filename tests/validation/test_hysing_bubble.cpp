@@ -11,14 +11,17 @@
 // 1.90 s): DS stalls the bubble from t = 0.45 s, and the stall deepens as d shrinks; with DS on
 // positions only (scheme.stabilisation = ds_positions) the times are near the reference's (-2.0 %
 // and -1.9 %) and the values overshoot (+9 % rise velocity); split DS (ds_split), which follows
-// the rise without the stall up to its maximum (the targets it meets within 2 % asserted); FIP's
-// errors; and the bubble contour's area change. With the Laplace jump (effects.surface_tension
-// form: jump) and split DS plain multiphase meets all three targets within 2 % (asserted;
-// measured -1.0 %, +0.8 %, +0.2 %), FIP two of them (-0.1 %, +0.6 %; its maximum rise
-// velocity -3.3 %, locked).
+// the rise without the stall up to its maximum (the targets it meets within 2 % asserted); and
+// the bubble contour's area change. FIP runs with the case file's viscosity across the
+// interface (effects.viscosity.phases = across) and meets all three targets within 2 % with
+// every stabilisation here (asserted; measured with DS -1.8 %, -0.9 %, -0.1 %; split DS -1.8 %,
+// -1.8 %, +0.5 %). With the Laplace jump (effects.surface_tension form: jump) and split DS both
+// treatments meet all three (asserted; plain multiphase -1.0 %, +0.8 %, +0.2 %, FIP +0.3 %,
+// -1.4 %, +0.5 %).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "tests/support/regression_lock.hpp"
 #include "tests/support/run_case.hpp"
@@ -29,11 +32,15 @@ using fipsph::testing::errorOf;
 using fipsph::testing::statisticOf;
 
 namespace {
-const RunSummary& bubble(const std::string& model, const std::string& stabilisation, const std::string& form = "force") {
-  return testing::runCaseOnce(testing::experimentFile("hysing_bubble", "case1.yaml"),
-                              {"interface.model=" + model, "scheme.stabilisation=" + stabilisation, "resolution=0.025",
-                               "effects.surface_tension.form=" + form},
-                              "hysing_case1_" + model + "_" + stabilisation + (form == "force" ? "" : "_" + form));
+// viscosity: effects.viscosity.phases, the case file's (across) unless named
+const RunSummary& bubble(const std::string& model, const std::string& stabilisation, const std::string& form = "force",
+                         const std::string& viscosity = "") {
+  std::vector<std::string> set{"interface.model=" + model, "scheme.stabilisation=" + stabilisation, "resolution=0.025",
+                               "effects.surface_tension.form=" + form};
+  if (!viscosity.empty()) set.push_back("effects.viscosity.phases=" + viscosity);
+  return testing::runCaseOnce(testing::experimentFile("hysing_bubble", "case1.yaml"), set,
+                              "hysing_case1_" + model + "_" + stabilisation + (form == "force" ? "" : "_" + form) +
+                                  (viscosity.empty() ? "" : "_" + viscosity));
 }
 constexpr double kCircularityMinTime = 1.90;   // [s]
 constexpr double kRiseVelocityMaxTime = 0.921;  // [s]
@@ -65,14 +72,16 @@ TEST_CASE("hysing case 1 with DS on positions: the times of the extrema near the
   CHECK(statisticOf(s, "energy_rise_max_over_available") < 1e-3);
 }
 
-TEST_CASE("hysing case 1 FIP: the errors and the stalled times as locked", "[validation][surface_tension]") {
+TEST_CASE("hysing case 1 FIP: the target values within 2 percent at R = 10 d and the stalled times locked",
+          "[validation][surface_tension]") {
   const RunSummary& s = bubble("fip", "ds");
   CHECK(std::abs(errorOf(s, "circularity_min_error")) < 0.02);
-  checkLocked(errorOf(s, "rise_velocity_max_error"), -0.0264);
-  checkLocked(errorOf(s, "centroid_y_final_error"), -0.0236);
-  checkLocked(errorOf(s, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.611);
-  checkLocked(errorOf(s, "circularity_min_time") / kCircularityMinTime - 1.0, 0.306);
-  checkLocked(errorOf(s, "bubble_area_change_max"), 0.0191);
+  CHECK(std::abs(errorOf(s, "rise_velocity_max_error")) < 0.02);
+  CHECK(std::abs(errorOf(s, "centroid_y_final_error")) < 0.02);
+  // DS stalls FIP's bubble as it stalls plain multiphase's: the maximum at 1.61 s
+  checkLocked(errorOf(s, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.749);
+  checkLocked(errorOf(s, "circularity_min_time") / kCircularityMinTime - 1.0, 0.329);
+  checkLocked(errorOf(s, "bubble_area_change_max"), 0.0247);
   CHECK(statisticOf(s, "energy_rise_max_over_available") < 1e-3);
 }
 
@@ -88,13 +97,13 @@ TEST_CASE("hysing case 1 with split DS: the targets met within 2 percent asserte
   CHECK(statisticOf(plain, "energy_rise_max_over_available") < 1e-3);
   const RunSummary& fip = bubble("fip", "ds_split");
   CHECK(std::abs(errorOf(fip, "circularity_min_error")) < 0.02);
+  CHECK(std::abs(errorOf(fip, "rise_velocity_max_error")) < 0.02);
   CHECK(std::abs(errorOf(fip, "centroid_y_final_error")) < 0.02);
-  checkLocked(errorOf(fip, "rise_velocity_max_error"), -0.0555);
-  checkLocked(errorOf(fip, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, -0.113);
+  checkLocked(errorOf(fip, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.120);
   CHECK(statisticOf(fip, "energy_rise_max_over_available") < 1e-3);
 }
 
-TEST_CASE("hysing case 1 with the Laplace jump and split DS: the targets within 2 percent asserted and the rest locked",
+TEST_CASE("hysing case 1 with the Laplace jump and split DS: the targets within 2 percent for both treatments and the times locked",
           "[validation][surface_tension]") {
   const RunSummary& plain = bubble("plain_multiphase", "ds_split", "jump");
   CHECK(std::abs(errorOf(plain, "circularity_min_error")) < 0.02);
@@ -106,8 +115,21 @@ TEST_CASE("hysing case 1 with the Laplace jump and split DS: the targets within 
   CHECK(statisticOf(plain, "energy_rise_max_over_available") < 1e-3);
   const RunSummary& fip = bubble("fip", "ds_split", "jump");
   CHECK(std::abs(errorOf(fip, "circularity_min_error")) < 0.02);
+  CHECK(std::abs(errorOf(fip, "rise_velocity_max_error")) < 0.02);
   CHECK(std::abs(errorOf(fip, "centroid_y_final_error")) < 0.02);
-  checkLocked(errorOf(fip, "rise_velocity_max_error"), -0.0333);
-  checkLocked(errorOf(fip, "circularity_min_time") / kCircularityMinTime - 1.0, 0.155);
+  checkLocked(errorOf(fip, "circularity_min_time") / kCircularityMinTime - 1.0, 0.0804);
+  checkLocked(errorOf(fip, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.226);
   CHECK(statisticOf(fip, "energy_rise_max_over_available") < 1e-3);
+}
+
+TEST_CASE("hysing case 1 FIP with the viscosity within each phase: the interface without shear and the slow rise locked",
+          "[validation][surface_tension]") {
+  // FIP's own default viscosity (phases: within) leaves the interface free of shear stress: the
+  // bubble rises too slowly (measured -3.3 %, against -1.4 % with the stress across it)
+  const RunSummary& within = bubble("fip", "ds_split", "jump", "within");
+  CHECK(std::abs(errorOf(within, "circularity_min_error")) < 0.02);
+  checkLocked(errorOf(within, "rise_velocity_max_error"), -0.0333);
+  const RunSummary& across = bubble("fip", "ds_split", "jump");
+  CHECK(errorOf(within, "rise_velocity_max_error") < errorOf(across, "rise_velocity_max_error") - 0.01);
+  CHECK(statisticOf(within, "energy_rise_max_over_available") < 1e-3);
 }
