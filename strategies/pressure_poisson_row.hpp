@@ -223,7 +223,7 @@ struct SurfaceMoment {
 // the particle's correction matrix. On return `a[k - begin]` holds the (corrected) coefficient
 // of pair k, 0 for excluded pairs; the result holds the extra diagonal of the surface-diagonal
 // variant (0 otherwise) and the row's moment m_i (for a treatment that corrects its own links
-// with it, FipModel).
+// with it, FIP: fip_continuation.hpp, fip_interface_unknowns.hpp).
 //
 // The consistent correction works on the flux q = (1/rho) grad p, which is continuous across
 // an interface (and uniform, = f, in a fluid at rest): the moment is that of the density-free

@@ -5,8 +5,9 @@
 //   Dirichlet row  S p_i = 0                                  (free surface, dry wall)
 // and then the treatment's extra unknowns (FIP pressures). What differs between treatments is
 // a row recipe, a plain struct that meets the concept PressureRowRecipe below (its members are
-// called inside the loop, so keep them inline; see ContinuumModel and FipModel). A recipe that
-// misses a member, or gives one the wrong type, does not compile.
+// called inside the loop, so keep them inline; see ContinuumModel, FipContinuation and
+// FipInterfaceUnknowns). A recipe that misses a member, or gives one the wrong type, does not
+// compile.
 #pragma once
 
 #include <concepts>
