@@ -331,6 +331,7 @@ void FipInterfaceUnknowns::pressureGradient(const StepContext& ctx, std::span<co
     } else {
       addPressureGradient(ctx, L_, pressure, i, P.rho[i], same, one, gradX[i], gradY[i]);
     }
+    if (fipRow_[i] < 0) continue;  // no other-phase neighbour: no FIP term
     if (!symmetric) {
       // (p_iF - p_i) L_i g_i (FIP eq. 6)
       const double c = solution[fipRow_[i]] - pressure(i);
