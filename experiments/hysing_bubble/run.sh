@@ -9,7 +9,7 @@
 # interface, both treatments at R = 10, 20 and 40 d. Into ROOT (default runs/hysing_bubble),
 # then the figures. A run's folder is caseC_MODEL_STAB_D. Resumable: a run whose folder says completed
 # (or broke) is not run again, an interrupted one continues from its last checkpoint. Case 1 at
-# R = 40 d is about an hour a run on one core; the rest about 45 minutes on 2 cores.
+# R = 40 d is about an hour a run on one core (four runs); the rest about an hour on 2 cores.
 #   experiments/hysing_bubble/run.sh [ROOT]
 #   FIPSPH_HYSING_RUNS="case1_fip_split_0.0125" experiments/hysing_bubble/run.sh   (a subset)
 set -eu
