@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Hysing et al.'s test case 1: what each treatment and stabilisation buys in error for its cost.
 
-usage: plot_accuracy_cost.py OUT.png ROOT
-ROOT holds the runs of run.sh (caseC_MODEL_STAB_D). For every finished test case 1 run, the
+usage: plot_accuracy_cost.py OUT.png ROOT [STABS]
+ROOT holds the runs of run.sh (caseC_MODEL_STAB_D); STABS, a comma-separated list (ds, dspos,
+split, jump), keeps only those runs (default: every run). For every finished test case 1 run, the
 largest of the three benchmark errors (minimum circularity, maximum rise velocity, centroid at
 t = 3 s; each |relative error| against the paper's target) against the run's wall time, one
 line per treatment and stabilisation through its resolutions (marked R / d), and the 2 % band
@@ -50,10 +51,16 @@ def finished_runs(root):
 
 
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     out, root = sys.argv[1], sys.argv[2]
     runs = finished_runs(root)
+    if len(sys.argv) == 4:
+        keep = sys.argv[3].split(",")
+        unknown = [k for k in keep if k not in LABEL]
+        if unknown:
+            sys.exit(f"STABS: {', '.join(unknown)} not one of ds, dspos, split, jump")
+        runs = {k: v for k, v in runs.items() if k[1] in keep}
     if not runs:
         sys.exit(f"no finished test case 1 runs in {root}")
     fig, ax = plt.subplots(figsize=(9.5, 5.0))

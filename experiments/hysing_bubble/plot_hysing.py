@@ -3,7 +3,8 @@
 
 usage: plot_hysing.py OUT.png ROOT [CASE]
 ROOT holds the runs of run.sh, one folder caseC_MODEL_STAB_D each (C the test case, 1 or 2;
-MODEL plain_multiphase or fip; STAB ds, dspos or split, the stabilisation; D the spacing [m]).
+MODEL plain_multiphase or fip; STAB ds, dspos or split, the stabilisation; D the spacing [m]; the
+jump runs, STAB jump, are left out: plot_forms.py draws them).
 CASE (default 1) picks the test case plotted. Top: the centroid's height, the mean rise
 velocity of the default DS and of split DS at every resolution (the stall), then the rise
 velocity and the circularity of each treatment's finest run; bottom: its centroid, the errors

@@ -53,7 +53,7 @@ for name in $runs; do
   manifest=$out/manifest.yaml
   # a finished run (completed, or broke: its manifest says when and why) is not run again
   if [ -f "$manifest" ] && grep -qE 'status: "(completed|broke)"' "$manifest"; then continue; fi
-  echo "hysing bubble: $case_, $model, $stabilisation, d = $d m"
+  echo "hysing bubble: $case_, $model, $stabilisation, surface tension $form, d = $d m"
   # a run that breaks is a result (the study goes on); one that stopped early (interrupted,
   # killed, stopped at a step limit) continues from its checkpoint, a staging folder included
   partial=$(ls -d "$out".partial-* 2>/dev/null | tail -n 1 || true)
@@ -70,4 +70,5 @@ for name in $runs; do
 done
 /usr/bin/python3 "$here/plot_hysing.py" "$root/hysing_case1.png" "$root" 1
 /usr/bin/python3 "$here/plot_hysing.py" "$root/hysing_case2.png" "$root" 2
-/usr/bin/python3 "$here/plot_accuracy_cost.py" "$root/hysing_accuracy_cost.png" "$root"
+/usr/bin/python3 "$here/plot_accuracy_cost.py" "$root/hysing_accuracy_cost.png" "$root" ds,dspos,split
+/usr/bin/python3 "$here/plot_accuracy_cost.py" "$root/hysing_jump_accuracy_cost.png" "$root" jump

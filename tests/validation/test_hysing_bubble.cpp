@@ -5,8 +5,8 @@
 // closed, viscous flow: kinetic plus potential energy cannot rise (the surface energy, least for
 // the round bubble of the start, can only take energy).
 //
-// Asserted: the energy, and with the default DS the three target values within 2 % (the
-// benchmark's bound; measured -1.5 %, +0.5 %, +0.1 %). Locked (docs/results-surface-tension.md):
+// Asserted: the energy, and for plain multiphase with the default DS the three target values
+// within 2 % (the benchmark's bound; measured -1.5 %, +0.5 %, +0.1 %). Locked (docs/results-surface-tension.md):
 // the times of the extrema, which the default DS misses (1.29 s and 2.72 s against 0.92 s and
 // 1.90 s): DS stalls the bubble from t = 0.45 s, and the stall deepens as d shrinks; with DS on
 // positions only (scheme.stabilisation = ds_positions) the times are near the reference's (-2.0 %
@@ -17,7 +17,8 @@
 // every stabilisation here (asserted; measured with DS -1.8 %, -0.9 %, -0.1 %; split DS -1.8 %,
 // -1.8 %, +0.5 %). With the Laplace jump (effects.surface_tension form: jump) and split DS both
 // treatments meet all three (asserted; plain multiphase -1.0 %, +0.8 %, +0.2 %, FIP +0.3 %,
-// -1.4 %, +0.5 %).
+// -1.4 %, +0.5 %). FIP with the viscosity within each phase (its own default): the rise
+// velocity -3.3 % locked, and slower than with the stress across the interface.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
