@@ -21,6 +21,7 @@
 
 #include "core/scene/scene_parser.hpp"
 #include "strategies/registry.hpp"
+#include "tests/support/regression_lock.hpp"
 #include "tests/support/run_case.hpp"
 #include "tests/support/stepper.hpp"
 
@@ -99,4 +100,36 @@ TEST_CASE("density limit: a dam-break column half labelled 999 runs as single ph
     CHECK(near.velocity / far.velocity == Approx(0.1).epsilon(0.3));
     CHECK(near.pressure / far.pressure == Approx(0.1).epsilon(0.3));
   }
+}
+
+TEST_CASE("density limit with a viscous column: FIP keeps it with the stress across the interface and loses it within each phase",
+          "[validation][consistency]") {
+  // The same dam break with mu = 1 Pa s (nu = 1e-3 m^2/s, a thousand times water's), so that the
+  // shear between the two halves matters by t = 0.04 s. With the viscosity within each phase
+  // (FIP's default, effects.viscosity.phases: auto) the labelled interface carries no shear
+  // stress at any density: the difference does not shrink with 1 - rho2 / rho1 (measured 2.2e-3
+  // at both 999 and 999.9). With the stress across it, the run tends to single phase in
+  // proportion (measured 2.5e-4, 2.5e-5).
+  const std::string single = testing::experimentScene("dam_break");
+  const std::string labelled = testing::experimentFile("dam_break", "labelled.yaml");
+  const State reference = run(single, {"fluids.0.viscosity=1.0"});
+  const double d = 0.0073;  // [m]
+  const auto labelledRun = [&](const std::string& phases, const std::string& rho2, const std::string& mu2) {
+    return difference(reference,
+                      run(labelled, {"interface.model=fip", "fluids.0.viscosity=1.0", "fluids.1.density=" + rho2,
+                                     "fluids.1.viscosity=" + mu2, "effects.viscosity.phases=" + phases}),
+                      d);
+  };
+  const Difference acrossFar = labelledRun("across", "999", "0.999");
+  const Difference acrossNear = labelledRun("across", "999.9", "0.9999");
+  INFO("across: velocity " << acrossFar.velocity << " at 999, " << acrossNear.velocity << " at 999.9");
+  CHECK(acrossFar.velocity < 2e-3);
+  CHECK(acrossFar.pressure < 2e-3);
+  CHECK(acrossNear.velocity / acrossFar.velocity == Approx(0.1).epsilon(0.3));
+  const Difference withinFar = labelledRun("within", "999", "0.999");
+  const Difference withinNear = labelledRun("within", "999.9", "0.9999");
+  INFO("within: velocity " << withinFar.velocity << " at 999, " << withinNear.velocity << " at 999.9");
+  testing::checkLocked(withinFar.velocity, 2.2e-3);
+  // no limit: a tenth of the density difference leaves the error where it was
+  CHECK(withinNear.velocity / withinFar.velocity > 0.7);
 }
