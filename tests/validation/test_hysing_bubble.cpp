@@ -43,6 +43,12 @@ const RunSummary& bubble(const std::string& model, const std::string& stabilisat
                               "hysing_case1_" + model + "_" + stabilisation + (form == "force" ? "" : "_" + form) +
                                   (viscosity.empty() ? "" : "_" + viscosity));
 }
+// the benchmark's bound on its three target values
+void checkTargetsWithin2Percent(const RunSummary& s) {
+  CHECK(std::abs(errorOf(s, "circularity_min_error")) < 0.02);
+  CHECK(std::abs(errorOf(s, "rise_velocity_max_error")) < 0.02);
+  CHECK(std::abs(errorOf(s, "centroid_y_final_error")) < 0.02);
+}
 constexpr double kCircularityMinTime = 1.90;   // [s]
 constexpr double kRiseVelocityMaxTime = 0.921;  // [s]
 }  // namespace
@@ -50,9 +56,7 @@ constexpr double kRiseVelocityMaxTime = 0.921;  // [s]
 TEST_CASE("hysing case 1 plain multiphase: the target values within 2 percent at R = 10 d and the stalled times locked",
           "[validation][surface_tension]") {
   const RunSummary& s = bubble("plain_multiphase", "ds");
-  CHECK(std::abs(errorOf(s, "circularity_min_error")) < 0.02);
-  CHECK(std::abs(errorOf(s, "rise_velocity_max_error")) < 0.02);
-  CHECK(std::abs(errorOf(s, "centroid_y_final_error")) < 0.02);
+  checkTargetsWithin2Percent(s);
   checkLocked(errorOf(s, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.405);
   checkLocked(errorOf(s, "circularity_min_time") / kCircularityMinTime - 1.0, 0.432);
   checkLocked(errorOf(s, "bubble_area_change_max"), 0.0282);
@@ -76,9 +80,7 @@ TEST_CASE("hysing case 1 with DS on positions: the times of the extrema near the
 TEST_CASE("hysing case 1 FIP: the target values within 2 percent at R = 10 d and the stalled times locked",
           "[validation][surface_tension]") {
   const RunSummary& s = bubble("fip", "ds");
-  CHECK(std::abs(errorOf(s, "circularity_min_error")) < 0.02);
-  CHECK(std::abs(errorOf(s, "rise_velocity_max_error")) < 0.02);
-  CHECK(std::abs(errorOf(s, "centroid_y_final_error")) < 0.02);
+  checkTargetsWithin2Percent(s);
   // DS stalls FIP's bubble as it stalls plain multiphase's: the maximum at 1.61 s
   checkLocked(errorOf(s, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.749);
   checkLocked(errorOf(s, "circularity_min_time") / kCircularityMinTime - 1.0, 0.329);
@@ -97,9 +99,7 @@ TEST_CASE("hysing case 1 with split DS: the targets met within 2 percent asserte
   checkLocked(errorOf(plain, "circularity_min_time") / kCircularityMinTime - 1.0, 0.296);
   CHECK(statisticOf(plain, "energy_rise_max_over_available") < 1e-3);
   const RunSummary& fip = bubble("fip", "ds_split");
-  CHECK(std::abs(errorOf(fip, "circularity_min_error")) < 0.02);
-  CHECK(std::abs(errorOf(fip, "rise_velocity_max_error")) < 0.02);
-  CHECK(std::abs(errorOf(fip, "centroid_y_final_error")) < 0.02);
+  checkTargetsWithin2Percent(fip);
   checkLocked(errorOf(fip, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.120);
   CHECK(statisticOf(fip, "energy_rise_max_over_available") < 1e-3);
 }
@@ -107,17 +107,13 @@ TEST_CASE("hysing case 1 with split DS: the targets met within 2 percent asserte
 TEST_CASE("hysing case 1 with the Laplace jump and split DS: the targets within 2 percent for both treatments and the times locked",
           "[validation][surface_tension]") {
   const RunSummary& plain = bubble("plain_multiphase", "ds_split", "jump");
-  CHECK(std::abs(errorOf(plain, "circularity_min_error")) < 0.02);
-  CHECK(std::abs(errorOf(plain, "rise_velocity_max_error")) < 0.02);
-  CHECK(std::abs(errorOf(plain, "centroid_y_final_error")) < 0.02);
+  checkTargetsWithin2Percent(plain);
   // the least circularity still comes late (2.38 s against 1.90 s)
   checkLocked(errorOf(plain, "circularity_min_time") / kCircularityMinTime - 1.0, 0.252);
   checkLocked(errorOf(plain, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.102);
   CHECK(statisticOf(plain, "energy_rise_max_over_available") < 1e-3);
   const RunSummary& fip = bubble("fip", "ds_split", "jump");
-  CHECK(std::abs(errorOf(fip, "circularity_min_error")) < 0.02);
-  CHECK(std::abs(errorOf(fip, "rise_velocity_max_error")) < 0.02);
-  CHECK(std::abs(errorOf(fip, "centroid_y_final_error")) < 0.02);
+  checkTargetsWithin2Percent(fip);
   checkLocked(errorOf(fip, "circularity_min_time") / kCircularityMinTime - 1.0, 0.0804);
   checkLocked(errorOf(fip, "rise_velocity_max_time") / kRiseVelocityMaxTime - 1.0, 0.226);
   CHECK(statisticOf(fip, "energy_rise_max_over_available") < 1e-3);
