@@ -26,7 +26,7 @@ std::vector<TreatmentEntry>& table() {
       {"plain_multiphase", "all phases one continuum, harmonic-mean links (the conventional scheme)",
        optionsOf<PlainMultiphaseModel>, makeTreatment<PlainMultiphaseModel>, P::Across},
       {"fip", "Fluid Interphase Particles: phases meet through virtual particles with their own pressures",
-       optionsOf<FipModel>, makeTreatment<FipModel>, P::Within},
+       optionsOf<FipModel>, makeTreatment<FipModel>, P::Across},
   };
   return entries;
 }

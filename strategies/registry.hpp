@@ -18,8 +18,9 @@ struct TreatmentEntry {
   std::string summary;                                      // one line, for --help and the docs
   std::vector<OptionDoc> (*options)();                      // its interface.options, for the docs
   std::unique_ptr<InterfaceModel> (*make)(const ParamList& options);
-  // What effects.viscosity.phases: auto means under this treatment: within for FIP (its phases
-  // meet through the pressure only, docs/method.md section 11), across for the others.
+  // What effects.viscosity.phases: auto means under this treatment: across for the three of
+  // this library (the stress continuous across the interface, so that a two-fluid treatment
+  // tends to the one-fluid scheme as the densities become equal: docs/method.md section 11).
   ViscositySpec::Phases viscosityPhases;
 };
 

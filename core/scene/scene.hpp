@@ -88,8 +88,8 @@ struct CentralForceSpec {
 struct ViscositySpec {
   // Which neighbours a particle's viscous sum runs over: its own phase only, or every fluid.
   // Auto is resolved by the interface treatment when a run is set up (withTreatmentDefaults,
-  // strategies/registry.hpp): within for fip (its phases meet through the pressure only,
-  // docs/method.md section 11), across otherwise.
+  // strategies/registry.hpp): across for the three built-in treatments (docs/method.md
+  // section 11); within leaves the interface without shear stress.
   enum class Phases { Auto, Within, Across };
   Phases phases = Phases::Auto;
 };

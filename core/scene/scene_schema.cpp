@@ -496,7 +496,7 @@ const Block<ViscositySpec>& viscosityBlock() {
       "laminar (Morris form), each fluid's viscosity",
       {choice("phases", &ViscositySpec::phases, viscosityPhasesNames,
               "within: a particle's viscous sum runs over its own phase only; across: over every fluid "
-              "(harmonic mean of mu); auto: within for interface.model fip, across otherwise (the "
+              "(harmonic mean of mu); auto: the treatment's choice, across for the built-in ones (the "
               "resolved scene writes the value used)")},
       nullptr};
   return b;

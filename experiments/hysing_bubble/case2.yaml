@@ -26,8 +26,9 @@ walls:
 effects:
   gravity: {g: [0.0, -0.98]}       # [m/s^2]
   # across: the viscous stress acts between the phases as well (the benchmark's equations have one
-  # velocity field with a continuous stress); FIP's own default, within, leaves the interface free
-  # of shear and the bubble rises too slowly (docs/results-surface-tension.md)
+  # velocity field with a continuous stress), every treatment's default, written here because
+  # the benchmark depends on it; within leaves the interface free of shear and the bubble rises
+  # too slowly (docs/results-surface-tension.md)
   viscosity: {phases: across}
   surface_tension: {sigma: 1.96}   # [N/m]
 scheme:

@@ -47,7 +47,7 @@ for name in $runs; do
     jump) stabilisation=ds_split; form=jump ;;
     *) echo "run.sh: $name: the stabilisation must be ds, dspos, split or jump" >&2; exit 2 ;;
   esac
-  # the first study's FIP runs: FIP's default viscosity, within its own phase
+  # the first study's FIP runs: the viscosity within each phase, as they were made
   if [ "$model" = fip ] && [ "$form" = force ]; then viscosity="effects.viscosity.phases=within"; fi
   out=$root/$name
   manifest=$out/manifest.yaml

@@ -61,8 +61,8 @@ TEST_CASE("capillary wave FIP 1000:1: completes with the wave lost in the work o
   const RunSummary& s = wave("fip");
   INFO(formatSummary(s));
   REQUIRE(s.completed);
-  checkLocked(workOverSurfaceEnergy(s), 110.6);
-  checkLocked(testing::errorOf(s, "wave_period"), 6.44);
+  checkLocked(workOverSurfaceEnergy(s), 44.8);
+  checkLocked(testing::errorOf(s, "wave_period"), 2.46);
 }
 
 TEST_CASE("capillary wave plain multiphase 1000:1: completes with one zero crossing as locked",

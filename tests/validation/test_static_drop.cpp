@@ -7,13 +7,13 @@
 // Bounds: with plain multiphase the jump is within 2 % of sigma / R at R = 20 d and 40 d, at
 // 1:1000 (measured -0.09 % and -0.13 %; +7.7 % at R = 10 d, where the error shrinks from). Locked
 // (docs/results-surface-tension.md): at R = 20 d the errors of plain multiphase and FIP at 1:1000
-// and 1:10 (FIP -1.6 % and -2.0 %); FIP's at R = 40 d, which does not converge (-11 %: its jump
-// drifts down through the run); and the spurious currents, which do not shrink with d
+// and 1:10 (FIP +1.2 % and +0.6 %); FIP's at R = 40 d, which does not converge (+4.2 %; -11 %
+// with the viscosity within each phase, locked below); and the spurious currents, which do not shrink with d
 // (max |u| mu / sigma 0.022, 0.033, 0.048 at R = 10, 20, 40 d with plain multiphase at 1:1000:
 // the normals' lattice noise, a fixed angle, is differentiated over h).
 // The Laplace jump (form: jump, core/laplace_jump.hpp) holds a uniform curvature exactly; its
 // jump is within 2 % of Laplace at R = 20 d and 40 d with both treatments (asserted; measured
-// plain +1.0 % and +0.5 %, FIP +0.45 % and +0.42 % at 1:1000), and its currents, set by the
+// plain +1.0 % and +0.5 %, FIP +1.1 % and -0.2 % at 1:1000), and its currents, set by the
 // curvature's own noise, are locked (0.038 and 0.039 at R = 20 d: no smaller than the force's).
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -61,8 +61,8 @@ TEST_CASE("static drop: the jump error and spurious currents of both treatments 
   };
   for (const Locked& c : {Locked{"plain_multiphase", 1, "0.0125", -0.00089, 0.0330},
                           Locked{"plain_multiphase", 100, "0.0125", -0.00442, 0.0297},
-                          Locked{"fip", 1, "0.0125", -0.0156, 0.0351}, Locked{"fip", 100, "0.0125", -0.0198, 0.0328},
-                          Locked{"fip", 1, "0.00625", -0.110, 0.0448}}) {
+                          Locked{"fip", 1, "0.0125", 0.0122, 0.0339}, Locked{"fip", 100, "0.0125", 0.0059, 0.0307},
+                          Locked{"fip", 1, "0.00625", 0.0424, 0.0446}}) {
     INFO(c.model << " 1000:" << c.outer << " d = " << c.d);
     const RunSummary& s = drop(c.model, c.outer, c.d);
     checkLocked(jumpError(s), c.jumpError);
@@ -70,6 +70,19 @@ TEST_CASE("static drop: the jump error and spurious currents of both treatments 
     // closed and viscous: kinetic plus surface energy never above its start (measured: never)
     CHECK(energyRise(s) <= 1e-4);
   }
+}
+
+// FIP with the viscosity within each phase (effects.viscosity.phases = within): the interface
+// carries no shear stress, and at R = 40 d the jump drifts down through the run to -11 % of
+// Laplace, against +4.2 % with the default, across (docs/method.md section 11). Locked, and
+// asserted worse than across.
+TEST_CASE("static drop FIP with the viscosity within each phase: the jump at R = 40 d as locked and worse than across",
+          "[validation][surface_tension]") {
+  const RunSummary& within = testing::runCaseOnce(
+      testing::experimentScene("static_drop"),
+      {"interface.model=fip", "resolution=0.00625", "effects.viscosity.phases=within"}, "static_drop_fip_1_0.00625_within");
+  checkLocked(jumpError(within), -0.110);
+  CHECK(std::abs(jumpError(within)) > std::abs(jumpError(drop("fip", 1, "0.00625"))));
 }
 
 TEST_CASE("static drop with the Laplace jump: within 2 percent of Laplace at R = 20 d and 40 d with both treatments",
