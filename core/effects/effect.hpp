@@ -1,5 +1,6 @@
 // An effect is one non-pressure term of the momentum equation that a scene names (gravity,
-// central force, viscosity, surface tension). Each is one object with one loop; the predictor
+// central force, viscosity, surface tension, or one added with registerEffect,
+// core/effects/effect_registry.hpp). Each is one object with one loop; the predictor
 // asks every effect in the scene's list to add its acceleration, so an effect the scene does
 // not name is never built, never computed and allocates nothing.
 #pragma once

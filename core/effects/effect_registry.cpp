@@ -7,9 +7,27 @@
 #include "core/lattice_calibration.hpp"
 #include "core/scene/scene_checks.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace fipsph {
+
+namespace {
+// the builders of the registered effects, by key (their declarations: scene_detail::effectDeclarations)
+std::vector<std::pair<std::string, effect_detail::AnyEffectBuilder>>& builders() {
+  static std::vector<std::pair<std::string, effect_detail::AnyEffectBuilder>> b;
+  return b;
+}
+}  // namespace
+
+namespace effect_detail {
+void addEffect(scene_detail::EffectDeclaration declaration, AnyEffectBuilder build) {
+  std::string key = declaration.key;
+  scene_detail::declareEffect(std::move(declaration));  // refuses a key that is taken
+  builders().emplace_back(std::move(key), std::move(build));
+}
+}  // namespace effect_detail
 
 std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kernel& kernel,
                                                   double fluidRadius) {
@@ -48,6 +66,14 @@ std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Kern
     effects.push_back(std::make_unique<SurfaceTension>(e.surfaceTension->sigma, scene.fluids[0].density,
                                                        scene.fluids[1].density, kernel.h(), form,
                                                        e.surfaceTension->curvaturePasses));
+  }
+  const EffectBuildContext context{scene, kernel, fluidRadius};
+  for (const EffectsSpec::Registered& r : e.registered) {
+    const auto b = std::find_if(builders().begin(), builders().end(), [&r](const auto& k) { return k.first == r.key; });
+    if (b == builders().end()) throw std::logic_error("effects." + r.key + " reached the run but is not a registered effect");
+    std::unique_ptr<Effect> made = b->second(r.spec, context);
+    if (!made) throw std::logic_error("the builder of effects." + r.key + " made no effect");
+    effects.push_back(std::move(made));
   }
   return effects;
 }

@@ -7,10 +7,12 @@
 // is generated from them).
 #pragma once
 
+#include <any>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 // The numerics choices a scheme block names live with their numerics:
@@ -111,6 +113,21 @@ struct EffectsSpec {
   std::optional<CentralForceSpec> centralForce;
   std::optional<ViscositySpec> viscosity;
   std::optional<SurfaceTensionSpec> surfaceTension;
+  // The registered effects the scene names (registerEffect, core/effects/effect_registry.hpp),
+  // in the order they were registered: each its key and the spec struct its block read.
+  struct Registered {
+    std::string key;
+    std::any spec;
+  };
+  std::vector<Registered> registered;
+
+  // The spec of the registered effect `key`, or nullptr when the scene does not name it.
+  template <class Spec>
+  [[nodiscard]] const Spec* find(std::string_view key) const {
+    for (const Registered& r : registered)
+      if (r.key == key) return std::any_cast<Spec>(&r.spec);
+    return nullptr;
+  }
 };
 
 // The shared ISPH discretisation (docs/method.md section 1). Defaults: docs/method.md.

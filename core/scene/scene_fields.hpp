@@ -2,19 +2,24 @@
 // with how to read it from the file and how to write it back. The parser (scene_parser.cpp),
 // the resolved-scene writer (scene_writer.cpp), the messages of `fipsph validate` and the field
 // tables of docs/scene-reference.md all come from these declarations (scene_schema.cpp), so a
-// new field is one line there. Internal to core/scene.
+// new field is one line there. Internal to core/scene, but for the effects registered beside
+// the built-in ones, which declare their blocks with it (core/effects/effect_registry.hpp).
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "core/scene/expression_field.hpp"
+#include "core/scene/scene_names.hpp"
 #include "core/scene/yaml_reader.hpp"
 
 namespace fipsph::scene_detail {
@@ -84,13 +89,14 @@ struct BlockRead {
   }
 };
 
+// (Every member has an initialiser, so that a designated initialiser may leave any out.)
 template <class B>
 struct Block {
-  std::string path;     // as the docs and messages name it: "scheme", "fluids[i]"
-  std::string comment;  // the resolved scene's comment on the block's first line ("" = none)
-  std::vector<Field<B>> fields;
+  std::string path = {};     // as the docs and messages name it: "scheme", "fluids[i]"
+  std::string comment = {};  // the resolved scene's comment on the block's first line ("" = none)
+  std::vector<Field<B>> fields = {};
   // Checks that relate fields of the block (beta_low <= beta), after every field is read.
-  std::function<void(const B&, BlockRead&, IssueLog&)> check;
+  std::function<void(const B&, BlockRead&, IssueLog&)> check = {};
 };
 
 // ---------------------------------------------------------------------------- text of values
@@ -271,6 +277,150 @@ std::string markdownRows(const Block<B>& block, const std::string& prefix = "") 
 
 inline const char* markdownHeader() {
   return "| field | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
+}
+
+// ------------------------------------------------------------------ declaring a field
+//
+// One constructor per kind of value, each binding a field to a member of its block's struct:
+// the block declarations (scene_schema.cpp, and an effect's own block, core/effects/
+// effect_registry.hpp) are lists of these, e.g. number("omega", &CentralForceSpec::omega,
+// nonNegative("1/s"), "Omega in f = -Omega^2 (x - center)").
+
+inline IntegerRule atLeast(long long lo, bool orInfinity = false) {
+  IntegerRule r;
+  r.lo = lo;
+  r.allowInfinity = orInfinity;
+  return r;
+}
+inline IntegerRule between(long long lo, long long hi) {
+  IntegerRule r;
+  r.lo = lo;
+  r.hi = hi;
+  return r;
+}
+inline NumberRule orInfinity(NumberRule r) {
+  r.allowInfinity = true;
+  return r;
+}
+
+template <class F>
+F required(F f) {
+  f.required = true;
+  return f;
+}
+template <class F>
+F when(F f, std::string key, std::string value) {
+  f.whenKey = std::move(key);
+  f.whenValue = std::move(value);
+  return f;
+}
+template <class F>
+F defaultIs(F f, std::string text) {
+  f.defaultText = std::move(text);
+  return f;
+}
+
+// The declaration part every field has; the helpers below add how it is read and written.
+template <class B>
+Field<B> field(std::string key, std::string type, std::string unit, std::string allowed, std::string doc) {
+  Field<B> f;
+  f.key = std::move(key);
+  f.type = std::move(type);
+  f.unit = std::move(unit);
+  f.allowed = std::move(allowed);
+  f.doc = std::move(doc);
+  return f;
+}
+
+template <class B>
+Field<B> number(std::string key, double B::*m, NumberRule rule, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "number", rule.unit, rule.describe(), std::move(doc));
+  f.read = [m, rule](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return n.real(k, b.*m, rule, c.required);
+  };
+  f.write = [m](const B& b) { return yamlReal(b.*m); };
+  return f;
+}
+
+template <class B, class I>
+Field<B> integer(std::string key, I B::*m, IntegerRule rule, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "integer", "", rule.describe(), std::move(doc));
+  f.read = [m, rule](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return n.integer(k, b.*m, rule, c.required);
+  };
+  f.write = [m](const B& b) { return yamlCount(static_cast<std::int64_t>(b.*m)); };
+  return f;
+}
+
+template <class B>
+Field<B> flag(std::string key, bool B::*m, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "bool", "", "true or false", std::move(doc));
+  f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext&) { return n.boolean(k, b.*m); };
+  f.write = [m](const B& b) { return std::string(b.*m ? "true" : "false"); };
+  return f;
+}
+
+// A word from `names`; `renamed` lists earlier words still read, each with a note on stderr
+// (once per process) naming the new one.
+template <class B, class E>
+Field<B> choice(std::string key, E B::*m, const NameTable<E>& (*names)(), std::string doc,
+                std::vector<std::pair<std::string, std::string>> renamed = {}) {
+  std::vector<std::string> words;
+  for (const auto& [word, value] : names()) words.push_back("`" + word + "`");
+  Field<B> f = field<B>(std::move(key), "choice", "", joinNames(words), std::move(doc));
+  f.read = [m, names, renamed](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    if (n.has(k) && n.get(k).IsScalar())
+      for (const auto& [old, now] : renamed)
+        if (n.get(k).Scalar() == old) {
+          static std::set<std::string> noted;
+          if (noted.insert(n.childPath(k) + old).second)
+            fmt::print(stderr, "note: {} = {} is deprecated; it is now called {}\n", n.childPath(k), old, now);
+          for (const auto& [word, value] : names())
+            if (word == now) b.*m = value;
+          return true;
+        }
+    return n.choice(k, b.*m, names(), c.required);
+  };
+  f.write = [m, names](const B& b) { return nameOf(names(), b.*m); };
+  return f;
+}
+
+template <class B>
+Field<B> point(std::string key, Point B::*m, const char* unit, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "point", unit, "[x, y], two finite numbers", std::move(doc));
+  f.read = [m, unit](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return n.point(k, b.*m, unit, c.required);
+  };
+  f.write = [m](const B& b) { return yamlPoint((b.*m).x, (b.*m).y); };
+  return f;
+}
+
+// A point that may be left out (std::nullopt: the documented default applies).
+template <class B>
+Field<B> optionalPoint(std::string key, std::optional<Point> B::*m, const char* unit,
+                       std::string doc, std::string defaultText) {
+  Field<B> f = field<B>(std::move(key), "point", unit, "[x, y], two finite numbers", std::move(doc));
+  f.defaultText = std::move(defaultText);
+  f.read = [m, unit](MapNode& n, const std::string& k, B& b, FieldReadContext&) {
+    if (!n.present(k)) return true;
+    Point p;
+    if (!n.point(k, p, unit)) return false;
+    b.*m = p;
+    return true;
+  };
+  f.write = [m](const B& b) { return b.*m ? yamlPoint((b.*m)->x, (b.*m)->y) : std::string(); };
+  return f;
+}
+
+// Free text (any string, "" included).
+template <class B>
+Field<B> text(std::string key, std::string B::*m, std::string doc) {
+  Field<B> f = field<B>(std::move(key), "string", "", "any text", std::move(doc));
+  f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
+    return n.string(k, b.*m, c.required);
+  };
+  f.write = [m](const B& b) { return yamlQuote(b.*m); };
+  return f;
 }
 
 }  // namespace fipsph::scene_detail

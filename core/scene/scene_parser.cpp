@@ -156,6 +156,14 @@ void parseEffects(MapNode& root, Scene& scene, SceneMarks& marks) {
     slot.emplace();
     optionalBlock(m, key, *slot, block, marks);
   });
+  for (const EffectDeclaration& d : effectDeclarations()) {
+    if (!m.present(d.key)) continue;
+    std::any& spec = scene.effects.registered.emplace_back(EffectsSpec::Registered{d.key, d.defaults()}).spec;
+    MapNode e(m.log(), m.get(d.key), m.childPath(d.key), m.markOf(d.key));
+    if (!e.ok()) continue;
+    d.read(e, spec, marks.expressions);
+    e.finish();
+  }
   m.finish();
 }
 

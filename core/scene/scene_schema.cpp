@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -21,144 +22,7 @@ namespace fipsph::scene_detail {
 
 namespace {
 
-// ------------------------------------------------------------------- how each type is read
-
-IntegerRule atLeast(long long lo, bool orInfinity = false) {
-  IntegerRule r;
-  r.lo = lo;
-  r.allowInfinity = orInfinity;
-  return r;
-}
-IntegerRule between(long long lo, long long hi) {
-  IntegerRule r;
-  r.lo = lo;
-  r.hi = hi;
-  return r;
-}
-NumberRule orInfinity(NumberRule r) {
-  r.allowInfinity = true;
-  return r;
-}
-
-template <class F>
-F required(F f) {
-  f.required = true;
-  return f;
-}
-template <class F>
-F when(F f, std::string key, std::string value) {
-  f.whenKey = std::move(key);
-  f.whenValue = std::move(value);
-  return f;
-}
-template <class F>
-F defaultIs(F f, std::string text) {
-  f.defaultText = std::move(text);
-  return f;
-}
-
-// The declaration part every field has; the helpers below add how it is read and written.
-template <class B>
-Field<B> field(std::string key, std::string type, std::string unit, std::string allowed, std::string doc) {
-  Field<B> f;
-  f.key = std::move(key);
-  f.type = std::move(type);
-  f.unit = std::move(unit);
-  f.allowed = std::move(allowed);
-  f.doc = std::move(doc);
-  return f;
-}
-
-template <class B>
-Field<B> number(std::string key, double B::*m, NumberRule rule, std::string doc) {
-  Field<B> f = field<B>(std::move(key), "number", rule.unit, rule.describe(), std::move(doc));
-  f.read = [m, rule](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
-    return n.real(k, b.*m, rule, c.required);
-  };
-  f.write = [m](const B& b) { return yamlReal(b.*m); };
-  return f;
-}
-
-template <class B, class I>
-Field<B> integer(std::string key, I B::*m, IntegerRule rule, std::string doc) {
-  Field<B> f = field<B>(std::move(key), "integer", "", rule.describe(), std::move(doc));
-  f.read = [m, rule](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
-    return n.integer(k, b.*m, rule, c.required);
-  };
-  f.write = [m](const B& b) { return yamlCount(static_cast<std::int64_t>(b.*m)); };
-  return f;
-}
-
-template <class B>
-Field<B> flag(std::string key, bool B::*m, std::string doc) {
-  Field<B> f = field<B>(std::move(key), "bool", "", "true or false", std::move(doc));
-  f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext&) { return n.boolean(k, b.*m); };
-  f.write = [m](const B& b) { return std::string(b.*m ? "true" : "false"); };
-  return f;
-}
-
-// A word from `names`; `renamed` lists earlier words still read, each with a note on stderr
-// (once per process) naming the new one.
-template <class B, class E>
-Field<B> choice(std::string key, E B::*m, const NameTable<E>& (*names)(), std::string doc,
-                std::vector<std::pair<std::string, std::string>> renamed = {}) {
-  std::vector<std::string> words;
-  for (const auto& [word, value] : names()) words.push_back("`" + word + "`");
-  Field<B> f = field<B>(std::move(key), "choice", "", joinNames(words), std::move(doc));
-  f.read = [m, names, renamed](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
-    if (n.has(k) && n.get(k).IsScalar())
-      for (const auto& [old, now] : renamed)
-        if (n.get(k).Scalar() == old) {
-          static std::set<std::string> noted;
-          if (noted.insert(n.childPath(k) + old).second)
-            fmt::print(stderr, "note: {} = {} is deprecated; it is now called {}\n", n.childPath(k), old, now);
-          for (const auto& [word, value] : names())
-            if (word == now) b.*m = value;
-          return true;
-        }
-    return n.choice(k, b.*m, names(), c.required);
-  };
-  f.write = [m, names](const B& b) { return nameOf(names(), b.*m); };
-  return f;
-}
-
-template <class B>
-Field<B> point(std::string key, Point B::*m, const char* unit, std::string doc) {
-  Field<B> f = field<B>(std::move(key), "point", unit, "[x, y], two finite numbers", std::move(doc));
-  f.read = [m, unit](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
-    return n.point(k, b.*m, unit, c.required);
-  };
-  f.write = [m](const B& b) { return yamlPoint((b.*m).x, (b.*m).y); };
-  return f;
-}
-
-// A point that may be left out (std::nullopt: the documented default applies).
-template <class B>
-Field<B> optionalPoint(std::string key, std::optional<Point> B::*m, const char* unit,
-                       std::string doc, std::string defaultText) {
-  Field<B> f = field<B>(std::move(key), "point", unit, "[x, y], two finite numbers", std::move(doc));
-  f.defaultText = std::move(defaultText);
-  f.read = [m, unit](MapNode& n, const std::string& k, B& b, FieldReadContext&) {
-    if (!n.present(k)) return true;
-    Point p;
-    if (!n.point(k, p, unit)) return false;
-    b.*m = p;
-    return true;
-  };
-  f.write = [m](const B& b) { return b.*m ? yamlPoint((b.*m)->x, (b.*m)->y) : std::string(); };
-  return f;
-}
-
-// Free text (any string, "" included).
-template <class B>
-Field<B> text(std::string key, std::string B::*m, std::string doc) {
-  Field<B> f = field<B>(std::move(key), "string", "", "any text", std::move(doc));
-  f.read = [m](MapNode& n, const std::string& k, B& b, FieldReadContext& c) {
-    return n.string(k, b.*m, c.required);
-  };
-  f.write = [m](const B& b) { return yamlQuote(b.*m); };
-  return f;
-}
+// ------------------------------------------------------------------- the scene's own kinds of field
 
 // A string that must name something (a solver method): checked where it is used, which names
 // where the scene wrote it when `where` is given.
@@ -781,6 +645,31 @@ const Block<GuardSpec>& guardBlock() {
   return b;
 }
 
+namespace {
+std::vector<EffectDeclaration>& declaredEffects() {
+  static std::vector<EffectDeclaration> effects;
+  return effects;
+}
+}  // namespace
+
+void declareEffect(EffectDeclaration d) {
+  if (!isIdentifier(d.key))
+    throw std::logic_error("an effect's key must be a name of letters, digits and '_', not '" + d.key + "'");
+  bool taken = effectDeclaration(d.key) != nullptr;
+  const EffectsSpec builtIn;
+  forEachEffect(builtIn, [&](const std::string& key, const auto&, const auto&) { taken = taken || key == d.key; });
+  if (taken) throw std::logic_error("effects." + d.key + " is already an effect");
+  declaredEffects().push_back(std::move(d));
+}
+
+const std::vector<EffectDeclaration>& effectDeclarations() { return declaredEffects(); }
+
+const EffectDeclaration* effectDeclaration(std::string_view key) {
+  for (const EffectDeclaration& d : declaredEffects())
+    if (d.key == key) return &d;
+  return nullptr;
+}
+
 }  // namespace fipsph::scene_detail
 
 namespace fipsph {
@@ -793,6 +682,7 @@ std::vector<std::pair<std::string, std::string>> sceneFieldTables() {
   forEachEffect(none, [&effects](const std::string& key, const auto&, const auto& block) {
     effects += markdownRows(block, key + ".");
   });
+  for (const EffectDeclaration& d : effectDeclarations()) effects += d.markdownRows(d.key + ".");
   return {
       {"top level", h + markdownRows(topLevelBlock())},
       {"fluids[i]", h + markdownRows(fluidBlock())},

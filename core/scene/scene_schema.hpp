@@ -1,7 +1,14 @@
 // The scene file's fields, declared once per block (scene_schema.cpp): the parser reads them,
 // toYaml writes them and docs/scene-reference.md's field tables are generated from them.
-// Internal to core/scene.
+// Internal to core/scene and to the effect registry (core/effects/effect_registry.hpp).
 #pragma once
+
+#include <any>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/scene/scene.hpp"
 #include "core/scene/scene_fields.hpp"
@@ -25,9 +32,10 @@ const Block<OutputSpec>& outputBlock();
 const Block<ReferenceSpec>& referenceBlock();
 const Block<GuardSpec>& guardBlock();
 
-// Calls f(key, slot, block) for each effect of the `effects` block, in the file's order: the
-// parser, the writer and the docs visit the effects through this one list. Works on a const
-// EffectsSpec too (then slot is const).
+// Calls f(key, slot, block) for each built-in effect of the `effects` block, in the file's
+// order: the parser, the writer and the docs visit them through this one list, then the
+// registered ones (effectDeclarations, below). Works on a const EffectsSpec too (then slot is
+// const).
 template <class Effects, class F>
 void forEachEffect(Effects& e, F&& f) {
   f("gravity", e.gravity, gravityBlock());
@@ -35,5 +43,45 @@ void forEachEffect(Effects& e, F&& f) {
   f("central_force", e.centralForce, centralForceBlock());
   f("surface_tension", e.surfaceTension, surfaceTensionBlock());
 }
+
+// An effect registered beside the built-in four (registerEffect, core/effects/
+// effect_registry.hpp): its key under `effects` and its block, type-erased over its spec
+// struct (the scene holds the spec in EffectsSpec::registered). The parser, the writer and the
+// docs visit these after forEachEffect's, in the order they were registered.
+struct EffectDeclaration {
+  std::string key;
+  std::string comment;  // the block's comment in the resolved scene
+  std::function<std::any()> defaults;  // the spec struct's defaults
+  // Reads the effect's map (opened at its key) into the spec, which holds the defaults.
+  std::function<void(MapNode&, std::any& spec, ExpressionMarks&)> read;
+  std::function<void(std::string& out, const std::any& spec, int indent)> write;
+  std::function<std::string(const std::string& prefix)> markdownRows;
+};
+
+template <class Spec>
+EffectDeclaration declarationOf(std::string key, Block<Spec> block) {
+  if (block.path.empty()) block.path = "effects." + key;
+  auto b = std::make_shared<const Block<Spec>>(std::move(block));
+  EffectDeclaration d;
+  d.key = std::move(key);
+  d.comment = b->comment;
+  d.defaults = [] { return std::any(Spec{}); };
+  d.read = [b](MapNode& m, std::any& spec, ExpressionMarks& marks) {
+    readBlock(m, std::any_cast<Spec&>(spec), *b, marks);
+  };
+  d.write = [b](std::string& out, const std::any& spec, int indent) {
+    writeBlock(out, std::any_cast<const Spec&>(spec), *b, indent);
+  };
+  d.markdownRows = [b](const std::string& prefix) { return scene_detail::markdownRows(*b, prefix); };
+  return d;
+}
+
+// Adds an effect to the scene file; throws std::logic_error when its key is not a name of
+// letters, digits and '_' or is already an effect's.
+void declareEffect(EffectDeclaration d);
+// The registered effects, in the order they were registered.
+const std::vector<EffectDeclaration>& effectDeclarations();
+// The registered effect `key`, or nullptr.
+const EffectDeclaration* effectDeclaration(std::string_view key);
 
 }  // namespace fipsph::scene_detail

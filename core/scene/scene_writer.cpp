@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -111,6 +112,12 @@ std::string toYaml(const Scene& s) {
     effects += "  " + key + ":" + (declaration.comment.empty() ? "" : "  # " + declaration.comment) + "\n";
     writeBlock(effects, *spec, declaration, 4);
   });
+  for (const EffectsSpec::Registered& r : s.effects.registered) {
+    const EffectDeclaration* d = effectDeclaration(r.key);
+    if (d == nullptr) throw std::logic_error("effects." + r.key + " is in the scene but is not a registered effect");
+    effects += "  " + r.key + ":" + (d->comment.empty() ? "" : "  # " + d->comment) + "\n";
+    d->write(effects, r.spec, 4);
+  }
   o += effects.empty() ? "effects: {}\n" : "effects:  # only the effects named here exist in the run\n" + effects;
 
   block("scheme", s.scheme, schemeBlock());

@@ -1,5 +1,6 @@
 // Typed, checked reading of a yaml-cpp tree, collecting issues instead of stopping at the
-// first one. Internal to the scene parser (core/scene); nothing outside core/scene includes it.
+// first one. Internal to the scene parser (core/scene); outside core/scene only a registered
+// effect's block declaration reaches it (through scene_fields.hpp).
 #pragma once
 
 #include <cstdint>
