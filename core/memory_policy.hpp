@@ -1,11 +1,11 @@
 // How the process hands freed memory back to the operating system.
 //
-// MueLu rebuilds its hierarchy every few solves, and each rebuild frees and allocates
-// tens of megabytes at 262k particles. glibc serves blocks above its mmap threshold (128 KiB
-// at first, adapting up to 32 MiB) by fresh mmaps and trims the heap top above 128 KiB, so
-// each rebuild page-faults its buffers in again (about 4 us a page here). Keeping freed
-// memory in the heap trades a slightly higher resident high-water mark (+1.2 % at 262k) for
-// a cheaper set-up (measured: docs/performance.md, "The 262k step").
+// MueLu rebuilds its hierarchy every few solves, and each rebuild frees and allocates the
+// hierarchy's matrices, tens of megabytes on a large system. glibc serves blocks above its mmap
+// threshold (128 KiB at first, adapting up to 32 MiB) by fresh mmaps and trims the heap top
+// above 128 KiB, so each rebuild page-faults its buffers in again. Keeping freed memory in the
+// heap trades a slightly higher resident high-water mark for a cheaper set-up (docs/solvers.md,
+// "MueLu settings and why", memory between rebuilds; docs/performance.md, "The 262k step").
 #pragma once
 
 namespace fipsph {

@@ -22,8 +22,8 @@ void SupportList::build(const Particles& P, const NeighbourSearch& search, const
   }
   // Two passes. The first keeps the pairs inside the support without a branch (each Verlet
   // pair is written at slot k and kept by advancing k): whether a pair of the skin is inside is
-  // unpredictable, and with a branch this was the costliest loop of a 5,000-particle step
-  // (geometry 0.74 -> 0.36 us per particle-step, docs/performance.md). w holds r^2 until the
+  // unpredictable, and a mispredicted branch costs more than the distance test
+  // (docs/performance.md, "The fixed costs of a small step, cut"). w holds r^2 until the
   // second pass evaluates the kernel.
   std::int64_t k = 0;
   for (Index i = 0; i < n; ++i) {

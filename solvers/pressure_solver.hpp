@@ -23,9 +23,10 @@ struct SolverSpec {
   double tolerance = 1e-8;       // relative residual ||b - A p|| / ||b|| [-]
   int maxIterations = 2000;
   bool warmStart = true;         // start from the previous step's pressure
-  // rebuild the preconditioner every k solves (1 = every solve). 5: the fastest in the reuse
-  // sweep of docs/performance.md (whole step 3.2 -> 2.1 us per particle-step at 160k; same
-  // answers, since the recomputed residual must meet the tolerance either way)
+  // rebuild the preconditioner every k solves (1 = every solve). 5: beyond it the reuse sweep
+  // gains nothing above the noise while the iterations keep rising (docs/performance.md,
+  // "Preconditioner reuse"); the answers stay within the tolerance, since the recomputed
+  // residual must meet it either way
   int preconditionerReuse = 5;
   ParamList belos;               // passed through to the Belos solver
   ParamList preconditionerParams;  // passed through to Ifpack2 or MueLu

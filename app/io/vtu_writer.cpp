@@ -18,7 +18,7 @@ constexpr const char* kByteOrder =
     std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
 
 // Points interleaved per chunk of 65536 x 3 doubles = 1.5 MiB: large enough that the kernel
-// copies big spans per write() call (4096-point chunks were 30 % slower), small enough to reuse.
+// copies big spans per write() call (docs/output.md, "Cost of a frame"), small enough to reuse.
 constexpr std::size_t kChunkPoints = 65536;
 constexpr std::uint8_t kVtkVertex = 1;  // VTK cell type id of a single point
 

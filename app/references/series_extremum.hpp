@@ -4,8 +4,8 @@
 //
 // Why not the three samples around the largest (smallest) one: a particle measurement of a
 // smooth quantity carries sample-to-sample noise (particles crossing the core's boundary, the
-// shifting), and near a flat extremum the three-point vertex moves by several steps with it:
-// on the CI drop two runs whose a(t) agree to the eye gave period errors of 0.8 % and 2.6 %.
+// shifting), and near a flat extremum the three-point vertex moves by several steps with it
+// (two runs whose a(t) agree to the eye: docs/cases.md 3.2).
 // A symmetric window makes the fit unbiased for any extremum that is locally symmetric (a
 // cosine, the drop's a(t)), and averages the noise over all its samples.
 #pragma once

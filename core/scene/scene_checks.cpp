@@ -94,9 +94,9 @@ class NonFiniteReport {
   std::set<std::string> reported_;
 };
 
-// Bytes a run needs per particle, measured: the dam break at 86,018 particles peaks at 343 MiB
-// resident (4.2 KB a particle with the neighbour lists, the PPE matrix and the preconditioner);
-// 4 KiB is the estimate, so a scene is refused only when even that cannot fit.
+// Bytes a run needs per particle, from a measured peak (docs/scene-reference.md, "Error
+// messages", the limits table): a round estimate, so a scene is refused only when even that
+// cannot fit.
 constexpr double kBytesPerParticle = 4096.0;
 
 // Memory available to a new process [bytes]: MemAvailable of /proc/meminfo; +inf if unknown.

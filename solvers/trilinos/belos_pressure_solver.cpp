@@ -43,8 +43,9 @@ class BelosPressureSolver final : public PressureSolver {
     auto& p = *belosParams_;
     p.set("Convergence Tolerance", spec.tolerance);
     p.set("Maximum Iterations", spec.maxIterations);
-    // Against ||b||, not the initial residual: otherwise a warm start barely pays off
-    // (trilinos-notes pitfall 5).
+    // Against ||b||, not the initial residual (Belos' default): relative to the residual of a
+    // good initial guess the tolerance asks for more, and a warm start barely pays off
+    // (docs/solvers.md, "Warm start").
     p.set("Implicit Residual Scaling", std::string("Norm of RHS"));
     p.set("Verbosity", static_cast<int>(Belos::Errors + Belos::Warnings));
     if (spec.method == "GMRES") {

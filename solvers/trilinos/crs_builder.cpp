@@ -74,8 +74,8 @@ Teuchos::RCP<CrsMatrix> CrsBuilder::build(const PressureSystem& s, int slotIndex
     slot.rows = n;
   }
   if (static_cast<std::int64_t>(slot.col.extent(0)) < nnz) {
-    // 25 % headroom: the neighbour count drifts from step to step, and fresh pages are slow
-    // here (first touch ~11 us per 4 KiB, trilinos-notes pitfall 7).
+    // 25 % headroom: the neighbour count drifts from step to step, and touching fresh pages
+    // costs more than the copy (docs/solvers.md, "Matrix construction").
     const auto capacity = static_cast<std::size_t>(nnz + nnz / 4 + 64);
     slot.col = ColIndView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "fipsph colind"),
                           capacity);

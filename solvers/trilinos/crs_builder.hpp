@@ -1,8 +1,9 @@
 // PressureSystem (CSR) -> fill-complete Tpetra::CrsMatrix, without per-entry insertion.
 //
 // The local CSR arrays are copied into Kokkos views that live across solves, and the
-// local-index CrsMatrix constructor + expertStaticFillComplete wrap them (milliseconds, where
-// insertGlobalValues + fillComplete costs more than the AMG solve: trilinos-notes pitfall 6).
+// local-index CrsMatrix constructor + expertStaticFillComplete wrap them: inserting entry by
+// entry (insertGlobalValues + fillComplete) costs more than the AMG solve itself
+// (docs/solvers.md, "Matrix construction").
 // A distributed system (PressureSystem::rowGlobal, one part per MPI rank) gets a row map of
 // its owned unknowns and a column map of the owned then the halo unknowns, with the Import
 // between them built once per layout: still no global insertion.

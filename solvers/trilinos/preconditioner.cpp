@@ -56,12 +56,14 @@ void checkAgainstPackage(const std::string& name, const ParamList& user) {
 }
 
 
-// MueLu smoothed aggregation, chosen after trilinos-notes pitfalls 1, 2 and 4:
-// - no KLU2 coarse solve (wrong on >= 2 ranks): Chebyshev on a coarse level of <= 100 rows;
+// MueLu smoothed aggregation, set for what Debian's Trilinos build does (docs/solvers.md,
+// "MueLu settings and why"):
+// - no KLU2 coarse solve (its only direct solver answers wrongly on >= 2 ranks): Chebyshev on
+//   a coarse level of <= 100 rows;
 // - Chebyshev smoothers with 30 power iterations for the eigenvalue estimate (the default 10
-//   gave a CG breakdown after particles moved);
-// - repartitioning off on one rank (it also needs coordinates, which build() supplies);
-// - aggregation drop tolerance 0.02 (measured: see below).
+//   underestimates the largest eigenvalue once particles move, and CG breaks down);
+// - repartitioning off on one rank (it throws without coordinates, which build() supplies);
+// - aggregation drop tolerance 0.02 (fewer iterations, see below).
 Teuchos::ParameterList mueluDefaults() {
   Teuchos::ParameterList p;
   p.set("verbosity", std::string("none"));
@@ -106,7 +108,9 @@ Preconditioner::Preconditioner(const std::string& name, const ParamList& userPar
   } else if (name == "chebyshev") {
     ifpack2Type_ = "CHEBYSHEV";
     params_.set("chebyshev: degree", 3);
-    params_.set("chebyshev: eigenvalue max iterations", 30);  // pitfall 2
+    // the default 10 power iterations underestimate lambda_max, and CG breaks down
+    // (docs/solvers.md, "MueLu settings and why")
+    params_.set("chebyshev: eigenvalue max iterations", 30);
   } else if (name == "ilut") {
     ifpack2Type_ = "ILUT";
     params_.set("fact: ilut level-of-fill", 1.0);
@@ -158,9 +162,9 @@ void Preconditioner::build(const Teuchos::RCP<CrsMatrix>& A, const PressureSyste
       Teuchos::ParameterList p = params_;  // MueLu writes into its list (user data, defaults)
       if (oneSidedCouplings && !userChoseMultigrid_) {
         // Structurally non-symmetric (FIP flux-balance rows): smoothing the prolongator with
-        // D^-1 A fails there (BiCGStab 2,000 iterations without convergence on the drop at
-        // t = 1.3 s); the tentative prolongator with a symmetric Gauss-Seidel smoother
-        // converges in 13 (docs/solvers.md).
+        // D^-1 A assumes a nearly symmetric operator and does not converge there; the
+        // tentative prolongator with a symmetric Gauss-Seidel smoother does (docs/solvers.md,
+        // "MueLu settings and why", one-sided couplings).
         p.set("sa: damping factor", 0.0);
         p.set("smoother: type", std::string("RELAXATION"));
         p.remove("smoother: params");

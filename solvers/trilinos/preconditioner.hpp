@@ -21,7 +21,8 @@ class Preconditioner {
   Preconditioner(const std::string& name, const ParamList& userParams);
 
   // Full setup on A. Coordinates come from system.coordX/coordY when both have numRows
-  // entries (MueLu only; repartitioning needs them, trilinos-notes pitfall 4).
+  // entries (MueLu only; its repartitioning throws without them, docs/solvers.md, "MueLu
+  // settings and why").
   // `oneSidedCouplings`: system.oneSidedCouplings on any rank (the MueLu set-up is collective:
   // every rank must choose the same aggregation).
   void build(const Teuchos::RCP<CrsMatrix>& A, const PressureSystem& system, bool oneSidedCouplings);

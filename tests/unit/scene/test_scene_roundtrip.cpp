@@ -67,7 +67,7 @@ scheme:
 interface:
   model: fip
   options:
-    row: h1a
+    row: zigzag
     same_phase_correction: true
     pin: 3
     weights: {a: 0.5, "b c": "1.0", "x: y": -2}

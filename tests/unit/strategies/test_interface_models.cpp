@@ -273,8 +273,8 @@ TEST_CASE("FIP rows: each row name selects its row and an unknown one is refused
     INFO(name);
     CHECK(FipModel(testing::params("row", name)).row() == row);
   }
-  CHECK_THROWS_WITH(FipModel(testing::params("row", "H1a")),
-                    Catch::Contains("interface.options.row = 'H1a'") && Catch::Contains("flux_continuity"));
+  CHECK_THROWS_WITH(FipModel(testing::params("row", "wobbly")),
+                    Catch::Contains("interface.options.row = 'wobbly'") && Catch::Contains("flux_continuity"));
   CHECK(FipModel(ParamList{}).row() == Row::Continuation);
   CHECK(FipModel(testing::params("row", "flux_balance")).row() == Row::FluxBalance);
 }
