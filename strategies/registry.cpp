@@ -19,14 +19,12 @@ void refuseModelOptions(const std::string& model, const ParamList& options) {
 
 namespace {
 std::vector<TreatmentEntry>& table() {
-  using P = ViscositySpec::Phases;
   static std::vector<TreatmentEntry> entries{
-      {"single_phase", "one fluid (the densest); the others are void", optionsOf<SinglePhaseModel>,
-       makeTreatment<SinglePhaseModel>, P::Across},
-      {"plain_multiphase", "all phases one continuum, harmonic-mean links (the conventional scheme)",
-       optionsOf<PlainMultiphaseModel>, makeTreatment<PlainMultiphaseModel>, P::Across},
-      {"fip", "Fluid Interphase Particles: phases meet through virtual particles with their own pressures",
-       optionsOf<FipModel>, makeTreatment<FipModel>, P::Across},
+      treatmentEntry<SinglePhaseModel>("single_phase", "one fluid (the densest); the others are void"),
+      treatmentEntry<PlainMultiphaseModel>("plain_multiphase",
+                                           "all phases one continuum, harmonic-mean links (the conventional scheme)"),
+      treatmentEntry<FipModel>("fip",
+                               "Fluid Interphase Particles: phases meet through virtual particles with their own pressures"),
   };
   return entries;
 }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/interface_model.hpp"
@@ -46,12 +47,22 @@ std::unique_ptr<InterfaceModel> makeTreatment(const ParamList& options) {
   }
 }
 
+// The table entry of treatment T, one call per treatment: its name, its one-line summary, and
+// what effects.viscosity.phases: auto means under it; the options and the constructor come
+// from T (optionsOf<T>, makeTreatment<T>).
+template <class T>
+TreatmentEntry treatmentEntry(std::string name, std::string summary,
+                              ViscositySpec::Phases viscosityPhases = ViscositySpec::Phases::Across) {
+  return {std::move(name), std::move(summary), optionsOf<T>, makeTreatment<T>, viscosityPhases};
+}
+
 // Every treatment, in the order help texts and default ablations list them: the three of this
 // library, then any registered since.
 const std::vector<TreatmentEntry>& treatments();
 
 // Adds a treatment defined outside this library (a program or library built against the
-// installed package, docs/architecture.md); from then on scenes may name it. Throws
+// installed package, docs/architecture.md), e.g. registerTreatment(treatmentEntry<MyModel>(
+// "my_model", "what it is")); from then on scenes may name it. Throws
 // std::invalid_argument when the name is not an identifier or is already taken.
 void registerTreatment(TreatmentEntry entry);
 

@@ -13,9 +13,8 @@ struct OutsideModel final : fipsph::ContinuumModel {
 
 int main(int argc, char** argv) {
   if (argc != 3) return 2;
-  fipsph::registerTreatment({"outside_continuum", "a treatment registered by a downstream program",
-                             fipsph::optionsOf<OutsideModel>, fipsph::makeTreatment<OutsideModel>,
-                             fipsph::ViscositySpec::Phases::Across});
+  fipsph::registerTreatment(
+      fipsph::treatmentEntry<OutsideModel>("outside_continuum", "a treatment registered by a downstream program"));
   const fipsph::Scene scene = fipsph::loadScene(argv[1], {"interface.model=outside_continuum", "time.end=0.1"});
   fipsph::RunOptions options;
   options.outDir = argv[2];

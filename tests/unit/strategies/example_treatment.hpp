@@ -1,6 +1,5 @@
 // A minimal treatment with options, as a researcher adds one: this one file plus one line in
-// the table of strategies/registry.cpp ({name, summary, optionsOf<T>, makeTreatment<T>,
-// viscosity phases}). It is plain multiphase's continuum with its own options struct: the
+// the table of strategies/registry.cpp (treatmentEntry<T>(name, summary)). It is plain multiphase's continuum with its own options struct: the
 // member initialisers are the defaults, the fields bind each option to a member, and the
 // docs table and every message come from them (strategies/model_options.hpp).
 #pragma once

@@ -104,10 +104,7 @@ TEST_CASE("effects.viscosity.phases auto follows the run's treatment also when a
 
 TEST_CASE("registerTreatment refuses a name that is taken or not a name and a missing constructor", "[model_options]") {
   // (only refusals here: a registration would change the table the docs test reads)
-  const auto entry = [](std::string name) {
-    return TreatmentEntry{std::move(name), "a test treatment", optionsOf<SinglePhaseModel>, makeTreatment<SinglePhaseModel>,
-                          ViscositySpec::Phases::Across};
-  };
+  const auto entry = [](std::string name) { return treatmentEntry<SinglePhaseModel>(std::move(name), "a test treatment"); };
   const std::size_t before = treatments().size();
   CHECK_THROWS_WITH(registerTreatment(entry("fip")), Catch::Contains("'fip' is already a treatment"));
   CHECK_THROWS_WITH(registerTreatment(entry("my model")), Catch::Contains("is not a treatment name"));
@@ -123,8 +120,7 @@ TEST_CASE("an example treatment declares typed options bound to its struct in on
   using example::ExampleOptions;
   using example::ExampleTreatment;
   // the table entry a researcher adds: one line
-  const TreatmentEntry entry{"example", "an example", optionsOf<ExampleTreatment>, makeTreatment<ExampleTreatment>,
-                             ViscositySpec::Phases::Across};
+  const TreatmentEntry entry = treatmentEntry<ExampleTreatment>("example", "an example");
   // the docs rows: the defaults come from the struct's initialisers
   const std::vector<OptionDoc> docs = entry.options();
   REQUIRE(docs.size() == 3);
