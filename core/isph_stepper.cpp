@@ -345,18 +345,7 @@ StepReport IsphStepper::step() {
   }
   rep.rejections = rejections;
   rep.neighbourRebuild = rep.neighbourRebuild || rebuilt;
-  modelReport_ = model_->report();
-  {  // the counts of every rank's owned particles
-    double counts[4] = {static_cast<double>(modelReport_.extraUnknowns),
-                        static_cast<double>(modelReport_.interfaceParticles),
-                        static_cast<double>(modelReport_.correctionFallbacks),
-                        modelReport_.renumberedExtraUnknowns ? 1.0 : 0.0};
-    share_.sum(std::span<double>(counts));
-    modelReport_.extraUnknowns = static_cast<std::int64_t>(counts[0]);
-    modelReport_.interfaceParticles = static_cast<std::int64_t>(counts[1]);
-    modelReport_.correctionFallbacks = static_cast<std::int64_t>(counts[2]);
-    modelReport_.renumberedExtraUnknowns = counts[3] > 0.0;
-  }
+  modelReport_ = share_.sum(model_->report());  // the counts of every rank's owned particles
   time_ += rep.dt;
   lastDt_ = rep.dt;
   ++steps_;
@@ -409,9 +398,7 @@ StepReport IsphStepper::advance(double dt) {
     updateGeometry();
   }
   refreshGeometryHalo();
-  rep.surfaceParticles = 0;
-  for (Index i = 0; i < ownedCount(); ++i) rep.surfaceParticles += surface_[i];
-  rep.surfaceParticles = share_.sum(rep.surfaceParticles);
+  rep.surfaceParticles = surfaceParticleCount();
   const StepContext ctx = [&] {
     StepContext c = context();
     c.dt = dt;
@@ -423,7 +410,20 @@ StepReport IsphStepper::advance(double dt) {
   bookPressureSource(dt, rep.energy);
   stabilise(dt, rep);
   share_.sum(rep.energy.flat());
+  measureFluidMotion(rep);
+  return rep;
+}
 
+// The free-surface particles over every rank's owned ones.
+std::int64_t IsphStepper::surfaceParticleCount() const {
+  std::int64_t count = 0;
+  for (Index i = 0; i < ownedCount(); ++i) count += surface_[i];
+  return share_.sum(count);
+}
+
+// After the step: is every fluid position and velocity finite (on every rank), and the
+// largest fluid speed.
+void IsphStepper::measureFluidMotion(StepReport& rep) const {
   double umax2 = 0.0;
   bool finite = true;
   for (Index i = 0; i < ownedCount(); ++i) {
@@ -432,11 +432,8 @@ StepReport IsphStepper::advance(double dt) {
     finite = finite && std::isfinite(s) && std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]);
     umax2 = std::max(umax2, s);
   }
-  finite = !share_.any(!finite);
-  umax2 = share_.max(umax2);
-  rep.finite = finite;
-  rep.maxSpeed = std::sqrt(umax2);
-  return rep;
+  rep.finite = !share_.any(!finite);
+  rep.maxSpeed = std::sqrt(share_.max(umax2));
 }
 
 // 2. start-of-step pairs, only when someone reads them (ECS, pair effects)

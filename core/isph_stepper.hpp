@@ -7,7 +7,8 @@
 //   5. the InterfaceModel writes the PPE;        the PressureSolver solves it
 //   6. corrector:  u = u* - (dt/rho) grad p,     x = x* + dt (u - u*)
 //   7. DS / ADS stabilisation
-//   8. next dt = min(alpha d / max|u|, effect caps, dt_max)
+//   8. next dt = min(alpha d / max|u|, effect caps, dt_max, c sqrt(h / max|a_p|) when
+//      time.pressure_acceleration sets c), shortened to land on time.end
 //
 // The stepper owns the particles and every per-step buffer (reused, so a step allocates
 // nothing once warmed up). It knows nothing about which treatment or solver it runs.
@@ -158,6 +159,8 @@ class IsphStepper {
   void pressureSolve(const StepContext& ctx, StepReport& rep);
   void corrector(const StepContext& ctx, double dt, StepReport& rep);
   void stabilise(double dt, StepReport& rep);
+  [[nodiscard]] std::int64_t surfaceParticleCount() const;  // over every rank
+  void measureFluidMotion(StepReport& rep) const;  // rep.finite and rep.maxSpeed, over every rank
   // the energy ledger (core/energy_ledger.hpp): the predictor's and the corrector's stages, the
   // pressure's source part, and a correction that moves particles after the corrector
   void bookPredictorAndCorrector(double dt, EnergyLedger& ledger) const;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "core/interface_model.hpp"
+
 namespace fipsph {
 
 RankShare::RankShare(std::unique_ptr<ParticleDomain> domain) : domain_(std::move(domain)) {
@@ -79,6 +81,19 @@ void RankShare::refresh(StageTimer& timer, std::initializer_list<std::span<doubl
   if (!domain_) return;
   auto t = timer.scope(Stage::Exchange);
   domain_->refresh(fields, bytes);
+}
+
+ModelReport RankShare::sum(const ModelReport& mine) const {
+  // one reduction for all four (the counts are far below 2^53: exact as doubles)
+  double counts[4] = {static_cast<double>(mine.extraUnknowns), static_cast<double>(mine.interfaceParticles),
+                      static_cast<double>(mine.correctionFallbacks), mine.renumberedExtraUnknowns ? 1.0 : 0.0};
+  sum(std::span<double>(counts));
+  ModelReport all = mine;
+  all.extraUnknowns = static_cast<std::int64_t>(counts[0]);
+  all.interfaceParticles = static_cast<std::int64_t>(counts[1]);
+  all.correctionFallbacks = static_cast<std::int64_t>(counts[2]);
+  all.renumberedExtraUnknowns = counts[3] > 0.0;
+  return all;
 }
 
 }  // namespace fipsph

@@ -20,6 +20,8 @@
 
 namespace fipsph {
 
+struct ModelReport;
+
 class RankShare {
  public:
   // `domain`: the ranks (null or a one-rank domain: one rank).
@@ -73,6 +75,9 @@ class RankShare {
   void max(std::span<double> v) const {
     if (domain_) domain_->max(v);
   }
+  // The treatment's report over every rank's owned particles (counts summed, a renumbering on
+  // any rank). Collective.
+  [[nodiscard]] ModelReport sum(const ModelReport& mine) const;
   // Every rank's values, rank after rank (one rank: `mine`). Collective.
   [[nodiscard]] std::span<const double> allGather(std::span<const double> mine) const {
     return domain_ ? domain_->allGather(mine) : mine;
