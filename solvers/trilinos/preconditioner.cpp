@@ -58,8 +58,8 @@ void checkAgainstPackage(const std::string& name, const ParamList& user) {
 
 // MueLu smoothed aggregation, set for what Debian's Trilinos build does (docs/solvers.md,
 // "MueLu settings and why"):
-// - no KLU2 coarse solve (its only direct solver answers wrongly on >= 2 ranks): Chebyshev on
-//   a coarse level of <= 100 rows;
+// - no KLU2 coarse solve (KLU2, the build's only direct solver, answers wrongly on >= 2
+//   ranks): Chebyshev on a coarse level of <= 100 rows;
 // - Chebyshev smoothers with 30 power iterations for the eigenvalue estimate (the default 10
 //   underestimates the largest eigenvalue once particles move, and CG breaks down);
 // - repartitioning off on one rank (it throws without coordinates, which build() supplies);
