@@ -207,7 +207,7 @@ void stepOrThrow(IsphStepper& s) {
 
 // Minor page faults of this process so far: a step that touches fresh memory (an allocation
 // the hot path should not make) shows up here; first touch costs ~4 us per 4 KiB page on the
-// EPYC host (docs/performance.md), ~11 us on the one of trilinos-notes pitfall 7.
+// EPYC host (docs/performance.md), ~11 us on the host of docs/solvers.md, "Matrix construction".
 long minorFaults() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);

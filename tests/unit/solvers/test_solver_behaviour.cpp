@@ -366,7 +366,7 @@ TEST_CASE("a MueLu hierarchy from the kept parameter interpreter is a fresh one'
 
 TEST_CASE("MueLu gets the system's coordinates that repartitioning needs", "[solvers]") {
   // MueLu's repartitioning asks level 0 for "Coordinates" and throws without them
-  // (trilinos-notes pitfall 4). The kept-interpreter builder must hand them on as MueLu's own
+  // (docs/solvers.md, "Coordinates"). The kept-interpreter builder must hand them on as MueLu's own
   // entry point does, in level 0's user data; measured: handed on at the top level of the list
   // they were silently not found, and a two-rank Koshizuka & Oka dam-break run with
   // repartitioning broke in its first solve.
