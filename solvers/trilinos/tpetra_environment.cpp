@@ -47,7 +47,7 @@ Teuchos::RCP<const Comm> sessionComm() {
 Teuchos::RCP<const Comm> rankOnlyComm() {
   (void)sessionComm();
   // an MPI communicator of one rank, not Teuchos' SerialComm: MueLu's set-up reads the MPI
-  // communicator of the matrix (with SerialComm it crashes in Hierarchy::describe, measured)
+  // communicator of the matrix (with SerialComm it crashes in Hierarchy::describe)
   return Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
 }
 
