@@ -1,5 +1,7 @@
 #include "core/particle_generation.hpp"
 
+#include "core/scene/stream_function_map.hpp"
+
 #include <unordered_map>
 #include <vector>
 
@@ -147,7 +149,11 @@ Particles generateParticles(const Scene& scene, double supportRadius) {
   const InitialVelocitySpec& iv = scene.initialVelocity;
   for (long long j = jMin; j <= jMax; ++j)
     for (long long i = iMin; i <= iMax; ++i) {
-      const double x = o.x + static_cast<double>(i) * d, y = o.y + static_cast<double>(j) * d;
+      // The particle starts at its lattice point, carried by the stream function if the scene
+      // gives one; its fluid and its velocity are those at the start.
+      const Point start = carryAlongStreamFunction(scene.latticeStreamFunction, o.x + static_cast<double>(i) * d,
+                                                   o.y + static_cast<double>(j) * d, d);
+      const double x = start.x, y = start.y;
       const int f = fluidAt(scene, x, y);
       if (f < 0) continue;
       double u = 0.0, v = 0.0;

@@ -1,6 +1,7 @@
-// Initial particles from a scene: fluid on a square lattice of spacing d inside each fluid's
-// region, then the tank walls (one PPE wall layer at d/2 outside each inner face, dummy layers
-// behind it). Masses are m = rho d^2 (docs/method.md section 2).
+// Initial particles from a scene: fluid on a square lattice of spacing d (carried by
+// lattice.stream_function where the scene gives one) inside each fluid's region, then the tank
+// walls (one PPE wall layer at d/2 outside each inner face, dummy layers behind it). Masses are
+// m = rho d^2 (docs/method.md section 2).
 #pragma once
 
 #include "core/particles.hpp"

@@ -280,6 +280,9 @@ struct Scene {
   double d = 0.0;            // particle spacing [m], > 0
   Point domainMin, domainMax;  // a particle outside this box breaks the run [m]
   Point latticeOrigin;       // one lattice point [m]; default (d/2, d/2) from the tank corner
+  // psi [m^2]: each fluid lattice point is carried for unit pseudo-time along (dpsi/dy, -dpsi/dx)
+  // before its fluid is decided (core/scene/stream_function_map.hpp); empty: the plain lattice
+  Expression latticeStreamFunction;
   std::vector<FluidSpec> fluids;
   std::vector<WallSpec> walls;
   InitialVelocitySpec initialVelocity;

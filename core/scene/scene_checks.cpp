@@ -14,6 +14,8 @@
 
 #include <fmt/format.h>
 
+#include "core/scene/stream_function_map.hpp"
+
 namespace fipsph::scene_detail {
 
 namespace {
@@ -296,7 +298,20 @@ class FluidLatticeWalk {
     }
   }
 
-  void visit(std::size_t f, double x, double y) {
+  // A lattice point (x, y), carried by lattice.stream_function where the scene gives one: the
+  // particle's start, where its fluid, the walls and the initial velocity are evaluated.
+  void visit(std::size_t f, double latticeX, double latticeY) {
+    if (streamFunctionBroken_) return;
+    Point q{latticeX, latticeY};
+    try {
+      q = carryAlongStreamFunction(scene_.latticeStreamFunction, latticeX, latticeY, v_.d);
+    } catch (const ExpressionValueError& e) {
+      nonFinite_.add(e, "must be finite along the path of every fluid lattice point (and 1e-4 d around it)",
+                     v_.marks.root);
+      streamFunctionBroken_ = true;
+      return;
+    }
+    const double x = q.x, y = q.y;
     if (!contains(f, x, y)) return;
     ++found_.inside;
     const SceneMarks& marks = v_.marks;
@@ -353,6 +368,7 @@ class FluidLatticeWalk {
   const Scene& scene_;
   NonFiniteReport nonFinite_;
   std::vector<bool> broken_;  // an expression region that is not finite somewhere
+  bool streamFunctionBroken_ = false;
   const InitialVelocitySpec* velocity_ = nullptr;
   Found found_;
 };

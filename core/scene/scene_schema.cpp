@@ -134,6 +134,19 @@ Field<B> expression(std::string key, Expression B::*m, std::string what, std::st
   return f;
 }
 
+// lattice.stream_function: optional, written only when given.
+Field<Scene> streamFunction() {
+  Field<Scene> f = expression("lattice.stream_function", &Scene::latticeStreamFunction,
+                              "psi [m^2] as an expression in x, y [m], e.g. \"-0.04/pi*sin(pi*x)*sin(pi*y/2)\"",
+                              "psi [m^2]: each fluid lattice point is first carried for unit time along "
+                              "(dpsi/dy, -dpsi/dx), an area-keeping flow (below); none: the lattice as it is");
+  f.defaultText = "none";
+  f.write = [](const Scene& s) {
+    return s.latticeStreamFunction.empty() ? std::string() : yamlQuote(s.latticeStreamFunction.text());
+  };
+  return f;
+}
+
 std::string boxText(Point lo, Point hi) {
   return fmt::format("{{min: {}, max: {}}}", yamlPoint(lo.x, lo.y), yamlPoint(hi.x, hi.y));
 }
@@ -164,6 +177,7 @@ const Block<Scene>& topLevelBlock() {
                            "derived (below)")),
         defaultIs(point("lattice.origin", &Scene::latticeOrigin, "m", "particles start at origin + (i d, j d)"),
                   "derived (below)"),
+        streamFunction(),
     };
     k.check = [](const Scene& s, BlockRead& r, IssueLog& log) {
       checkBox(s, r, log, "domain", &Scene::domainMin, &Scene::domainMax);

@@ -52,7 +52,8 @@ def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     out = sys.argv[1]
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, ax = plt.subplots(figsize=(11, 4.5))
+    drawn = set()  # the reference curves already drawn: runs of one case share theirs
     for n, arg in enumerate(sys.argv[2:]):
         run, _, label = arg.partition(":")
         label = label or os.path.basename(run.rstrip("/"))
@@ -64,6 +65,10 @@ def main():
         color = f"C{n}"
         ax.plot(d["time"], d["wave_amplitude"] / a0, color=color, lw=1.3,
                 label=f"{label}: period {s['error.wave_period']:.3f} s, damping {s.get('error.wave_damping_rate', np.nan):.3f} 1/s")
+        key = (round(rho1, 9), round(rho2, 9), round(nu, 12), round(L, 9), round(T0, 6), round(t[-1], 3))
+        if key in drawn:
+            continue
+        drawn.add(key)
         ax.plot(t, prosperetti(t, a0, 2 * np.pi / T0, nu, np.pi / L, rho1, rho2) / a0, "--", color=color, lw=0.9,
                 label=f"Prosperetti (1981), {rho1:g}:{rho2:g}: period {s['error.wave_period_viscous']:.3f} s, "
                       f"damping {s['error.wave_damping_rate_exact']:.3f} 1/s")
@@ -71,7 +76,7 @@ def main():
     ax.axhline(0.0, color="0.6", lw=0.5)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("a / a0")
-    ax.legend(fontsize=7, loc="lower left")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.set_title("Standing capillary wave: mode amplitude (dotted: inviscid)", fontsize=10)
     save_figure(fig, out, dpi=120)
 

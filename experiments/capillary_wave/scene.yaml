@@ -11,9 +11,14 @@
 #   --set fluids.1.density=999 --set fluids.1.viscosity=9.99 --set time.end=10.5   1000:999
 #   --set interface.model=plain_multiphase
 #   --set resolution=0.0125                            (1/n keeps the box a whole number of d)
+#   --set lattice.stream_function=0                    the plain lattice: the interface a staircase
 name: capillary_wave
 description: "Standing capillary wave 1000 / 1, sigma = 100 N/m, nu = 0.01 m^2/s, closed 1 m x 2 m box, a0 = 0.04 m, d = 0.025 m"
 resolution: 0.025                  # d [m]
+lattice:
+  # The lattice bent so that its row y = 1 follows the interface (an area-keeping flow,
+  # docs/scene-reference.md): a smooth interface at exactly a0 instead of a staircase.
+  stream_function: "-0.04/pi*sin(pi*x)*sin(pi*y/2)"   # psi [m^2] = -(a0 / k) sin(k x) sin(pi y / H)
 domain:                            # the box and its wall particles [m]
   min: [-0.15, -0.15]
   max: [1.15, 2.15]

@@ -7,10 +7,12 @@
 // treatment: the continuum surface force's spurious currents (max |u| mu / sigma 0.02-0.05 on
 // the static drop, not shrinking with d) are as fast as the wave itself at this Laplace number,
 // and the force's work over the run is many times the surface energy the wave can release
-// (docs/results-surface-tension.md, "Capillary wave"). Locked at the measured values. With the
-// Laplace jump and the curvature averaged 16 times, the work is about the wave's surface energy,
-// but the wave does not cross zero: it oscillates about a0 / 2, held by the curvature's lattice
-// noise (+-1 1/m against the wave's 0.39 1/m), also locked.
+// (docs/results-surface-tension.md, "Capillary wave"). Locked at the measured values. The scene
+// starts from the lattice bent to follow the interface (lattice.stream_function). With the
+// Laplace jump and the curvature averaged 16 times, the work is about the wave's surface energy
+// and the first quarter period follows Prosperetti's curve, but the wave overshoots to -1.2 a0 and
+// then stays below zero (one crossing in two periods): the interface turns piecewise straight,
+// and the curvature of straight pieces is zero. Also locked.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -61,25 +63,26 @@ TEST_CASE("capillary wave FIP 1000:1: completes with the wave lost in the work o
   const RunSummary& s = wave("fip");
   INFO(formatSummary(s));
   REQUIRE(s.completed);
-  checkLocked(workOverSurfaceEnergy(s), 44.8);
-  checkLocked(testing::errorOf(s, "wave_period"), 2.46);
+  checkLocked(workOverSurfaceEnergy(s), 36.1);
+  checkLocked(testing::errorOf(s, "wave_period"), 4.78);
 }
 
-TEST_CASE("capillary wave plain multiphase 1000:1: completes with one zero crossing as locked",
+TEST_CASE("capillary wave plain multiphase 1000:1: completes without a zero crossing as locked",
           "[validation][capillary]") {
   const RunSummary& s = wave("plain_multiphase");
   INFO(formatSummary(s));
   REQUIRE(s.completed);
-  checkLocked(workOverSurfaceEnergy(s), 28.5);
-  // a(t) rises to 1.8 a0 before it first crosses zero, near t = 4.8 s: one crossing in two periods
-  CHECK(testing::errorOf(s, "wave_crossings") <= 1.0);
+  checkLocked(workOverSurfaceEnergy(s), 27.0);
+  // a(t) rises to 1.6 a0 by t = 1.8 s and to 1.9 a0 at 5.8 s: no crossing in two periods
+  CHECK(testing::errorOf(s, "wave_crossings") == 0.0);
 }
 
-TEST_CASE("capillary wave FIP with the Laplace jump and 16 curvature passes: the work near the surface energy and no crossing as locked",
+TEST_CASE("capillary wave FIP with the Laplace jump and 16 curvature passes: the work near the surface energy and one crossing as locked",
           "[validation][capillary]") {
   const RunSummary& s = jumpWave();
   INFO(formatSummary(s));
   REQUIRE(s.completed);
-  checkLocked(workOverSurfaceEnergy(s), 0.969);
-  CHECK(testing::errorOf(s, "wave_crossings") == 0.0);
+  checkLocked(workOverSurfaceEnergy(s), 1.15);
+  // the first crossing at 0.98 s, where Prosperetti's is at 0.95 s; none after
+  CHECK(testing::errorOf(s, "wave_crossings") == 1.0);
 }

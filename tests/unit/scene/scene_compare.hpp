@@ -72,6 +72,7 @@ inline std::string diffGeometry(const Scene& a, const Scene& b) {
   FIPSPH_SAME(same(a.d, b.d), "resolution");
   FIPSPH_SAME(same(a.domainMin, b.domainMin) && same(a.domainMax, b.domainMax), "domain");
   FIPSPH_SAME(same(a.latticeOrigin, b.latticeOrigin), "lattice.origin");
+  FIPSPH_SAME(a.latticeStreamFunction == b.latticeStreamFunction, "lattice.stream_function");
   FIPSPH_SAME(a.fluids.size() == b.fluids.size(), "fluids (count)");
   for (std::size_t i = 0; i < a.fluids.size(); ++i) {
     const FluidSpec& fa = a.fluids[i];
