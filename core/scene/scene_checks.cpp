@@ -270,9 +270,10 @@ class FluidLatticeWalk {
     }
     found_ = Found{};
     found_.overlap.assign(nf, std::nullopt);
-    for (long long j = j0; j <= j1 && !broken_[f]; ++j)
-      for (long long i = i0; i <= i1 && !broken_[f]; ++i) visit(f, o.x + double(i) * d, o.y + double(j) * d);
-    if (!broken_[f]) report(f, field, mark);
+    for (long long j = j0; j <= j1 && !broken_[f] && !streamFunctionBroken_; ++j)
+      for (long long i = i0; i <= i1 && !broken_[f] && !streamFunctionBroken_; ++i)
+        visit(f, o.x + double(i) * d, o.y + double(j) * d);
+    if (!broken_[f] && !streamFunctionBroken_) report(f, field, mark);
   }
 
  private:
@@ -280,6 +281,9 @@ class FluidLatticeWalk {
     long long inside = 0;
     std::optional<Point> outsideWalls, outsideDomain;
     std::vector<std::optional<Point>> overlap;  // a point also inside fluid g > f
+    // a lattice point of fluid f that the stream function carries out of every fluid region,
+    // and where it lands
+    std::optional<Point> lostFrom, lostTo;
   };
 
   // Membership of fluid g at a point; an expression region that is not finite there is
@@ -312,6 +316,17 @@ class FluidLatticeWalk {
       return;
     }
     const double x = q.x, y = q.y;
+    // A stream function must not carry fluid out of the regions: the particle would be dropped
+    // and the fluid would lose volume without a word.
+    if (!scene_.latticeStreamFunction.empty() && !found_.lostFrom && contains(f, latticeX, latticeY)) {
+      bool held = false;
+      for (std::size_t g = 0; g < scene_.fluids.size() && !held; ++g)
+        held = insideBox(v_.lo[g], v_.hi[g], x, y) && contains(g, x, y);
+      if (!held) {
+        found_.lostFrom = Point{latticeX, latticeY};
+        found_.lostTo = q;
+      }
+    }
     if (!contains(f, x, y)) return;
     ++found_.inside;
     const SceneMarks& marks = v_.marks;
@@ -354,6 +369,15 @@ class FluidLatticeWalk {
               fmt::format("fluid {} has lattice point {} outside the {}", fluidLabel(scene_, f),
                           pt(*found_.outsideDomain), v_.domainText),
               {"domain", "lattice"});
+    if (found_.lostFrom)
+      log.add(v_.marks.expressions.count("lattice.stream_function") ? v_.marks.expressions.at("lattice.stream_function")
+                                                                     : v_.marks.root,
+              "lattice.stream_function", "\"" + scene_.latticeStreamFunction.text() + "\"",
+              fmt::format("carries lattice point {} of fluid {} to {}, which no fluid region holds: the flow "
+                          "must keep the fluid inside the regions (make psi constant along their outer boundary, "
+                          "e.g. zero on the tank's walls)",
+                          pt(*found_.lostFrom), fluidLabel(scene_, f), pt(*found_.lostTo)),
+              {field});
     for (std::size_t g = f + 1; g < scene_.fluids.size(); ++g)
       if (found_.overlap[g])
         log.add(v_.marks.fluidRegion[g], fmt::format("fluids[{}].region", g), "",

@@ -2,7 +2,7 @@
 // for unit pseudo-time (core/scene/stream_function_map.hpp). Checked: a translation is exact,
 // the flow keeps every area (where the one-step map x + u does not), points on a wall where psi
 // is constant stay on it, the interface of the capillary wave's map follows its curve, and a psi
-// that is not finite is refused naming the field.
+// that is not finite, or that carries fluid out of every region, is refused naming the field.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -123,15 +123,23 @@ TEST_CASE("generation: the carried lattice puts the interface on the curve, not 
   CHECK(plain.find("stream_function") == std::string::npos);
 }
 
-TEST_CASE("scene: a stream function that is not finite or does not compile is refused naming the field", "[scene]") {
+TEST_CASE("scene: a stream function that is not finite, does not compile or loses fluid is refused naming the field", "[scene]") {
   const std::string head = "name: t\nresolution: 0.1\n";
   const std::string water = "fluids:\n  - {name: water, density: 1000, region: {rectangle: {min: [0, 0], max: [1, 1]}}}\n";
   const std::string nan = test::errorText(head + "lattice: {stream_function: \"sqrt(x - 0.5)\"}\n" + water);
   INFO(nan);
   CHECK(nan.find("lattice.stream_function") != std::string::npos);
   CHECK(nan.find("evaluates to nan") != std::string::npos);
+  // A single error, not a second one about a fluid with no particles.
+  CHECK(nan.find("has no particles") == std::string::npos);
   test::expectIssue(head + "lattice: {stream_function: \"y <\"}\n" + water, 3, "lattice.stream_function", "\"y <\"",
                     "Unexpected end of expression");
+  // A flow that carries fluid out of every region would drop particles without a word.
+  test::expectIssue(head + "lattice: {stream_function: \"0.5*y\"}\n" +
+                        "fluids:\n  - {name: water, density: 1000, region: {rectangle: {min: [0, 0], max: [1, 0.5]}}}\n",
+                    3, "lattice.stream_function", "\"0.5*y\"",
+                    "carries lattice point (0.55, 0.05) of fluid 'water' (fluids[0]) to (1.05, 0.05), which no fluid "
+                    "region holds");
   test::expectIssue(head + "lattice: {stream_function: [1, 2]}\n" + water, 3, "lattice.stream_function", "",
                     "psi [m^2] as an expression in x, y [m]");
 }
