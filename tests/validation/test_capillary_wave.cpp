@@ -12,7 +12,8 @@
 // Laplace jump and the curvature averaged 16 times, the work is about the wave's surface energy
 // and the first quarter period follows Prosperetti's curve, but the wave overshoots to -1.2 a0 and
 // then stays below zero (one crossing in two periods): the interface turns piecewise straight,
-// and the curvature of straight pieces is zero. Also locked.
+// and the curvature of straight pieces is zero. Also locked. At 1000:999 the same jump form
+// meets the period bound (asserted); its damping is 42 % high (locked).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -27,6 +28,13 @@ namespace {
 const RunSummary& wave(const std::string& model) {
   return testing::runCaseOnce(testing::experimentScene("capillary_wave"), {"interface.model=" + model},
                               "capillary_wave_" + model);
+}
+// 1000:999 (one kinematic viscosity), the Laplace jump, 16 passes, three periods.
+const RunSummary& jumpWaveNearOne() {
+  return testing::runCaseOnce(testing::experimentScene("capillary_wave"),
+                              {"fluids.1.density=999", "fluids.1.viscosity=9.99", "time.end=10.5",
+                               "effects.surface_tension.form=jump", "effects.surface_tension.curvature_passes=16"},
+                              "capillary_wave_999_fip_jump_16");
 }
 const RunSummary& jumpWave() {
   return testing::runCaseOnce(testing::experimentScene("capillary_wave"),
@@ -85,4 +93,18 @@ TEST_CASE("capillary wave FIP with the Laplace jump and 16 curvature passes: the
   checkLocked(workOverSurfaceEnergy(s), 1.15);
   // the first crossing at 0.98 s, where Prosperetti's is at 0.95 s; none after
   CHECK(testing::errorOf(s, "wave_crossings") == 1.0);
+}
+
+TEST_CASE("capillary wave FIP 1000:999 with the Laplace jump and 16 curvature passes: the period within 5 % of "
+          "Prosperetti's, the damping high as locked",
+          "[validation][capillary]") {
+  const RunSummary& s = jumpWaveNearOne();
+  INFO(formatSummary(s));
+  REQUIRE(s.completed);
+  // the case's bound on the period, against Prosperetti's normal mode (5.620 s at 1000:999)
+  CHECK(std::abs(testing::errorOf(s, "wave_period_viscous_error")) < 0.05);
+  CHECK(testing::errorOf(s, "wave_crossings") >= 3.0);
+  // the damping is not within 5 %: 0.211 1/s against 0.148 1/s
+  checkLocked(testing::errorOf(s, "wave_damping_rate"), 0.211);
+  CHECK(workOverSurfaceEnergy(s) < 1.0);  // the jump releases no more than the wave's surface energy
 }
