@@ -70,6 +70,12 @@ void growBox(Point& lo, Point& hi, Point l, Point h, bool& first) {
 }
 
 // An expression that is not finite somewhere, reported once, at the field that holds it.
+// Where the expression field `field` was written, else `fallback`.
+const YAML::Mark& expressionMark(const SceneMarks& marks, const std::string& field, const YAML::Mark& fallback) {
+  const auto mark = marks.expressions.find(field);
+  return mark != marks.expressions.end() ? mark->second : fallback;
+}
+
 class NonFiniteReport {
  public:
   NonFiniteReport(IssueLog& log, const SceneMarks& marks) : log_(log), marks_(marks) {}
@@ -77,8 +83,7 @@ class NonFiniteReport {
   void add(const std::string& field, const std::string& text, double value, Point at,
            const char* requirement, const YAML::Mark& fallback) {
     if (!reported_.insert(field).second) return;
-    const auto mark = marks_.expressions.find(field);
-    log_.add(mark != marks_.expressions.end() ? mark->second : fallback, field,
+    log_.add(expressionMark(marks_, field, fallback), field,
              "\"" + (text.size() > 60 ? text.substr(0, 57) + "..." : text) + "\"",
              fmt::format("evaluates to {} at x = {:.6g}, y = {:.6g}: {}",
                          std::isnan(value) ? std::string("nan") : fmt::format("{}", value), at.x,
@@ -305,8 +310,7 @@ class FluidLatticeWalk {
   // A lattice point (x, y), carried by lattice.stream_function where the scene gives one: the
   // particle's start, where its fluid, the walls and the initial velocity are evaluated.
   void visit(std::size_t f, double latticeX, double latticeY) {
-    if (streamFunctionBroken_) return;
-    Point q{latticeX, latticeY};
+    Point q;
     try {
       q = carryAlongStreamFunction(scene_.latticeStreamFunction, latticeX, latticeY, v_.d);
     } catch (const ExpressionValueError& e) {
@@ -370,9 +374,7 @@ class FluidLatticeWalk {
                           pt(*found_.outsideDomain), v_.domainText),
               {"domain", "lattice"});
     if (found_.lostFrom)
-      log.add(v_.marks.expressions.count("lattice.stream_function") ? v_.marks.expressions.at("lattice.stream_function")
-                                                                     : v_.marks.root,
-              "lattice.stream_function", "\"" + scene_.latticeStreamFunction.text() + "\"",
+      log.add(expressionMark(v_.marks, "lattice.stream_function", v_.marks.root), "lattice.stream_function", "\"" + scene_.latticeStreamFunction.text() + "\"",
               fmt::format("carries lattice point {} of fluid {} to {}, which no fluid region holds: the flow "
                           "must keep the fluid inside the regions (make psi constant along their outer boundary, "
                           "e.g. zero on the tank's walls)",

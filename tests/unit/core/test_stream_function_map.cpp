@@ -109,8 +109,9 @@ TEST_CASE("generation: the carried lattice puts the interface on the curve, not 
     if (P.kind[i] != Kind::Fluid) continue;
     const double curve = 1.0 + 0.04 * std::cos(kPi * P.x[i]);
     const double offset = P.y[i] - curve;
-    if (std::abs(offset) < kD) worst = std::max(worst, std::abs(std::abs(offset) - 0.5 * kD));
-    if (std::abs(offset) < kD) CHECK((offset < 0) == (P.phase[i] == 0));
+    if (std::abs(offset) >= kD) continue;
+    worst = std::max(worst, std::abs(std::abs(offset) - 0.5 * kD));
+    CHECK((offset < 0) == (P.phase[i] == 0));
   }
   CHECK(worst < 0.01 * kD);
   // Written back and read again, the field is the same; a scene without it does not write it.
